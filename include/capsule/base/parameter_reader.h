@@ -1,0 +1,35 @@
+#ifndef capsule_base_parameter_reader_h
+#define capsule_base_parameter_reader_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace Capsule
+{
+  /**
+   * Reads a deal.II parameter file into a ParameterHandler whose entries
+   * were declared beforehand. deal.II's own exceptions carry a stack trace a
+   * user does not need; this class turns every problem with the file (missing,
+   * unreadable, unknown key, value outside its pattern) into one InputError
+   * that names the file, the line, the key and what is allowed.
+   */
+  class ParameterReader
+  {
+  public:
+    /** Parses @p filename into @p prm; throws InputError on any problem. */
+    static void
+    read(dealii::ParameterHandler &prm, const std::string &filename);
+
+    /**
+     * Builds the InputError text for an entry that passed its pattern but
+     * violates a condition involving other entries or the file system.
+     */
+    static std::string
+    entry_error(const std::string &section,
+                const std::string &entry,
+                const std::string &problem);
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,53 @@
+#ifndef capsule_membrane_membrane_parameters_h
+#define capsule_membrane_membrane_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <string>
+
+namespace Capsule
+{
+  /**
+   * Parameters of subsection "Membrane": the shell mesh and its
+   * constitutive law. Units are those of the paper: lengths in units of the
+   * capsule radius R, the shear rate and the outer viscosity are 1, so the
+   * elastic modulus follows from the capillary number as
+   * G_s = mu_c R gamma_dot / epsilon = R / epsilon.
+   */
+  struct MembraneParameters
+  {
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Reads the entries and checks conditions between them (throws
+     * InputError). */
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /** "icosphere" or "file". */
+    std::string mesh_source = "icosphere";
+    /** Icosphere subdivision level n: 10 4^n + 2 nodes. */
+    unsigned int icosphere_level = 3;
+    /** Radius R of the undeformed capsule. */
+    double radius = 1.0;
+    /** Gmsh MSH 2.2 ASCII file with a closed triangle surface. */
+    std::string mesh_file;
+    /** Where the capsule centre is placed (the mesh is translated). */
+    std::array<double, 3> center = {{0., 0., 0.}};
+
+    /** "neo-hookean", "skalak" or "drop". */
+    std::string law = "neo-hookean";
+    /** epsilon = mu_c R gamma_dot / G_s (capsules) or Ca = mu_c R
+     * gamma_dot / sigma (drop). */
+    double capillary_number = 0.3;
+    /** Skalak area-dilatation parameter C. */
+    double skalak_c = 1.0;
+
+    /** The modulus G_s, or the surface tension sigma for the drop law. */
+    double
+    modulus() const;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,71 @@
+#ifndef capsule_membrane_shell_mesh_h
+#define capsule_membrane_shell_mesh_h
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace dealii
+{
+  template <int dim, int spacedim>
+  class Triangulation;
+}
+
+namespace Capsule
+{
+  /**
+   * The membrane: a closed, outward oriented triangle surface. The deal.II
+   * Triangulation<2,3> of the stress-free reference configuration is kept
+   * for output and for readers; the force and diagnostics loops work on the
+   * flat arrays below, extracted once, where node @p i is vertex @p i of the
+   * triangulation and triangle @p e is active cell @p e.
+   */
+  class ShellMesh
+  {
+  public:
+    using Triangle = std::array<unsigned int, 3>;
+
+    /**
+     * Takes over a triangulation of triangles whose vertices are all used
+     * and whose cells are consistently ordered so that the normal
+     * (x1-x0)x(x2-x0) points outward. The current configuration starts equal
+     * to the reference one.
+     */
+    explicit ShellMesh(
+      std::unique_ptr<dealii::Triangulation<2, 3>> reference_triangulation);
+
+    ~ShellMesh();
+
+    ShellMesh(ShellMesh &&) noexcept;
+
+    unsigned int
+    n_nodes() const;
+
+    unsigned int
+    n_triangles() const;
+
+    /** The stress-free configuration; column i is node i. */
+    const Eigen::Matrix3Xd &
+    reference_positions() const;
+
+    /** The triangles as node indices, outward oriented. */
+    const std::vector<Triangle> &
+    triangles() const;
+
+    /** The reference configuration as a deal.II triangulation. */
+    const dealii::Triangulation<2, 3> &
+    reference_triangulation() const;
+
+    /** The current configuration; column i is node i. */
+    Eigen::Matrix3Xd current_positions;
+
+  private:
+    std::unique_ptr<dealii::Triangulation<2, 3>> triangulation;
+    Eigen::Matrix3Xd                             reference;
+    std::vector<Triangle>                        cells;
+  };
+} // namespace Capsule
+
+#endif

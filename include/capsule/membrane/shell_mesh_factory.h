@@ -1,0 +1,44 @@
+#ifndef capsule_membrane_shell_mesh_factory_h
+#define capsule_membrane_shell_mesh_factory_h
+
+#include <capsule/membrane/shell_mesh.h>
+
+#include <string>
+
+namespace Capsule
+{
+  struct MembraneParameters;
+
+  /**
+   * Makes membrane meshes: the icosphere, a validated mesh read from a file,
+   * or a validated mesh from raw arrays. Every path goes through
+   * SurfaceValidator before a deal.II Triangulation<2,3> is built, so deal.II
+   * only ever sees closed, outward oriented 2-manifolds.
+   */
+  class ShellMeshFactory
+  {
+  public:
+    /** The mesh the parameters ask for, translated to their centre. */
+    static ShellMesh
+    create(const MembraneParameters &parameters);
+
+    /**
+     * Icosahedron subdivided @p level times, nodes projected onto the sphere
+     * of radius @p radius about the origin: 10 4^level + 2 nodes.
+     */
+    static ShellMesh
+    icosphere(unsigned int level, double radius);
+
+    /** Reads a Gmsh MSH 2.2 ASCII file; only its 3-node triangles count. */
+    static ShellMesh
+    read_gmsh(const std::string &filename);
+
+    /** Validates (throws InputError naming @p source) and builds. */
+    static ShellMesh
+    from_triangles(const Eigen::Matrix3Xd                         &vertices,
+                   const std::vector<std::array<unsigned int, 3>> &triangles,
+                   const std::string                              &source);
+  };
+} // namespace Capsule
+
+#endif

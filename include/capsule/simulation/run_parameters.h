@@ -1,0 +1,49 @@
+#ifndef capsule_simulation_run_parameters_h
+#define capsule_simulation_run_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <capsule/membrane/membrane_parameters.h>
+
+#include <string>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * All parameters of one run: the top-level entries (what to run, where to
+   * write) and one struct per module. declare_parameters() builds the
+   * complete, documented file that --print-parameters writes.
+   */
+  struct RunParameters
+  {
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Reads every section; throws InputError on conditions between
+     * entries. */
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /** "membrane demonstration": a prescribed deformation of the capsule,
+     * no fluid. */
+    std::string problem = "membrane demonstration";
+    /** Folder for every output file; created if missing. */
+    std::string output_folder = "results";
+    /** Write ParaView files of the membrane. */
+    bool write_vtu = true;
+
+    MembraneParameters membrane;
+
+    /** Subsection "Prescribed deformation". */
+    struct PrescribedDeformation
+    {
+      /** "simple shear" (x += a y), "planar extension" (x *= e^a, y *=
+       * e^-a) or "uniaxial" (x *= 1 + a). */
+      std::string         map = "simple shear";
+      std::vector<double> amplitudes;
+    } deformation;
+  };
+} // namespace Capsule
+
+#endif

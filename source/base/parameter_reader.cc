@@ -1,0 +1,53 @@
+#include <deal.II/base/exceptions.h>
+
+#include <capsule/base/input_error.h>
+#include <capsule/base/parameter_reader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace Capsule
+{
+  void
+  ParameterReader::read(dealii::ParameterHandler &prm,
+                        const std::string        &filename)
+  {
+    if (!std::filesystem::is_regular_file(filename))
+      throw InputError("the parameter file <" + filename +
+                       "> does not exist or is not a regular file. Write a "
+                       "documented default one with "
+                       "'capsule-ft --print-parameters " +
+                       filename + "'.");
+    std::ifstream input(filename);
+    if (!input)
+      throw InputError("the parameter file <" + filename +
+                       "> cannot be opened for reading.");
+    try
+      {
+        prm.parse_input(input, filename);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::ostringstream info;
+        e.print_info(info);
+        std::string text = info.str();
+        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+          text.pop_back();
+        throw InputError("in parameter file <" + filename + ">: " + text +
+                         "\n(Run 'capsule-ft --print-parameters' to see "
+                         "every entry with its allowed values.)");
+      }
+  }
+
+
+
+  std::string
+  ParameterReader::entry_error(const std::string &section,
+                               const std::string &entry,
+                               const std::string &problem)
+  {
+    return "parameter <" + entry + "> in subsection <" + section +
+           ">: " + problem;
+  }
+} // namespace Capsule

@@ -1,0 +1,13 @@
+// capsule-ft: reads a parameter file and runs it; see Application.
+#include <deal.II/base/mpi.h>
+
+#include <capsule/simulation/application.h>
+
+#include <iostream>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  return Capsule::Application::run(argc, argv, std::cout, std::cerr);
+}

@@ -1,0 +1,81 @@
+#include <capsule/membrane/shape_diagnostics.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace Capsule
+{
+  ShapeDiagnostics::ShapeDiagnostics(const ShellMesh        &mesh,
+                                     const Eigen::Matrix3Xd &x)
+  {
+    // Sum tetrahedra (o, x0, x1, x2) with o near the body to limit round-off.
+    const Eigen::Vector3d o = x.rowwise().mean();
+    volume                  = 0;
+    area                    = 0;
+    Eigen::Vector3d first   = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d second  = Eigen::Matrix3d::Zero();
+    for (const auto &tri : mesh.triangles())
+      {
+        const Eigen::Vector3d a = x.col(tri[0]) - o, b = x.col(tri[1]) - o,
+                              c = x.col(tri[2]) - o;
+        const Eigen::Vector3d cross = (b - a).cross(c - a);
+        area += 0.5 * cross.norm();
+        const double v = a.dot(b.cross(c)) / 6.;
+        volume += v;
+        const Eigen::Vector3d s = a + b + c;
+        first += v / 4. * s;
+        // Exact int x x^T over a tetrahedron with one vertex at the origin.
+        second += v / 20. *
+                  (a * a.transpose() + b * b.transpose() + c * c.transpose() +
+                   s * s.transpose());
+      }
+    const Eigen::Vector3d c_rel = first / volume;
+    centroid                    = o + c_rel;
+    const Eigen::Matrix3d M = second - volume * c_rel * c_rel.transpose();
+    inertia = M.trace() * Eigen::Matrix3d::Identity() - M;
+
+    // For an ellipsoid of semi-axis a, int x^2 dV = V a^2 / 5 along it.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+    unsigned int                                          k_w = 0;
+    for (unsigned int k = 1; k < 3; ++k)
+      if (std::abs(eig.eigenvectors()(2, k)) >
+          std::abs(eig.eigenvectors()(2, k_w)))
+        k_w = k;
+    const auto semi_axis = [&](const unsigned int k) {
+      return std::sqrt(5. * std::max(eig.eigenvalues()[k], 0.) / volume);
+    };
+    const unsigned int k_a = (k_w + 1) % 3, k_b = (k_w + 2) % 3;
+    const unsigned int k_l =
+      eig.eigenvalues()[k_a] >= eig.eigenvalues()[k_b] ? k_a : k_b;
+    const unsigned int k_s = k_l == k_a ? k_b : k_a;
+    L                      = semi_axis(k_l);
+    B                      = semi_axis(k_s);
+    W                      = semi_axis(k_w);
+    long_axis              = eig.eigenvectors().col(k_l);
+    theta                  = std::atan2(long_axis[1], long_axis[0]);
+    if (theta > M_PI / 2)
+      theta -= M_PI;
+    else if (theta <= -M_PI / 2)
+      theta += M_PI;
+  }
+
+
+
+  double
+  ShapeDiagnostics::taylor_deformation() const
+  {
+    return (L - B) / (L + B);
+  }
+
+
+
+  double
+  ShapeDiagnostics::ellipsoid_area_estimate() const
+  {
+    const double p = 1.6075;
+    const double lp = std::pow(L, p), bp = std::pow(B, p), wp = std::pow(W, p);
+    return 4. * M_PI * std::pow((lp * bp + lp * wp + wp * bp) / 3., 1. / p);
+  }
+} // namespace Capsule

@@ -1,0 +1,41 @@
+# GoogleTest executables. Each test executable links the library and the
+# shared MPI-aware main in test_main.cc.
+find_package(GTest REQUIRED)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+
+add_library(capsule_test_main OBJECT test_main.cc)
+target_link_libraries(capsule_test_main capsuleft GTest::gtest)
+deal_ii_setup_target(capsule_test_main)
+
+set(_test_env
+  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;CAPSULE_SOURCE_DIR=${CMAKE_SOURCE_DIR};CAPSULE_BINARY=$<TARGET_FILE:capsule-ft>")
+
+# capsule_add_test(NAME LABEL [NP n]): one executable tests/NAME.cc, run
+# serially, or under mpirun with n ranks.
+function(capsule_add_test name label)
+  cmake_parse_arguments(ARG "" "NP" "" ${ARGN})
+  if(NOT TARGET ${name})
+    add_executable(${name} ${name}.cc)
+    target_link_libraries(${name} capsule_test_main)
+    deal_ii_setup_target(${name})
+  endif()
+  if(ARG_NP)
+    add_test(NAME ${name}_np${ARG_NP}
+      COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe
+              -np ${ARG_NP} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}_np${ARG_NP} PROPERTIES
+      LABELS ${label} PROCESSORS ${ARG_NP} ENVIRONMENT "${_test_env}")
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES
+      LABELS ${label} ENVIRONMENT "${_test_env}")
+  endif()
+endfunction()
+
+capsule_add_test(constitutive_law_test unit)
+capsule_add_test(elastic_force_test unit)
+#capsule_add_test(shape_diagnostics_test unit)
+#capsule_add_test(shell_mesh_test unit)
+#capsule_add_test(parameter_test unit)
+#capsule_add_test(membrane_demo_test regression)
+#capsule_add_test(membrane_replication_test mpi NP 2)
