@@ -29,12 +29,15 @@ namespace Capsule
       }
     catch (const dealii::ExceptionBase &e)
       {
+        // deal.II's text already names the file and line; fold its
+        // indented layout into one line.
         std::ostringstream info;
         e.print_info(info);
-        std::string text = info.str();
-        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-          text.pop_back();
-        throw InputError("in parameter file <" + filename + ">: " + text +
+        std::istringstream words(info.str());
+        std::string        text, word;
+        while (words >> word)
+          text += (text.empty() ? "" : " ") + word;
+        throw InputError(text +
                          "\n(Run 'capsule-ft --print-parameters' to see "
                          "every entry with its allowed values.)");
       }

@@ -1,0 +1,167 @@
+// The command line and parameter files: every bad input is one clear
+// message and a non-zero exit before any work starts; --print-parameters
+// writes a complete file that reads back.
+#include <capsule/simulation/application.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using Capsule::Application;
+
+namespace
+{
+  struct Result
+  {
+    int         code;
+    std::string out, err;
+  };
+
+  Result
+  run(std::vector<std::string> args)
+  {
+    args.insert(args.begin(), "capsule-ft");
+    std::vector<char *> argv;
+    for (auto &a : args)
+      argv.push_back(a.data());
+    std::ostringstream out, err;
+    const int code = Application::run(argv.size(), argv.data(), out, err);
+    return {code, out.str(), err.str()};
+  }
+
+  std::filesystem::path
+  scratch(const std::string &name)
+  {
+    const auto dir = std::filesystem::temp_directory_path() / "capsule_prm";
+    std::filesystem::create_directories(dir);
+    return dir / name;
+  }
+
+  std::string
+  write_prm(const std::string &name, const std::string &body)
+  {
+    const auto file = scratch(name);
+    std::ofstream(file) << "set Output folder = " << scratch(name + ".out").string()
+                        << "\n" << body;
+    return file.string();
+  }
+
+  bool
+  contains(const std::string &text, const std::string &part)
+  {
+    return text.find(part) != std::string::npos;
+  }
+} // namespace
+
+TEST(Parameters, HelpAndUsage)
+{
+  const Result help = run({"--help"});
+  EXPECT_EQ(help.code, 0);
+  EXPECT_TRUE(contains(help.out, "--print-parameters"));
+  const Result none = run({});
+  EXPECT_EQ(none.code, 2);
+  EXPECT_TRUE(contains(none.err, "Usage"));
+  const Result unknown = run({"--frobnicate"});
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_TRUE(contains(unknown.err, "--frobnicate"));
+}
+
+TEST(Parameters, PrintedDefaultsAreDocumentedAndReadBack)
+{
+  const std::string file = scratch("defaults.prm").string();
+  ASSERT_EQ(run({"--print-parameters", file}).code, 0);
+  std::ifstream      in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_TRUE(contains(text.str(), "Capillary number epsilon"));
+  EXPECT_TRUE(contains(text.str(), "subsection Membrane"));
+  // Reading it back runs the default case; point its output to scratch.
+  std::ofstream(file, std::ios::app)
+    << "set Output folder = " << scratch("defaults.out").string() << "\n";
+  const Result result = run({file});
+  EXPECT_EQ(result.code, 0) << result.err;
+  EXPECT_TRUE(std::filesystem::exists(scratch("defaults.out") / "parameters.prm"));
+  EXPECT_TRUE(std::filesystem::exists(scratch("defaults.out") / "deformation.csv"));
+}
+
+TEST(Parameters, MisspeltKeyNamesFileLineAndKey)
+{
+  const std::string file = write_prm("misspelt.prm",
+                                     "subsection Membrane\n"
+                                     "  set Capilary number = 0.3\n"
+                                     "end\n");
+  const Result result = run({file});
+  EXPECT_EQ(result.code, 2);
+  EXPECT_TRUE(contains(result.err, file)) << result.err;
+  EXPECT_TRUE(contains(result.err, "Capilary number")) << result.err;
+  EXPECT_TRUE(contains(result.err, "Line <3>")) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(scratch("misspelt.prm.out")));
+}
+
+TEST(Parameters, OutOfRangeValueNamesKeyAndAllowedRange)
+{
+  const std::string file = write_prm("range.prm",
+                                     "subsection Membrane\n"
+                                     "  set Icosphere level = 9\n"
+                                     "end\n");
+  const Result result = run({file});
+  EXPECT_EQ(result.code, 2);
+  EXPECT_TRUE(contains(result.err, "Icosphere level")) << result.err;
+  EXPECT_TRUE(contains(result.err, "[Integer range 0...7 (inclusive)]"))
+    << result.err;
+
+  const std::string law = write_prm("law.prm",
+                                    "subsection Membrane\n"
+                                    "  set Constitutive law = mooney\n"
+                                    "end\n");
+  const Result law_result = run({law});
+  EXPECT_EQ(law_result.code, 2);
+  EXPECT_TRUE(contains(law_result.err, "neo-hookean|skalak|drop"))
+    << law_result.err;
+}
+
+TEST(Parameters, MissingFilesAreNamed)
+{
+  const Result no_prm = run({"/nonexistent/case.prm"});
+  EXPECT_EQ(no_prm.code, 2);
+  EXPECT_TRUE(contains(no_prm.err, "/nonexistent/case.prm"));
+
+  const std::string empty = write_prm("nomesh.prm",
+                                      "subsection Membrane\n"
+                                      "  set Mesh = file\n"
+                                      "end\n");
+  const Result empty_result = run({empty});
+  EXPECT_EQ(empty_result.code, 2);
+  EXPECT_TRUE(contains(empty_result.err, "Mesh file")) << empty_result.err;
+
+  const std::string missing = write_prm("missingmesh.prm",
+                                        "subsection Membrane\n"
+                                        "  set Mesh = file\n"
+                                        "  set Mesh file = /nonexistent.msh\n"
+                                        "end\n");
+  const Result missing_result = run({missing});
+  EXPECT_EQ(missing_result.code, 2);
+  EXPECT_TRUE(contains(missing_result.err, "/nonexistent.msh"))
+    << missing_result.err;
+}
+
+TEST(Parameters, UsedParametersAreWritten)
+{
+  const std::string file = write_prm("used.prm",
+                                     "subsection Membrane\n"
+                                     "  set Icosphere level = 2\n"
+                                     "  set Constitutive law = skalak\n"
+                                     "  set Skalak C = 10\n"
+                                     "end\n");
+  const Result result = run({file});
+  ASSERT_EQ(result.code, 0) << result.err;
+  std::ifstream      in(scratch("used.prm.out") / "parameters.prm");
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_TRUE(contains(text.str(), "set Skalak C")) << text.str();
+  EXPECT_TRUE(contains(text.str(), "skalak")) << text.str();
+}

@@ -1,0 +1,79 @@
+// Shape measures: second-order convergence of icosphere area and volume, and
+// exact recovery of a known rotated ellipsoid.
+#include <capsule/membrane/shape_diagnostics.h>
+#include <capsule/membrane/shell_mesh_factory.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <vector>
+
+using namespace Capsule;
+
+TEST(ShapeDiagnostics, IcosphereAreaAndVolumeConvergeAtSecondOrder)
+{
+  const double        R = 1.3;
+  std::vector<double> area_error, volume_error;
+  for (unsigned int level = 2; level <= 5; ++level)
+    {
+      const ShellMesh        mesh = ShellMeshFactory::icosphere(level, R);
+      const ShapeDiagnostics shape(mesh, mesh.reference_positions());
+      area_error.push_back(std::abs(shape.area / (4 * M_PI * R * R) - 1.));
+      volume_error.push_back(
+        std::abs(shape.volume / (4. / 3. * M_PI * R * R * R) - 1.));
+      EXPECT_LT(shape.centroid.norm(), 1e-13);
+    }
+  // Each level halves the edge length: the error ratio is 2^order.
+  for (unsigned int k = 0; k + 1 < area_error.size(); ++k)
+    {
+      EXPECT_NEAR(std::log2(area_error[k] / area_error[k + 1]), 2., 0.1);
+      EXPECT_NEAR(std::log2(volume_error[k] / volume_error[k + 1]), 2., 0.1);
+    }
+}
+
+TEST(ShapeDiagnostics, RecoversRotatedEllipsoid)
+{
+  const double    a = 1.6, b = 0.7, c = 0.9, angle = 0.3;
+  const ShellMesh mesh = ShellMeshFactory::icosphere(5, 1.);
+  const Eigen::Matrix3d Q =
+    Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d shift(0.4, -0.2, 0.1);
+  const Eigen::Matrix3Xd x =
+    (Q * Eigen::Vector3d(a, b, c).asDiagonal() * mesh.reference_positions())
+      .colwise() +
+    shift;
+  const ShapeDiagnostics shape(mesh, x);
+  EXPECT_NEAR(shape.L, a, 1e-3);
+  EXPECT_NEAR(shape.B, b, 1e-3);
+  EXPECT_NEAR(shape.W, c, 1e-3);
+  EXPECT_NEAR(shape.taylor_deformation(), (a - b) / (a + b), 1e-3);
+  EXPECT_NEAR(shape.theta, angle, 1e-3);
+  EXPECT_NEAR(shape.volume, 4. / 3. * M_PI * a * b * c, 1e-3 * shape.volume);
+  EXPECT_LT((shape.centroid - shift).norm(), 1e-12);
+  // Inertia tensor of the solid ellipsoid, unit density: V/5 (b^2 + c^2) etc.
+  const double    V = shape.volume;
+  Eigen::Matrix3d I = Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b)
+                        .asDiagonal();
+  I = V / 5. * Q * I * Q.transpose();
+  EXPECT_LT((shape.inertia - I).norm(), 2e-3 * I.norm());
+  // Eq. 24 is accurate to 1.061% for any ellipsoid.
+  EXPECT_NEAR(shape.ellipsoid_area_estimate() / shape.area, 1., 0.0107);
+}
+
+TEST(ShapeDiagnostics, InclinationRangeAndNegativeAngles)
+{
+  const ShellMesh mesh = ShellMeshFactory::icosphere(4, 1.);
+  for (const double angle : {-1.2, -0.4, 0.9, 1.5})
+    {
+      const Eigen::Matrix3d Q =
+        Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Matrix3Xd x = Q * Eigen::Vector3d(1.4, 0.8, 1.).asDiagonal() *
+                                 mesh.reference_positions();
+      const ShapeDiagnostics shape(mesh, x);
+      EXPECT_NEAR(shape.theta, angle, 2e-3);
+      EXPECT_GT(shape.theta, -M_PI / 2);
+      EXPECT_LE(shape.theta, M_PI / 2);
+    }
+}

@@ -1,0 +1,199 @@
+// The membrane mesh: icosphere counts and geometry, the Gmsh reader, and
+// the validator's messages for each defect.
+#include <deal.II/grid/tria.h>
+
+#include <capsule/base/input_error.h>
+#include <capsule/membrane/membrane_parameters.h>
+#include <capsule/membrane/shape_diagnostics.h>
+#include <capsule/membrane/shell_mesh_factory.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+using namespace Capsule;
+using Triangles = std::vector<std::array<unsigned int, 3>>;
+
+namespace
+{
+  /** Writes @p vertices and @p triangles as a Gmsh MSH 2.2 ASCII file,
+   * with a stray geometry point first, as Gmsh writes them. */
+  std::string
+  write_msh(const std::string      &name,
+            const Eigen::Matrix3Xd &vertices,
+            const Triangles        &triangles)
+  {
+    const std::string filename =
+      (std::filesystem::temp_directory_path() / name).string();
+    std::ofstream out(filename);
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n"
+        << vertices.cols() + 1 << "\n";
+    out << "1 100 100 100\n";
+    for (int i = 0; i < vertices.cols(); ++i)
+      out << i + 2 << ' ' << vertices(0, i) << ' ' << vertices(1, i) << ' '
+          << vertices(2, i) << "\n";
+    out << "$EndNodes\n$Elements\n" << triangles.size() + 1 << "\n";
+    out << "1 15 2 0 1 1\n";
+    for (unsigned int t = 0; t < triangles.size(); ++t)
+      out << t + 2 << " 2 2 0 1 " << triangles[t][0] + 2 << ' '
+          << triangles[t][1] + 2 << ' ' << triangles[t][2] + 2 << "\n";
+    out << "$EndElements\n";
+    return filename;
+  }
+
+  /** The InputError message of building from the arrays, or "". */
+  std::string
+  error_of(const Eigen::Matrix3Xd &vertices, const Triangles &triangles)
+  {
+    try
+      {
+        ShellMeshFactory::from_triangles(vertices, triangles, "test");
+      }
+    catch (const InputError &e)
+      {
+        return e.what();
+      }
+    return "";
+  }
+} // namespace
+
+TEST(ShellMesh, IcosphereCountsAndGeometry)
+{
+  for (unsigned int n = 0; n <= 6; ++n)
+    {
+      const double    R    = 2.;
+      const ShellMesh mesh = ShellMeshFactory::icosphere(n, R);
+      const unsigned int four_n = 1u << (2 * n);
+      EXPECT_EQ(mesh.n_nodes(), 10 * four_n + 2);
+      EXPECT_EQ(mesh.n_triangles(), 20 * four_n);
+      EXPECT_EQ(mesh.reference_triangulation().n_active_cells(),
+                mesh.n_triangles());
+      EXPECT_LT(
+        (mesh.reference_positions().colwise().norm().array() - R).abs().maxCoeff(),
+        1e-14);
+      EXPECT_TRUE(mesh.current_positions == mesh.reference_positions());
+    }
+  // The flat arrays follow the triangulation's cells, outward oriented.
+  const ShellMesh mesh = ShellMeshFactory::icosphere(3, 1.);
+  unsigned int    e    = 0;
+  for (const auto &cell : mesh.reference_triangulation().active_cell_iterators())
+    {
+      for (unsigned int v = 0; v < 3; ++v)
+        EXPECT_EQ(cell->vertex_index(v), mesh.triangles()[e][v]);
+      ++e;
+    }
+  EXPECT_GT(ShapeDiagnostics(mesh, mesh.reference_positions()).volume, 0.);
+}
+
+TEST(ShellMesh, CreateTranslatesToCentre)
+{
+  MembraneParameters parameters;
+  parameters.icosphere_level = 2;
+  parameters.radius          = 0.5;
+  parameters.center          = {{1., -2., 3.}};
+  const ShellMesh mesh       = ShellMeshFactory::create(parameters);
+  const Eigen::Vector3d mean = mesh.reference_positions().rowwise().mean();
+  EXPECT_LT((mean - Eigen::Vector3d(1., -2., 3.)).norm(), 1e-14);
+}
+
+TEST(ShellMesh, GmshRoundTrip)
+{
+  const ShellMesh   sphere = ShellMeshFactory::icosphere(2, 1.);
+  const std::string file =
+    write_msh("capsule_roundtrip.msh", sphere.reference_positions(), sphere.triangles());
+  const ShellMesh read = ShellMeshFactory::read_gmsh(file);
+  EXPECT_EQ(read.n_nodes(), sphere.n_nodes()); // the stray point is dropped
+  EXPECT_EQ(read.n_triangles(), sphere.n_triangles());
+  EXPECT_NEAR(ShapeDiagnostics(read, read.reference_positions()).volume,
+              ShapeDiagnostics(sphere, sphere.reference_positions()).volume,
+              1e-5);
+  std::filesystem::remove(file);
+}
+
+TEST(ShellMesh, ReaderRejectsDefectsWithTheirNames)
+{
+  const ShellMesh sphere = ShellMeshFactory::icosphere(1, 1.);
+  const auto     &X      = sphere.reference_positions();
+
+  Triangles open = sphere.triangles();
+  open.pop_back();
+  const std::string open_file = write_msh("capsule_open.msh", X, open);
+  try
+    {
+      ShellMeshFactory::read_gmsh(open_file);
+      ADD_FAILURE() << "open mesh accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("is not closed"), std::string::npos)
+        << e.what();
+      EXPECT_NE(std::string(e.what()).find(open_file), std::string::npos);
+    }
+  std::filesystem::remove(open_file);
+
+  Triangles inverted = sphere.triangles();
+  std::swap(inverted[17][1], inverted[17][2]);
+  const std::string message = error_of(X, inverted);
+  EXPECT_NE(message.find("not consistently oriented"), std::string::npos)
+    << message;
+  EXPECT_NE(message.find("triangle 17 "), std::string::npos) << message;
+
+  Triangles all_inverted = sphere.triangles();
+  for (auto &t : all_inverted)
+    std::swap(t[1], t[2]);
+  EXPECT_NE(error_of(X, all_inverted).find("oriented inward"),
+            std::string::npos);
+
+  // Two tetrahedra sharing the edge (0, 1).
+  Eigen::Matrix3Xd tets(3, 6);
+  tets << 0, 1, 0, 0, 0.5, 0.5, 0, 0, 1, 0, -1, 0, 0, 0, 0, 1, 0, -1;
+  const Triangles non_manifold = {
+    {{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}},
+    {{0, 1, 4}}, {{0, 5, 1}}, {{0, 4, 5}}, {{1, 5, 4}}};
+  const std::string nm = error_of(tets, non_manifold);
+  EXPECT_NE(nm.find("is not a manifold"), std::string::npos) << nm;
+  EXPECT_NE(nm.find("nodes 0 and 1"), std::string::npos) << nm;
+
+  Triangles duplicate = sphere.triangles();
+  duplicate.push_back({{duplicate[3][1], duplicate[3][2], duplicate[3][0]}});
+  EXPECT_NE(error_of(X, duplicate).find("duplicates triangle 3"),
+            std::string::npos);
+
+  Eigen::Matrix3Xd flat = X;
+  Triangles        degenerate = sphere.triangles();
+  degenerate[5][2]          = degenerate[5][1];
+  EXPECT_NE(error_of(flat, degenerate).find("triangle 5 "), std::string::npos);
+  EXPECT_NE(error_of(flat, degenerate).find("degenerate"), std::string::npos);
+
+  // Two separate spheres.
+  Eigen::Matrix3Xd two(3, 2 * X.cols());
+  two << X, (X.colwise() + Eigen::Vector3d(5., 0., 0.));
+  Triangles both = sphere.triangles();
+  for (auto t : sphere.triangles())
+    both.push_back({{t[0] + (unsigned)X.cols(),
+                     t[1] + (unsigned)X.cols(),
+                     t[2] + (unsigned)X.cols()}});
+  EXPECT_NE(error_of(two, both).find("2 separate surfaces"), std::string::npos);
+}
+
+TEST(ShellMesh, ReaderRejectsOtherFormats)
+{
+  const std::string file =
+    (std::filesystem::temp_directory_path() / "capsule_v4.msh").string();
+  std::ofstream(file) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  try
+    {
+      ShellMeshFactory::read_gmsh(file);
+      ADD_FAILURE() << "MSH 4 accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("msh22"), std::string::npos);
+    }
+  std::filesystem::remove(file);
+  EXPECT_THROW(ShellMeshFactory::read_gmsh("/nonexistent/mesh.msh"),
+               InputError);
+}
