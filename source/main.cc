@@ -1,7 +1,7 @@
 // capsule-ft: reads a parameter file and runs it; see Application.
-#include <deal.II/base/mpi.h>
-
 #include <capsule/simulation/application.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <iostream>
 

@@ -33,13 +33,13 @@ TEST(ConstitutiveLaw, DerivativesMatchFiniteDifferencesOfEnergy)
     for (const auto &[l1, l2] : std::vector<std::pair<double, double>>{
            {1., 1.}, {1.3, 0.8}, {0.7, 0.9}, {2., 1.5}})
       {
-        const auto   w    = law->energy_derivatives(l1, l2);
-        const double fd_1 = (law->energy_density(l1 + h, l2) -
-                             law->energy_density(l1 - h, l2)) /
-                            (2 * h);
-        const double fd_2 = (law->energy_density(l1, l2 + h) -
-                             law->energy_density(l1, l2 - h)) /
-                            (2 * h);
+        const auto   w = law->energy_derivatives(l1, l2);
+        const double fd_1 =
+          (law->energy_density(l1 + h, l2) - law->energy_density(l1 - h, l2)) /
+          (2 * h);
+        const double fd_2 =
+          (law->energy_density(l1, l2 + h) - law->energy_density(l1, l2 - h)) /
+          (2 * h);
         const double scale = std::abs(fd_1) + std::abs(fd_2) + 1.;
         EXPECT_NEAR(w[0], fd_1, 1e-8 * scale) << law->name();
         EXPECT_NEAR(w[1], fd_2, 1e-8 * scale) << law->name();
@@ -71,10 +71,12 @@ TEST(ConstitutiveLaw, SkalakTensionsAreCorrectedEquationSeven)
       const double l1 = 1.2, l2 = 0.9, j2 = l1 * l1 * l2 * l2;
       const auto   tau = law.tensions(l1, l2);
       EXPECT_NEAR(tau[0],
-                  G / (l1 * l2) * (l1 * l1 * (l1 * l1 - 1.) + C * j2 * (j2 - 1.)),
+                  G / (l1 * l2) *
+                    (l1 * l1 * (l1 * l1 - 1.) + C * j2 * (j2 - 1.)),
                   1e-12);
       EXPECT_NEAR(tau[1],
-                  G / (l1 * l2) * (l2 * l2 * (l2 * l2 - 1.) + C * j2 * (j2 - 1.)),
+                  G / (l1 * l2) *
+                    (l2 * l2 * (l2 * l2 - 1.) + C * j2 * (j2 - 1.)),
                   1e-12);
     }
 }

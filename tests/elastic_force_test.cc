@@ -52,7 +52,8 @@ TEST(ElasticForce, ForcesAreTheNegativeEnergyGradient)
             y(d, i) -= 2 * h;
             fd(d, i) = -(e_plus - force.energy(y)) / (2 * h);
           }
-      const double error = (f - fd).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff();
+      const double error =
+        (f - fd).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff();
       EXPECT_LT(error, 1e-6) << law->name();
     }
 }
@@ -108,8 +109,7 @@ TEST(ElasticForce, FrameInvariance)
   const Eigen::Matrix3Xd x =
     CapsuleTest::random_deformation(mesh.reference_positions(), 0.05);
   const Eigen::Matrix3d  Q = CapsuleTest::rotation();
-  const Eigen::Matrix3Xd y =
-    (Q * x).colwise() + Eigen::Vector3d(3., -1., 2.);
+  const Eigen::Matrix3Xd y = (Q * x).colwise() + Eigen::Vector3d(3., -1., 2.);
   for (const auto &law : all_laws())
     {
       const ElasticForce force(mesh, *law);
@@ -137,16 +137,17 @@ TEST(ElasticForce, SingleTriangleUniaxialAndEquibiaxial)
   // A flat triangle in the x-y plane stretched by diag(s1, s2, 1): the
   // principal stretches are s1, s2 along x, y, and the tensions are the
   // closed forms of eqs. 5 and 7 (corrected), written out here.
-  const ShellMesh mesh = CapsuleTest::single_triangle(
-    {0.1, 0.2, 0.}, {1.3, 0.4, 0.}, {0.5, 1.1, 0.});
-  const double G = 1.7;
+  const ShellMesh mesh = CapsuleTest::single_triangle({0.1, 0.2, 0.},
+                                                      {1.3, 0.4, 0.},
+                                                      {0.5, 1.1, 0.});
+  const double    G    = 1.7;
   for (const auto &[s1, s2] :
        std::vector<std::pair<double, double>>{{1.5, 1.}, {1.2, 1.2}, {0.8, 1.}})
     {
       Eigen::Matrix3Xd x = mesh.reference_positions();
       x.row(0) *= s1;
       x.row(1) *= s2;
-      const double j = s1 * s2;
+      const double                            j = s1 * s2;
       std::vector<ElasticForce::ElementState> states;
 
       const NeoHookeanLaw nh(G);
@@ -158,9 +159,11 @@ TEST(ElasticForce, SingleTriangleUniaxialAndEquibiaxial)
       EXPECT_NEAR(states[0].tau_1, std::max(nh_x, nh_y), 1e-12);
       EXPECT_NEAR(states[0].tau_2, std::min(nh_x, nh_y), 1e-12);
       if (s1 != s2)
-        EXPECT_NEAR(std::abs(states[0].direction_1[s1 > s2 ? 0 : 1]),
-                    1.,
-                    1e-12);
+        {
+          EXPECT_NEAR(std::abs(states[0].direction_1[s1 > s2 ? 0 : 1]),
+                      1.,
+                      1e-12);
+        }
 
       for (const double C : {1., 10.})
         {

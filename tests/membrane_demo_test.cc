@@ -18,10 +18,11 @@ namespace
   demo_parameters(const std::string &map, const std::string &folder)
   {
     RunParameters p;
-    p.output_folder = (std::filesystem::temp_directory_path() / folder).string();
+    p.output_folder =
+      (std::filesystem::temp_directory_path() / folder).string();
     std::filesystem::remove_all(p.output_folder);
     std::filesystem::create_directories(p.output_folder);
-    p.membrane.icosphere_level = 4;
+    p.membrane.icosphere_level  = 4;
     p.membrane.capillary_number = 0.5;
     p.deformation.map           = map;
     p.deformation.amplitudes    = {0., 0.2, 0.8};
@@ -45,7 +46,9 @@ TEST(MembraneDemo, SimpleShearGivesTheExactEllipsoid)
       const double s2 = 1. / s1;
       EXPECT_NEAR(row.taylor_deformation, (s1 - s2) / (s1 + s2), 1e-3);
       if (a > 0)
-        EXPECT_NEAR(row.theta_over_pi, 0.5 * std::atan2(2., a) / M_PI, 1e-3);
+        {
+          EXPECT_NEAR(row.theta_over_pi, 0.5 * std::atan2(2., a) / M_PI, 1e-3);
+        }
       EXPECT_NEAR(row.L / row.W, s1, 1e-3);
       EXPECT_NEAR(row.volume_ratio, 1., 1e-12); // det = 1, flat triangles
       EXPECT_GT(row.energy, last_energy);
@@ -87,7 +90,9 @@ TEST(MembraneDemo, PlanarExtensionGivesTanh)
     {
       EXPECT_NEAR(row.taylor_deformation, std::tanh(row.amplitude), 1e-3);
       if (row.amplitude > 0)
-        EXPECT_NEAR(row.theta_over_pi, 0., 1e-6);
+        {
+          EXPECT_NEAR(row.theta_over_pi, 0., 1e-6);
+        }
       EXPECT_NEAR(row.volume_ratio, 1., 1e-12);
     }
 }

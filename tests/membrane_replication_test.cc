@@ -1,12 +1,12 @@
 // Under MPI the membrane is replicated: every rank must hold the same mesh
 // and compute bitwise the same forces and diagnostics, or spreading and
 // interpolation would disagree between ranks.
-#include <deal.II/base/mpi.h>
-
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/neo_hookean_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <gtest/gtest.h>
 
@@ -20,10 +20,10 @@ TEST(MembraneReplication, RanksAgreeBitwise)
   const ShellMesh        mesh = ShellMeshFactory::icosphere(3, 1.);
   const Eigen::Matrix3Xd x =
     CapsuleTest::random_deformation(mesh.reference_positions(), 0.05);
-  const NeoHookeanLaw law(1.);
-  Eigen::Matrix3Xd    f;
-  const double        energy = ElasticForce(mesh, law).compute(x, f);
-  const ShapeDiagnostics shape(mesh, x);
+  const NeoHookeanLaw       law(1.);
+  Eigen::Matrix3Xd          f;
+  const double              energy = ElasticForce(mesh, law).compute(x, f);
+  const ShapeDiagnostics    shape(mesh, x);
   const std::vector<double> local = {
     energy, f.sum(), f.cwiseAbs().sum(), shape.volume, shape.L, shape.theta};
   for (const double v : local)

@@ -45,8 +45,9 @@ namespace
   write_prm(const std::string &name, const std::string &body)
   {
     const auto file = scratch(name);
-    std::ofstream(file) << "set Output folder = " << scratch(name + ".out").string()
-                        << "\n" << body;
+    std::ofstream(file) << "set Output folder = "
+                        << scratch(name + ".out").string() << "\n"
+                        << body;
     return file.string();
   }
 
@@ -84,17 +85,19 @@ TEST(Parameters, PrintedDefaultsAreDocumentedAndReadBack)
     << "set Output folder = " << scratch("defaults.out").string() << "\n";
   const Result result = run({file});
   EXPECT_EQ(result.code, 0) << result.err;
-  EXPECT_TRUE(std::filesystem::exists(scratch("defaults.out") / "parameters.prm"));
-  EXPECT_TRUE(std::filesystem::exists(scratch("defaults.out") / "deformation.csv"));
+  EXPECT_TRUE(
+    std::filesystem::exists(scratch("defaults.out") / "parameters.prm"));
+  EXPECT_TRUE(
+    std::filesystem::exists(scratch("defaults.out") / "deformation.csv"));
 }
 
 TEST(Parameters, MisspeltKeyNamesFileLineAndKey)
 {
-  const std::string file = write_prm("misspelt.prm",
+  const std::string file   = write_prm("misspelt.prm",
                                      "subsection Membrane\n"
-                                     "  set Capilary number = 0.3\n"
-                                     "end\n");
-  const Result result = run({file});
+                                       "  set Capilary number = 0.3\n"
+                                       "end\n");
+  const Result      result = run({file});
   EXPECT_EQ(result.code, 2);
   EXPECT_TRUE(contains(result.err, file)) << result.err;
   EXPECT_TRUE(contains(result.err, "Capilary number")) << result.err;
@@ -104,21 +107,21 @@ TEST(Parameters, MisspeltKeyNamesFileLineAndKey)
 
 TEST(Parameters, OutOfRangeValueNamesKeyAndAllowedRange)
 {
-  const std::string file = write_prm("range.prm",
+  const std::string file   = write_prm("range.prm",
                                      "subsection Membrane\n"
-                                     "  set Icosphere level = 9\n"
-                                     "end\n");
-  const Result result = run({file});
+                                       "  set Icosphere level = 9\n"
+                                       "end\n");
+  const Result      result = run({file});
   EXPECT_EQ(result.code, 2);
   EXPECT_TRUE(contains(result.err, "Icosphere level")) << result.err;
   EXPECT_TRUE(contains(result.err, "[Integer range 0...7 (inclusive)]"))
     << result.err;
 
-  const std::string law = write_prm("law.prm",
+  const std::string law        = write_prm("law.prm",
                                     "subsection Membrane\n"
-                                    "  set Constitutive law = mooney\n"
-                                    "end\n");
-  const Result law_result = run({law});
+                                           "  set Constitutive law = mooney\n"
+                                           "end\n");
+  const Result      law_result = run({law});
   EXPECT_EQ(law_result.code, 2);
   EXPECT_TRUE(contains(law_result.err, "neo-hookean|skalak|drop"))
     << law_result.err;
@@ -130,20 +133,20 @@ TEST(Parameters, MissingFilesAreNamed)
   EXPECT_EQ(no_prm.code, 2);
   EXPECT_TRUE(contains(no_prm.err, "/nonexistent/case.prm"));
 
-  const std::string empty = write_prm("nomesh.prm",
+  const std::string empty        = write_prm("nomesh.prm",
                                       "subsection Membrane\n"
-                                      "  set Mesh = file\n"
-                                      "end\n");
-  const Result empty_result = run({empty});
+                                             "  set Mesh = file\n"
+                                             "end\n");
+  const Result      empty_result = run({empty});
   EXPECT_EQ(empty_result.code, 2);
   EXPECT_TRUE(contains(empty_result.err, "Mesh file")) << empty_result.err;
 
-  const std::string missing = write_prm("missingmesh.prm",
+  const std::string missing        = write_prm("missingmesh.prm",
                                         "subsection Membrane\n"
-                                        "  set Mesh = file\n"
-                                        "  set Mesh file = /nonexistent.msh\n"
-                                        "end\n");
-  const Result missing_result = run({missing});
+                                               "  set Mesh = file\n"
+                                               "  set Mesh file = /nonexistent.msh\n"
+                                               "end\n");
+  const Result      missing_result = run({missing});
   EXPECT_EQ(missing_result.code, 2);
   EXPECT_TRUE(contains(missing_result.err, "/nonexistent.msh"))
     << missing_result.err;
@@ -151,13 +154,13 @@ TEST(Parameters, MissingFilesAreNamed)
 
 TEST(Parameters, UsedParametersAreWritten)
 {
-  const std::string file = write_prm("used.prm",
+  const std::string file   = write_prm("used.prm",
                                      "subsection Membrane\n"
-                                     "  set Icosphere level = 2\n"
-                                     "  set Constitutive law = skalak\n"
-                                     "  set Skalak C = 10\n"
-                                     "end\n");
-  const Result result = run({file});
+                                       "  set Icosphere level = 2\n"
+                                       "  set Constitutive law = skalak\n"
+                                       "  set Skalak C = 10\n"
+                                       "end\n");
+  const Result      result = run({file});
   ASSERT_EQ(result.code, 0) << result.err;
   std::ifstream      in(scratch("used.prm.out") / "parameters.prm");
   std::ostringstream text;

@@ -3,9 +3,8 @@
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
@@ -35,11 +34,11 @@ TEST(ShapeDiagnostics, IcosphereAreaAndVolumeConvergeAtSecondOrder)
 
 TEST(ShapeDiagnostics, RecoversRotatedEllipsoid)
 {
-  const double    a = 1.6, b = 0.7, c = 0.9, angle = 0.3;
-  const ShellMesh mesh = ShellMeshFactory::icosphere(5, 1.);
+  const double          a = 1.6, b = 0.7, c = 0.9, angle = 0.3;
+  const ShellMesh       mesh = ShellMeshFactory::icosphere(5, 1.);
   const Eigen::Matrix3d Q =
     Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Vector3d shift(0.4, -0.2, 0.1);
+  const Eigen::Vector3d  shift(0.4, -0.2, 0.1);
   const Eigen::Matrix3Xd x =
     (Q * Eigen::Vector3d(a, b, c).asDiagonal() * mesh.reference_positions())
       .colwise() +
@@ -54,8 +53,8 @@ TEST(ShapeDiagnostics, RecoversRotatedEllipsoid)
   EXPECT_LT((shape.centroid - shift).norm(), 1e-12);
   // Inertia tensor of the solid ellipsoid, unit density: V/5 (b^2 + c^2) etc.
   const double    V = shape.volume;
-  Eigen::Matrix3d I = Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b)
-                        .asDiagonal();
+  Eigen::Matrix3d I =
+    Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b).asDiagonal();
   I = V / 5. * Q * I * Q.transpose();
   EXPECT_LT((shape.inertia - I).norm(), 2e-3 * I.norm());
   // Eq. 24 is accurate to 1.061% for any ellipsoid.
@@ -69,7 +68,8 @@ TEST(ShapeDiagnostics, InclinationRangeAndNegativeAngles)
     {
       const Eigen::Matrix3d Q =
         Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      const Eigen::Matrix3Xd x = Q * Eigen::Vector3d(1.4, 0.8, 1.).asDiagonal() *
+      const Eigen::Matrix3Xd x = Q *
+                                 Eigen::Vector3d(1.4, 0.8, 1.).asDiagonal() *
                                  mesh.reference_positions();
       const ShapeDiagnostics shape(mesh, x);
       EXPECT_NEAR(shape.theta, angle, 2e-3);

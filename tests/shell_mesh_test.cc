@@ -1,11 +1,11 @@
 // The membrane mesh: icosphere counts and geometry, the Gmsh reader, and
 // the validator's messages for each defect.
-#include <deal.II/grid/tria.h>
-
 #include <capsule/base/input_error.h>
 #include <capsule/membrane/membrane_parameters.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
+
+#include <deal.II/grid/tria.h>
 
 #include <gtest/gtest.h>
 
@@ -64,22 +64,24 @@ TEST(ShellMesh, IcosphereCountsAndGeometry)
 {
   for (unsigned int n = 0; n <= 6; ++n)
     {
-      const double    R    = 2.;
-      const ShellMesh mesh = ShellMeshFactory::icosphere(n, R);
+      const double       R      = 2.;
+      const ShellMesh    mesh   = ShellMeshFactory::icosphere(n, R);
       const unsigned int four_n = 1u << (2 * n);
       EXPECT_EQ(mesh.n_nodes(), 10 * four_n + 2);
       EXPECT_EQ(mesh.n_triangles(), 20 * four_n);
       EXPECT_EQ(mesh.reference_triangulation().n_active_cells(),
                 mesh.n_triangles());
-      EXPECT_LT(
-        (mesh.reference_positions().colwise().norm().array() - R).abs().maxCoeff(),
-        1e-14);
+      EXPECT_LT((mesh.reference_positions().colwise().norm().array() - R)
+                  .abs()
+                  .maxCoeff(),
+                1e-14);
       EXPECT_TRUE(mesh.current_positions == mesh.reference_positions());
     }
   // The flat arrays follow the triangulation's cells, outward oriented.
   const ShellMesh mesh = ShellMeshFactory::icosphere(3, 1.);
   unsigned int    e    = 0;
-  for (const auto &cell : mesh.reference_triangulation().active_cell_iterators())
+  for (const auto &cell :
+       mesh.reference_triangulation().active_cell_iterators())
     {
       for (unsigned int v = 0; v < 3; ++v)
         EXPECT_EQ(cell->vertex_index(v), mesh.triangles()[e][v]);
@@ -94,7 +96,7 @@ TEST(ShellMesh, CreateTranslatesToCentre)
   parameters.icosphere_level = 2;
   parameters.radius          = 0.5;
   parameters.center          = {{1., -2., 3.}};
-  const ShellMesh mesh       = ShellMeshFactory::create(parameters);
+  const ShellMesh       mesh = ShellMeshFactory::create(parameters);
   const Eigen::Vector3d mean = mesh.reference_positions().rowwise().mean();
   EXPECT_LT((mean - Eigen::Vector3d(1., -2., 3.)).norm(), 1e-14);
 }
@@ -102,9 +104,10 @@ TEST(ShellMesh, CreateTranslatesToCentre)
 TEST(ShellMesh, GmshRoundTrip)
 {
   const ShellMesh   sphere = ShellMeshFactory::icosphere(2, 1.);
-  const std::string file =
-    write_msh("capsule_roundtrip.msh", sphere.reference_positions(), sphere.triangles());
-  const ShellMesh read = ShellMeshFactory::read_gmsh(file);
+  const std::string file   = write_msh("capsule_roundtrip.msh",
+                                     sphere.reference_positions(),
+                                     sphere.triangles());
+  const ShellMesh   read   = ShellMeshFactory::read_gmsh(file);
   EXPECT_EQ(read.n_nodes(), sphere.n_nodes()); // the stray point is dropped
   EXPECT_EQ(read.n_triangles(), sphere.n_triangles());
   EXPECT_NEAR(ShapeDiagnostics(read, read.reference_positions()).volume,
@@ -150,10 +153,15 @@ TEST(ShellMesh, ReaderRejectsDefectsWithTheirNames)
   // Two tetrahedra sharing the edge (0, 1).
   Eigen::Matrix3Xd tets(3, 6);
   tets << 0, 1, 0, 0, 0.5, 0.5, 0, 0, 1, 0, -1, 0, 0, 0, 0, 1, 0, -1;
-  const Triangles non_manifold = {
-    {{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}},
-    {{0, 1, 4}}, {{0, 5, 1}}, {{0, 4, 5}}, {{1, 5, 4}}};
-  const std::string nm = error_of(tets, non_manifold);
+  const Triangles   non_manifold = {{{0, 2, 1}},
+                                    {{0, 1, 3}},
+                                    {{0, 3, 2}},
+                                    {{1, 2, 3}},
+                                    {{0, 1, 4}},
+                                    {{0, 5, 1}},
+                                    {{0, 4, 5}},
+                                    {{1, 5, 4}}};
+  const std::string nm           = error_of(tets, non_manifold);
   EXPECT_NE(nm.find("is not a manifold"), std::string::npos) << nm;
   EXPECT_NE(nm.find("nodes 0 and 1"), std::string::npos) << nm;
 
@@ -162,9 +170,9 @@ TEST(ShellMesh, ReaderRejectsDefectsWithTheirNames)
   EXPECT_NE(error_of(X, duplicate).find("duplicates triangle 3"),
             std::string::npos);
 
-  Eigen::Matrix3Xd flat = X;
+  Eigen::Matrix3Xd flat       = X;
   Triangles        degenerate = sphere.triangles();
-  degenerate[5][2]          = degenerate[5][1];
+  degenerate[5][2]            = degenerate[5][1];
   EXPECT_NE(error_of(flat, degenerate).find("triangle 5 "), std::string::npos);
   EXPECT_NE(error_of(flat, degenerate).find("degenerate"), std::string::npos);
 

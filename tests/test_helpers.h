@@ -3,9 +3,9 @@
 #ifndef capsule_tests_test_helpers_h
 #define capsule_tests_test_helpers_h
 
-#include <deal.II/grid/tria.h>
-
 #include <capsule/membrane/shell_mesh.h>
+
+#include <deal.II/grid/tria.h>
 
 #include <Eigen/Geometry>
 
@@ -24,7 +24,7 @@ namespace CapsuleTest
       points.emplace_back(p[0], p[1], p[2]);
     std::vector<dealii::CellData<2>> cells(1, dealii::CellData<2>(3));
     cells[0].vertices = {0, 1, 2};
-    auto tria = std::make_unique<dealii::Triangulation<2, 3>>();
+    auto tria         = std::make_unique<dealii::Triangulation<2, 3>>();
     tria->create_triangulation(points, cells, dealii::SubCellData());
     return Capsule::ShellMesh(std::move(tria));
   }

@@ -1,7 +1,7 @@
-#include <deal.II/base/exceptions.h>
-
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
+
+#include <deal.II/base/exceptions.h>
 
 #include <filesystem>
 #include <fstream>
@@ -37,9 +37,8 @@ namespace Capsule
         std::string        text, word;
         while (words >> word)
           text += (text.empty() ? "" : " ") + word;
-        throw InputError(text +
-                         "\n(Run 'capsule-ft --print-parameters' to see "
-                         "every entry with its allowed values.)");
+        throw InputError(text + "\n(Run 'capsule-ft --print-parameters' to see "
+                                "every entry with its allowed values.)");
       }
   }
 

@@ -27,8 +27,7 @@ namespace Capsule
       return std::make_unique<SkalakLaw>(modulus, parameters.skalak_c);
     if (parameters.law == "drop")
       return std::make_unique<DropLaw>(modulus);
-    throw std::logic_error("ConstitutiveLaw::create: law <" +
-                           parameters.law +
+    throw std::logic_error("ConstitutiveLaw::create: law <" + parameters.law +
                            "> is in the parameter pattern but not here.");
   }
 } // namespace Capsule

@@ -33,7 +33,8 @@ namespace Capsule
 
 
   ElasticForce::Kinematics
-  ElasticForce::kinematics(const Eigen::Matrix3Xd &x, const unsigned int e) const
+  ElasticForce::kinematics(const Eigen::Matrix3Xd &x,
+                           const unsigned int      e) const
   {
     const auto              &tri = mesh.triangles()[e];
     const ReferenceTriangle &ref = reference[e];
@@ -68,7 +69,8 @@ namespace Capsule
 
 
   double
-  ElasticForce::compute(const Eigen::Matrix3Xd &x, Eigen::Matrix3Xd &forces) const
+  ElasticForce::compute(const Eigen::Matrix3Xd &x,
+                        Eigen::Matrix3Xd       &forces) const
   {
     forces.resize(3, x.cols());
     forces.setZero();
@@ -84,12 +86,13 @@ namespace Capsule
         // C = F^T F, lambda_i^2 = eigenvalues of C. For lambda_1 = lambda_2,
         // w_1/lambda_1 = w_2/lambda_2 (W is symmetric) and the sum is
         // isotropic, so the choice of v_i does not matter.
-        const Eigen::Matrix2d S = (w[0] / k.lambda_1) * k.v_1 * k.v_1.transpose() +
-                                  (w[1] / k.lambda_2) * k.v_2 * k.v_2.transpose();
-        const Eigen::Matrix<double, 3, 2> P = reference[e].area * (k.F * S);
-        const Eigen::Vector3d f_1 = -P * reference[e].grad_1;
-        const Eigen::Vector3d f_2 = -P * reference[e].grad_2;
-        const auto           &tri = mesh.triangles()[e];
+        const Eigen::Matrix2d S =
+          (w[0] / k.lambda_1) * k.v_1 * k.v_1.transpose() +
+          (w[1] / k.lambda_2) * k.v_2 * k.v_2.transpose();
+        const Eigen::Matrix<double, 3, 2> P   = reference[e].area * (k.F * S);
+        const Eigen::Vector3d             f_1 = -P * reference[e].grad_1;
+        const Eigen::Vector3d             f_2 = -P * reference[e].grad_2;
+        const auto                       &tri = mesh.triangles()[e];
         forces.col(tri[0]) -= f_1 + f_2;
         forces.col(tri[1]) += f_1;
         forces.col(tri[2]) += f_2;

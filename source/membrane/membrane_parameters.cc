@@ -95,10 +95,11 @@ namespace Capsule
           throw InputError(ParameterReader::entry_error(
             "Membrane", "Mesh file", "is empty, but Mesh = file needs it."));
         if (!std::filesystem::is_regular_file(mesh_file))
-          throw InputError(ParameterReader::entry_error(
-            "Membrane",
-            "Mesh file",
-            "the file <" + mesh_file + "> does not exist."));
+          throw InputError(ParameterReader::entry_error("Membrane",
+                                                        "Mesh file",
+                                                        "the file <" +
+                                                          mesh_file +
+                                                          "> does not exist."));
       }
   }
 

@@ -21,8 +21,8 @@ namespace Capsule
   NeoHookeanLaw::energy_derivatives(const double l1, const double l2) const
   {
     const double inv_j2 = 1. / (l1 * l1 * l2 * l2);
-    return {{shear_modulus * (l1 - inv_j2 / l1),
-             shear_modulus * (l2 - inv_j2 / l2)}};
+    return {
+      {shear_modulus * (l1 - inv_j2 / l1), shear_modulus * (l2 - inv_j2 / l2)}};
   }
 
 

@@ -19,7 +19,7 @@ namespace Capsule
     for (const auto &tri : mesh.triangles())
       {
         const Eigen::Vector3d a = x.col(tri[0]) - o, b = x.col(tri[1]) - o,
-                              c = x.col(tri[2]) - o;
+                              c     = x.col(tri[2]) - o;
         const Eigen::Vector3d cross = (b - a).cross(c - a);
         area += 0.5 * cross.norm();
         const double v = a.dot(b.cross(c)) / 6.;
@@ -33,12 +33,12 @@ namespace Capsule
       }
     const Eigen::Vector3d c_rel = first / volume;
     centroid                    = o + c_rel;
-    const Eigen::Matrix3d M = second - volume * c_rel * c_rel.transpose();
-    inertia = M.trace() * Eigen::Matrix3d::Identity() - M;
+    const Eigen::Matrix3d M     = second - volume * c_rel * c_rel.transpose();
+    inertia                     = M.trace() * Eigen::Matrix3d::Identity() - M;
 
     // For an ellipsoid of semi-axis a, int x^2 dV = V a^2 / 5 along it.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
-    unsigned int                                          k_w = 0;
+    unsigned int                                         k_w = 0;
     for (unsigned int k = 1; k < 3; ++k)
       if (std::abs(eig.eigenvectors()(2, k)) >
           std::abs(eig.eigenvectors()(2, k_w)))
@@ -74,7 +74,7 @@ namespace Capsule
   double
   ShapeDiagnostics::ellipsoid_area_estimate() const
   {
-    const double p = 1.6075;
+    const double p  = 1.6075;
     const double lp = std::pow(L, p), bp = std::pow(B, p), wp = std::pow(W, p);
     return 4. * M_PI * std::pow((lp * bp + lp * wp + wp * bp) / 3., 1. / p);
   }

@@ -1,6 +1,6 @@
-#include <deal.II/grid/tria.h>
-
 #include <capsule/membrane/shell_mesh.h>
+
+#include <deal.II/grid/tria.h>
 
 namespace Capsule
 {
@@ -19,9 +19,9 @@ namespace Capsule
       {
         Assert(cell->n_vertices() == 3,
                dealii::ExcMessage("The membrane mesh must be triangles."));
-        cells.push_back({cell->vertex_index(0),
-                         cell->vertex_index(1),
-                         cell->vertex_index(2)});
+        cells.push_back({{cell->vertex_index(0),
+                          cell->vertex_index(1),
+                          cell->vertex_index(2)}});
       }
     current_positions = reference;
   }

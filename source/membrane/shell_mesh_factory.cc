@@ -1,9 +1,9 @@
-#include <deal.II/grid/tria.h>
-
 #include <capsule/base/input_error.h>
 #include <capsule/membrane/membrane_parameters.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/membrane/surface_validator.h>
+
+#include <deal.II/grid/tria.h>
 
 #include <fstream>
 #include <map>
@@ -15,18 +15,16 @@ namespace Capsule
   ShellMesh
   ShellMeshFactory::create(const MembraneParameters &parameters)
   {
-    ShellMesh mesh =
-      parameters.mesh_source == "file" ?
-        read_gmsh(parameters.mesh_file) :
-        icosphere(parameters.icosphere_level, parameters.radius);
+    ShellMesh mesh = parameters.mesh_source == "file" ?
+                       read_gmsh(parameters.mesh_file) :
+                       icosphere(parameters.icosphere_level, parameters.radius);
 
     // Move the node mean to the requested centre. The reference and the
     // current configuration move together, so no stress arises.
-    const Eigen::Vector3d shift =
-      Eigen::Vector3d(parameters.center[0],
-                      parameters.center[1],
-                      parameters.center[2]) -
-      mesh.reference_positions().rowwise().mean();
+    const Eigen::Vector3d shift = Eigen::Vector3d(parameters.center[0],
+                                                  parameters.center[1],
+                                                  parameters.center[2]) -
+                                  mesh.reference_positions().rowwise().mean();
     Eigen::Matrix3Xd vertices = mesh.reference_positions();
     vertices.colwise() += shift;
     return from_triangles(vertices,
@@ -41,24 +39,24 @@ namespace Capsule
   ShellMesh
   ShellMeshFactory::icosphere(const unsigned int level, const double radius)
   {
-    const double t = (1. + std::sqrt(5.)) / 2.;
-    std::vector<Eigen::Vector3d> points = {{-1, t, 0},
-                                           {1, t, 0},
-                                           {-1, -t, 0},
-                                           {1, -t, 0},
-                                           {0, -1, t},
-                                           {0, 1, t},
-                                           {0, -1, -t},
-                                           {0, 1, -t},
-                                           {t, 0, -1},
-                                           {t, 0, 1},
-                                           {-t, 0, -1},
-                                           {-t, 0, 1}};
-    std::vector<std::array<unsigned int, 3>> faces = {
-      {{0, 11, 5}}, {{0, 5, 1}},  {{0, 1, 7}},   {{0, 7, 10}}, {{0, 10, 11}},
-      {{1, 5, 9}},  {{5, 11, 4}}, {{11, 10, 2}}, {{10, 7, 6}}, {{7, 1, 8}},
-      {{3, 9, 4}},  {{3, 4, 2}},  {{3, 2, 6}},   {{3, 6, 8}},  {{3, 8, 9}},
-      {{4, 9, 5}},  {{2, 4, 11}}, {{6, 2, 10}},  {{8, 6, 7}},  {{9, 8, 1}}};
+    const double                             t      = (1. + std::sqrt(5.)) / 2.;
+    std::vector<Eigen::Vector3d>             points = {{-1, t, 0},
+                                                       {1, t, 0},
+                                                       {-1, -t, 0},
+                                                       {1, -t, 0},
+                                                       {0, -1, t},
+                                                       {0, 1, t},
+                                                       {0, -1, -t},
+                                                       {0, 1, -t},
+                                                       {t, 0, -1},
+                                                       {t, 0, 1},
+                                                       {-t, 0, -1},
+                                                       {-t, 0, 1}};
+    std::vector<std::array<unsigned int, 3>> faces  = {
+       {{0, 11, 5}}, {{0, 5, 1}},  {{0, 1, 7}},   {{0, 7, 10}}, {{0, 10, 11}},
+       {{1, 5, 9}},  {{5, 11, 4}}, {{11, 10, 2}}, {{10, 7, 6}}, {{7, 1, 8}},
+       {{3, 9, 4}},  {{3, 4, 2}},  {{3, 2, 6}},   {{3, 6, 8}},  {{3, 8, 9}},
+       {{4, 9, 5}},  {{2, 4, 11}}, {{6, 2, 10}},  {{8, 6, 7}},  {{9, 8, 1}}};
     for (auto &p : points)
       p.normalize();
 
@@ -66,7 +64,7 @@ namespace Capsule
       {
         std::map<std::pair<unsigned int, unsigned int>, unsigned int> midpoint;
         const auto mid = [&](unsigned int a, unsigned int b) {
-          const auto key       = std::minmax(a, b);
+          const auto key = std::minmax(a, b);
           const auto [it, new_edge] =
             midpoint.emplace(std::make_pair(key.first, key.second),
                              points.size());
@@ -105,11 +103,11 @@ namespace Capsule
                        ">.");
     const std::string where = "membrane mesh file <" + filename + ">: ";
 
-    std::unordered_map<long, unsigned int>   node_index;
-    std::vector<Eigen::Vector3d>             nodes;
-    std::vector<std::array<long, 3>>         raw_triangles;
-    bool                                     have_format = false;
-    std::string                              line;
+    std::unordered_map<long, unsigned int> node_index;
+    std::vector<Eigen::Vector3d>           nodes;
+    std::vector<std::array<long, 3>>       raw_triangles;
+    bool                                   have_format = false;
+    std::string                            line;
     while (std::getline(input, line))
       {
         if (line.rfind("$MeshFormat", 0) == 0)
@@ -163,8 +161,7 @@ namespace Capsule
                     std::array<long, 3> tri;
                     entry >> tri[0] >> tri[1] >> tri[2];
                     if (!entry)
-                      throw InputError(where + "element " +
-                                       std::to_string(id) +
+                      throw InputError(where + "element " + std::to_string(id) +
                                        " is a malformed triangle.");
                     raw_triangles.push_back(tri);
                   }
@@ -193,8 +190,7 @@ namespace Capsule
               throw InputError(where + "a triangle refers to node " +
                                std::to_string(raw[k]) +
                                ", which $Nodes does not define.");
-            const auto [it, inserted] =
-              used.emplace(node->second, kept.size());
+            const auto [it, inserted] = used.emplace(node->second, kept.size());
             if (inserted)
               kept.push_back(node->second);
             tri[k] = it->second;
@@ -219,7 +215,8 @@ namespace Capsule
 
     std::vector<dealii::Point<3>> points(vertices.cols());
     for (unsigned int i = 0; i < points.size(); ++i)
-      points[i] = dealii::Point<3>(vertices(0, i), vertices(1, i), vertices(2, i));
+      points[i] =
+        dealii::Point<3>(vertices(0, i), vertices(1, i), vertices(2, i));
     std::vector<dealii::CellData<2>> cells(triangles.size(),
                                            dealii::CellData<2>(3));
     for (unsigned int t = 0; t < triangles.size(); ++t)

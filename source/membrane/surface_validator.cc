@@ -45,9 +45,9 @@ namespace Capsule
           if (v >= n_vertices)
             throw InputError(where + triangle_name(triangles, t) +
                              " refers to a node that does not exist.");
-        mean_edge2 += (vertices.col(triangles[t][1]) -
-                       vertices.col(triangles[t][0]))
-                        .squaredNorm();
+        mean_edge2 +=
+          (vertices.col(triangles[t][1]) - vertices.col(triangles[t][0]))
+            .squaredNorm();
       }
     mean_edge2 /= triangles.size();
 
@@ -87,8 +87,7 @@ namespace Capsule
       unsigned int triangle;
       bool         forward;
     };
-    std::map<std::pair<unsigned int, unsigned int>, std::vector<EdgeUse>>
-      edges;
+    std::map<std::pair<unsigned int, unsigned int>, std::vector<EdgeUse>> edges;
     for (unsigned int t = 0; t < triangles.size(); ++t)
       for (unsigned int k = 0; k < 3; ++k)
         {
@@ -149,14 +148,12 @@ namespace Capsule
         return i;
       };
       for (const auto &entry : edges)
-        parent[find(entry.second[0].triangle)] =
-          find(entry.second[1].triangle);
+        parent[find(entry.second[0].triangle)] = find(entry.second[1].triangle);
       std::set<unsigned int> roots;
       for (unsigned int t = 0; t < triangles.size(); ++t)
         roots.insert(find(t));
       if (roots.size() != 1)
-        throw InputError(where + "consists of " +
-                         std::to_string(roots.size()) +
+        throw InputError(where + "consists of " + std::to_string(roots.size()) +
                          " separate surfaces; one capsule is one closed "
                          "surface.");
     }

@@ -1,12 +1,12 @@
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/parameter_handler.h>
-
 #include <capsule/base/atomic_output_file.h>
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
 #include <capsule/simulation/application.h>
 #include <capsule/simulation/membrane_demo.h>
 #include <capsule/simulation/run_parameters.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 
 #include <filesystem>
 #include <string>
@@ -78,8 +78,8 @@ namespace Capsule
           }
         if (first.rfind("-", 0) == 0 || argc > 2)
           throw InputError("unknown option or extra argument <" +
-                           std::string(argc > 2 ? argv[2] : argv[1]) +
-                           ">.\n" + usage);
+                           std::string(argc > 2 ? argv[2] : argv[1]) + ">.\n" +
+                           usage);
 
         dealii::ParameterHandler prm;
         RunParameters::declare_parameters(prm);
@@ -90,23 +90,23 @@ namespace Capsule
         std::error_code ec;
         std::filesystem::create_directories(parameters.output_folder, ec);
         if (ec || !std::filesystem::is_directory(parameters.output_folder))
-          throw InputError(ParameterReader::entry_error(
-            "(top level)",
-            "Output folder",
-            "cannot create the folder <" + parameters.output_folder +
-              ">: " + ec.message() + "."));
+          throw InputError(
+            ParameterReader::entry_error("(top level)",
+                                         "Output folder",
+                                         "cannot create the folder <" +
+                                           parameters.output_folder +
+                                           ">: " + ec.message() + "."));
         if (root)
           {
-            AtomicOutputFile used(parameters.output_folder +
-                                  "/parameters.prm");
-            used.stream() << "# Parameters of this run, as read from "
-                          << first << " (defaults filled in).\n";
+            AtomicOutputFile used(parameters.output_folder + "/parameters.prm");
+            used.stream() << "# Parameters of this run, as read from " << first
+                          << " (defaults filled in).\n";
             prm.print_parameters(used.stream(),
                                  dealii::ParameterHandler::ShortPRM);
             used.commit();
           }
 
-        MembraneDemo demo(parameters);
+        MembraneDemo       demo(parameters);
         std::ostringstream discard;
         demo.run(root ? out : discard);
         if (root)

@@ -1,5 +1,3 @@
-#include <deal.II/base/mpi.h>
-
 #include <capsule/base/atomic_output_file.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/elastic_force.h>
@@ -7,6 +5,8 @@
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/simulation/membrane_demo.h>
 #include <capsule/simulation/membrane_writer.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <cmath>
 #include <cstdio>
@@ -70,8 +70,7 @@ namespace Capsule
         mesh.current_positions =
           (A * (mesh.reference_positions().colwise() - c)).colwise() + c;
 
-        const double           energy = force.compute(mesh.current_positions,
-                                                forces);
+        const double energy = force.compute(mesh.current_positions, forces);
         const ShapeDiagnostics shape(mesh, mesh.current_positions);
         force.element_states(mesh.current_positions, states);
 
@@ -86,10 +85,10 @@ namespace Capsule
         row.area_ratio         = shape.area / reference.area;
         row.ellipsoid_area_ratio =
           shape.ellipsoid_area_estimate() / reference.area;
-        row.tau_min                   = std::numeric_limits<double>::max();
-        row.tau_max                   = -std::numeric_limits<double>::max();
-        double compressive_area       = 0;
-        double total_area             = 0;
+        row.tau_min             = std::numeric_limits<double>::max();
+        row.tau_max             = -std::numeric_limits<double>::max();
+        double compressive_area = 0;
+        double total_area       = 0;
         for (const auto &s : states)
           {
             row.tau_min = std::min({row.tau_min, s.tau_1, s.tau_2});
@@ -121,13 +120,13 @@ namespace Capsule
           out << r.amplitude << ',' << r.taylor_deformation << ','
               << r.theta_over_pi << ',' << r.L << ',' << r.B << ',' << r.W
               << ',' << r.volume_ratio << ',' << r.area_ratio << ','
-              << r.ellipsoid_area_ratio << ',' << r.tau_min << ','
-              << r.tau_max << ',' << r.compressive_area_fraction << ','
-              << r.energy << '\n';
+              << r.ellipsoid_area_ratio << ',' << r.tau_min << ',' << r.tau_max
+              << ',' << r.compressive_area_fraction << ',' << r.energy << '\n';
         csv.commit();
       }
 
-    log << "\n" << parameters.deformation.map << " of the capsule:\n"
+    log << "\n"
+        << parameters.deformation.map << " of the capsule:\n"
         << " amplitude     D_xy  theta/pi   V/V0     A/A0   tau_min/G  "
            "tau_max/G  compressive\n";
     for (const Row &r : rows)

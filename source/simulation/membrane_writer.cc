@@ -20,7 +20,9 @@ namespace Capsule
                         const std::vector<ElasticForce::ElementState> &states)
   {
     char number[16];
-    std::snprintf(number, sizeof(number), "%04u",
+    std::snprintf(number,
+                  sizeof(number),
+                  "%04u",
                   static_cast<unsigned int>(written.size()));
     const std::string name = basename + "_" + number + ".vtu";
     {

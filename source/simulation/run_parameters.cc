@@ -56,8 +56,9 @@ namespace Capsule
     output_folder = prm.get("Output folder");
     write_vtu     = prm.get_bool("Write VTU");
     if (output_folder.empty())
-      throw InputError(ParameterReader::entry_error(
-        "(top level)", "Output folder", "must not be empty."));
+      throw InputError(ParameterReader::entry_error("(top level)",
+                                                    "Output folder",
+                                                    "must not be empty."));
     membrane.parse_parameters(prm);
 
     prm.enter_subsection("Prescribed deformation");

@@ -79,8 +79,8 @@ namespace Capsule
     Kinematics
     kinematics(const Eigen::Matrix3Xd &positions, unsigned int e) const;
 
-    const ShellMesh                &mesh;
-    const ConstitutiveLaw          &law;
+    const ShellMesh               &mesh;
+    const ConstitutiveLaw         &law;
     std::vector<ReferenceTriangle> reference;
   };
 } // namespace Capsule

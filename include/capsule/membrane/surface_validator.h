@@ -21,7 +21,7 @@ namespace Capsule
   public:
     /** Throws InputError naming @p source and the first defect found. */
     static void
-    check(const Eigen::Matrix3Xd                        &vertices,
+    check(const Eigen::Matrix3Xd                         &vertices,
           const std::vector<std::array<unsigned int, 3>> &triangles,
           const std::string                              &source);
   };

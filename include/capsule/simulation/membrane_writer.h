@@ -33,8 +33,8 @@ namespace Capsule
           const std::vector<ElasticForce::ElementState> &states);
 
   private:
-    std::string                                folder;
-    std::string                                basename;
+    std::string                                 folder;
+    std::string                                 basename;
     std::vector<std::pair<double, std::string>> written;
   };
 } // namespace Capsule

@@ -1,9 +1,9 @@
 #ifndef capsule_simulation_run_parameters_h
 #define capsule_simulation_run_parameters_h
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <capsule/membrane/membrane_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <string>
 #include <vector>
