@@ -8,7 +8,7 @@ target_link_libraries(capsule_test_main capsuleft GTest::gtest)
 deal_ii_setup_target(capsule_test_main)
 
 set(_test_env
-  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;CAPSULE_SOURCE_DIR=${CMAKE_SOURCE_DIR};CAPSULE_BINARY=$<TARGET_FILE:capsule-ft>")
+  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
 # capsule_add_test(NAME LABEL [NP n]): one executable tests/NAME.cc, run
 # serially, or under mpirun with n ranks.
@@ -24,11 +24,12 @@ function(capsule_add_test name label)
       COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe
               -np ${ARG_NP} $<TARGET_FILE:${name}>)
     set_tests_properties(${name}_np${ARG_NP} PROPERTIES
-      LABELS ${label} PROCESSORS ${ARG_NP} ENVIRONMENT "${_test_env}")
+      LABELS ${label} PROCESSORS ${ARG_NP} TIMEOUT 300
+      ENVIRONMENT "${_test_env}")
   else()
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES
-      LABELS ${label} ENVIRONMENT "${_test_env}")
+      LABELS ${label} TIMEOUT 300 ENVIRONMENT "${_test_env}")
   endif()
 endfunction()
 
@@ -39,6 +40,18 @@ capsule_add_test(shell_mesh_test unit)
 capsule_add_test(tridiagonal_solver_test unit)
 capsule_add_test(cartesian_grid_test unit)
 capsule_add_test(cartesian_grid_test mpi NP 2)
+capsule_add_test(finite_difference_pressure_test unit)
+capsule_add_test(finite_difference_pressure_test mpi NP 2)
 capsule_add_test(parameter_test unit)
 capsule_add_test(membrane_demo_test regression)
 capsule_add_test(membrane_replication_test mpi NP 2)
+
+# Every shipped case must parse and run (results go below the build tree).
+file(GLOB _cases ${CMAKE_SOURCE_DIR}/prm/*.prm)
+foreach(_case ${_cases})
+  get_filename_component(_name ${_case} NAME_WE)
+  add_test(NAME case_${_name} COMMAND capsule-ft ${_case}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(case_${_name} PROPERTIES
+    LABELS regression TIMEOUT 600 ENVIRONMENT "${_test_env}")
+endforeach()

@@ -1,14 +1,11 @@
 // The Eulerian grid and its lattice index: positions, round trips, periodic
 // copies and their constraints, serial and under MPI.
-#include <deal.II/base/timer.h>
-
-#include <deal.II/distributed/tria.h>
-
-#include <deal.II/dofs/dof_handler.h>
-
-#include <deal.II/lac/affine_constraints.h>
-
 #include <capsule/fluid/cartesian_grid.h>
+
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/affine_constraints.h>
 
 #include <gtest/gtest.h>
 
@@ -31,12 +28,12 @@ namespace
               EXPECT_NEAR(grid.lower_corner()[d] + ijk[d] * grid.spacing(d),
                           cell->vertex(v)[d],
                           1e-12);
-            const auto found = grid.dof_at(ijk);
+            const auto found            = grid.dof_at(ijk);
             bool       on_periodic_copy = false;
             for (unsigned int d = 0; d < 3; ++d)
-              on_periodic_copy = on_periodic_copy ||
-                                 (grid.is_periodic(d) &&
-                                  ijk[d] == int(grid.n_cells(d)));
+              on_periodic_copy =
+                on_periodic_copy ||
+                (grid.is_periodic(d) && ijk[d] == int(grid.n_cells(d)));
             if (!on_periodic_copy)
               EXPECT_EQ(found, dof);
             else

@@ -2,9 +2,8 @@
 // dominant systems, plain and periodic, including the smallest sizes.
 #include <capsule/fluid/tridiagonal_solver.h>
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include <random>
 
@@ -16,9 +15,9 @@ namespace
   check(const bool periodic, const unsigned int n, std::mt19937 &rng)
   {
     std::uniform_real_distribution<double> u(-1., 1.);
-    std::vector<double> lower(n), diag(n), upper(n), x(n);
-    Eigen::MatrixXd     A = Eigen::MatrixXd::Zero(n, n);
-    Eigen::VectorXd     b(n);
+    std::vector<double>                    lower(n), diag(n), upper(n), x(n);
+    Eigen::MatrixXd                        A = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd                        b(n);
     for (unsigned int i = 0; i < n; ++i)
       {
         lower[i] = u(rng);
@@ -66,7 +65,7 @@ TEST(TridiagonalSolver, PeriodicConstantLineIsExact)
 {
   // (1/dt) u - (u_{i-1} - 2u_i + u_{i+1})/h^2 = u/dt for constant u: the
   // second difference of a constant on a periodic line is zero.
-  const unsigned int  n = 32;
+  const unsigned int  n  = 32;
   const double        dt = 0.1, h2 = 0.01;
   std::vector<double> lower(n, -1. / h2), upper(n, -1. / h2),
     diag(n, 1. / dt + 2. / h2), x(n, 3. / dt);

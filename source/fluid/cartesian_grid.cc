@@ -1,17 +1,13 @@
-#include <deal.II/distributed/tria.h>
-
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/dofs/dof_tools.h>
-
-#include <deal.II/fe/fe_q.h>
-
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/grid_tools.h>
-
-#include <deal.II/lac/affine_constraints.h>
-
 #include <capsule/base/input_error.h>
 #include <capsule/fluid/cartesian_grid.h>
+
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/affine_constraints.h>
 
 #include <cmath>
 
@@ -32,7 +28,7 @@ namespace Capsule
       unsigned int r = 0;
       while (true)
         {
-          const unsigned int f = 1u << (r + 1);
+          const unsigned int f  = 1u << (r + 1);
           bool               ok = true;
           for (const unsigned int nd : n)
             ok = ok && nd % f == 0 && nd / f >= 2;
@@ -65,13 +61,13 @@ namespace Capsule
         h[d]     = extent[d] / n_cells[d];
       }
 
-    const unsigned int r = refinement_levels(n_cells);
+    const unsigned int        r = refinement_levels(n_cells);
     std::vector<unsigned int> coarse(3);
     for (unsigned int d = 0; d < 3; ++d)
       coarse[d] = n_cells[d] >> r;
 
-    tria = std::make_unique<parallel::distributed::Triangulation<3>>(
-      communicator);
+    tria =
+      std::make_unique<parallel::distributed::Triangulation<3>>(communicator);
     GridGenerator::subdivided_hyper_rectangle(
       *tria,
       coarse,
@@ -105,9 +101,9 @@ namespace Capsule
 
     // Lattice index of every locally relevant vertex DoF.
     index_of_relevant.assign(relevant.n_elements(), {{-1, -1, -1}});
-    box_lower = {{std::numeric_limits<int>::max(),
-                  std::numeric_limits<int>::max(),
-                  std::numeric_limits<int>::max()}};
+    box_lower                    = {{std::numeric_limits<int>::max(),
+                                     std::numeric_limits<int>::max(),
+                                     std::numeric_limits<int>::max()}};
     std::array<int, 3> box_upper = {{std::numeric_limits<int>::min(),
                                      std::numeric_limits<int>::min(),
                                      std::numeric_limits<int>::min()}};
@@ -186,6 +182,14 @@ namespace Capsule
   CartesianGrid::locally_relevant_dofs() const
   {
     return relevant;
+  }
+
+
+
+  MPI_Comm
+  CartesianGrid::get_communicator() const
+  {
+    return communicator;
   }
 
 

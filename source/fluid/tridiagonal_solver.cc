@@ -60,8 +60,9 @@ namespace Capsule
     correction[n - 1] = alpha;
     solve(lower, modified_diag.data(), upper, correction.data(), n);
 
-    const double factor = (x[0] + beta * x[n - 1] / gamma) /
-                          (1. + correction[0] + beta * correction[n - 1] / gamma);
+    const double factor =
+      (x[0] + beta * x[n - 1] / gamma) /
+      (1. + correction[0] + beta * correction[n - 1] / gamma);
     for (unsigned int i = 0; i < n; ++i)
       x[i] -= factor * correction[i];
   }

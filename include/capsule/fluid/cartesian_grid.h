@@ -46,8 +46,8 @@ namespace Capsule
   class CartesianGrid
   {
   public:
-    CartesianGrid(MPI_Comm                     communicator,
-                  const std::array<double, 3> &extent,
+    CartesianGrid(MPI_Comm                           communicator,
+                  const std::array<double, 3>       &extent,
                   const std::array<unsigned int, 3> &n_cells,
                   const std::array<bool, 3>         &periodic);
 
@@ -69,6 +69,9 @@ namespace Capsule
 
     const dealii::IndexSet &
     locally_relevant_dofs() const;
+
+    MPI_Comm
+    get_communicator() const;
 
     /** Grid spacing in direction @p d. */
     double
