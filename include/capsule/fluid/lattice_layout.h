@@ -1,0 +1,73 @@
+#ifndef capsule_fluid_lattice_layout_h
+#define capsule_fluid_lattice_layout_h
+
+#include <array>
+#include <cstddef>
+
+namespace Capsule
+{
+  /**
+   * The storage order of a field held as a dense array over the grid
+   * vertices, for the structured loops (ADI line sweeps, stencils): point
+   * (i, j, k) sits at i + n_0 (j + n_1 k). A periodic direction stores its
+   * n cells' n distinct points (the copy at i = n is the point i = 0); a
+   * wall direction stores n + 1 points, the walls included.
+   */
+  class LatticeLayout
+  {
+  public:
+    LatticeLayout(const std::array<unsigned int, 3> &n_cells,
+                  const std::array<bool, 3>         &periodic,
+                  const std::array<double, 3>       &spacing);
+
+    /** Points stored in direction @p d. */
+    unsigned int
+    n_points(unsigned int d) const
+    {
+      return points[d];
+    }
+
+    /** All points stored. */
+    std::size_t
+    size() const
+    {
+      return std::size_t(points[0]) * points[1] * points[2];
+    }
+
+    std::size_t
+    index(const unsigned int i,
+          const unsigned int j,
+          const unsigned int k) const
+    {
+      return i + std::size_t(points[0]) * (j + std::size_t(points[1]) * k);
+    }
+
+    /** Distance between neighbouring entries along direction @p d. */
+    std::size_t
+    stride(const unsigned int d) const
+    {
+      return d == 0 ? 1 :
+             d == 1 ? points[0] :
+                      std::size_t(points[0]) * points[1];
+    }
+
+    bool
+    is_periodic(const unsigned int d) const
+    {
+      return periodic[d];
+    }
+
+    double
+    spacing(const unsigned int d) const
+    {
+      return h[d];
+    }
+
+  private:
+    std::array<unsigned int, 3> points;
+    std::array<bool, 3>         periodic;
+    std::array<double, 3>       h;
+  };
+} // namespace Capsule
+
+#endif
