@@ -1,0 +1,54 @@
+#ifndef capsule_fluid_fluid_parameters_h
+#define capsule_fluid_fluid_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <string>
+
+namespace Capsule
+{
+  /**
+   * Parameters of subsection "Fluid": the box, the imposed flow, the
+   * material constants of the outer fluid and the time step. Units as in
+   * the paper: lengths in R, times in 1/gamma_dot, viscosity in mu_c, so the
+   * density follows from the Reynolds number, rho = Re mu_c / (R^2
+   * gamma_dot).
+   */
+  struct FluidParameters
+  {
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Reads the entries and checks the conditions between them (throws
+     * InputError). */
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /** Extent of the box [-L/2, L/2] per direction. */
+    std::array<double, 3> extent = {{10., 10., 5.}};
+    /** Cells per direction (at least 8). */
+    std::array<unsigned int, 3> n_cells = {{32, 32, 16}};
+    /** "simple shear", "planar extension", "channel" or "periodic box". */
+    std::string imposed_flow = "simple shear";
+    double      shear_rate   = 1.;
+    /** Body force per volume (the "channel" drive). */
+    std::array<double, 3> body_force = {{0., 0., 0.}};
+    double                reynolds_number = 0.1;
+    double                viscosity       = 1.;
+    double                time_step       = 5e-4;
+    double                end_time        = 1.;
+    /** Relative tolerance of the pressure CG solve. */
+    double pressure_tolerance = 1e-8;
+
+    /** Periodic directions of the imposed flow. */
+    std::array<bool, 3>
+    periodic() const;
+
+    /** rho = Re mu_c / (R^2 gamma_dot) with R = 1. */
+    double
+    density() const;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,137 @@
+#include <capsule/base/input_error.h>
+#include <capsule/base/parameter_reader.h>
+#include <capsule/fluid/fluid_parameters.h>
+
+namespace Capsule
+{
+  using namespace dealii;
+
+  void
+  FluidParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluid");
+    prm.declare_entry("Box extent",
+                      "10, 10, 5",
+                      Patterns::List(Patterns::Double(0.), 3, 3),
+                      "Lengths of the box in x, y, z, in units of R; the box "
+                      "is centred on the origin. The paper uses 10, 10, 5.");
+    prm.declare_entry("Cells",
+                      "32, 32, 16",
+                      Patterns::List(Patterns::Integer(8, 4096), 3, 3),
+                      "Cells per direction (at least 8 each); the paper's "
+                      "reference grid is 96, 96, 48.");
+    prm.declare_entry("Imposed flow",
+                      "simple shear",
+                      Patterns::Selection(
+                        "simple shear|planar extension|channel|periodic box"),
+                      "simple shear: u = (gamma_dot y, 0, 0), walls at y = "
+                      "+-L_y/2 moving with it, x and z periodic (eq. 21). "
+                      "planar extension: u = gamma_dot (x, -y, 0) prescribed "
+                      "on the x and y faces, z periodic. channel: walls at "
+                      "rest at y = +-L_y/2, x and z periodic, driven by "
+                      "'Body force'. periodic box: periodic in every "
+                      "direction, no walls, fluid at rest unless driven. The "
+                      "initial velocity is the imposed flow (zero for the "
+                      "channel and the periodic box).");
+    prm.declare_entry("Shear rate",
+                      "1",
+                      Patterns::Double(0.),
+                      "gamma_dot of the imposed flow, in 1/time units (the "
+                      "paper's unit is 1); for the channel only the rate in "
+                      "the Reynolds number.");
+    prm.declare_entry("Body force",
+                      "0, 0, 0",
+                      Patterns::List(Patterns::Double(), 3, 3),
+                      "Force per unit volume on the fluid, in mu_c gamma_dot "
+                      "/ R units.");
+    prm.declare_entry("Reynolds number",
+                      "0.1",
+                      Patterns::Double(0.),
+                      "Re = rho R^2 gamma_dot / mu_c; the density follows "
+                      "from it. The paper uses 0.1 to approximate Stokes "
+                      "flow.");
+    prm.declare_entry("Viscosity",
+                      "1",
+                      Patterns::Double(0.),
+                      "Viscosity mu_c of the outer fluid (the unit of "
+                      "viscosity).");
+    prm.declare_entry("Time step",
+                      "5e-4",
+                      Patterns::Double(0.),
+                      "Delta t in units of 1/gamma_dot; the paper uses "
+                      "gamma_dot Delta t = 5e-4. Checked against the "
+                      "convective limits before the run.");
+    prm.declare_entry("End time",
+                      "1",
+                      Patterns::Double(0.),
+                      "Simulated time at which the run stops, in units of "
+                      "1/gamma_dot.");
+    prm.declare_entry("Pressure tolerance",
+                      "1e-8",
+                      Patterns::Double(1e-14, 1e-2),
+                      "Relative residual reduction of the pressure CG solve "
+                      "(dimensionless).");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  FluidParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluid");
+    const auto e =
+      Utilities::string_to_double(Utilities::split_string_list(prm.get("Box extent")));
+    const auto n =
+      Utilities::string_to_int(Utilities::split_string_list(prm.get("Cells")));
+    const auto b =
+      Utilities::string_to_double(Utilities::split_string_list(prm.get("Body force")));
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        extent[d]     = e[d];
+        n_cells[d]    = n[d];
+        body_force[d] = b[d];
+      }
+    imposed_flow       = prm.get("Imposed flow");
+    shear_rate         = prm.get_double("Shear rate");
+    reynolds_number    = prm.get_double("Reynolds number");
+    viscosity          = prm.get_double("Viscosity");
+    time_step          = prm.get_double("Time step");
+    end_time           = prm.get_double("End time");
+    pressure_tolerance = prm.get_double("Pressure tolerance");
+    prm.leave_subsection();
+
+    const auto positive = [](const char *entry, const double value) {
+      if (!(value > 0))
+        throw InputError(ParameterReader::entry_error(
+          "Fluid", entry, "must be positive, not " + std::to_string(value) + "."));
+    };
+    for (const double l : extent)
+      positive("Box extent", l);
+    positive("Reynolds number", reynolds_number);
+    positive("Viscosity", viscosity);
+    positive("Time step", time_step);
+    positive("End time", end_time);
+    positive("Shear rate", shear_rate);
+  }
+
+
+
+  std::array<bool, 3>
+  FluidParameters::periodic() const
+  {
+    if (imposed_flow == "planar extension")
+      return {{false, false, true}};
+    if (imposed_flow == "periodic box")
+      return {{true, true, true}};
+    return {{true, false, true}};
+  }
+
+
+
+  double
+  FluidParameters::density() const
+  {
+    return reynolds_number * viscosity / shear_rate;
+  }
+} // namespace Capsule

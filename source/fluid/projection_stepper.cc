@@ -1,0 +1,400 @@
+#include <deal.II/lac/affine_constraints.h>
+
+#include <capsule/base/input_error.h>
+#include <capsule/base/parameter_reader.h>
+#include <capsule/fluid/projection_stepper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace Capsule
+{
+  using namespace dealii;
+
+  namespace
+  {
+    std::array<double, 3>
+    spacing_of(const FluidParameters &p)
+    {
+      return {{p.extent[0] / p.n_cells[0],
+               p.extent[1] / p.n_cells[1],
+               p.extent[2] / p.n_cells[2]}};
+    }
+
+    /**
+     * The parameters, after checking the time step against the explicit
+     * convective limits of the imposed flow, before anything is built:
+     * min(h / |u|_max, 2 mu / (rho |u|_max^2)), |u|_max from the box corner.
+     */
+    const FluidParameters &
+    checked(const FluidParameters &p)
+    {
+      const auto   h     = spacing_of(p);
+      const double h_min = std::min({h[0], h[1], h[2]});
+      const double hx = 0.5 * p.extent[0], hy = 0.5 * p.extent[1];
+      double       u_max = 0;
+      if (p.imposed_flow == "simple shear")
+        u_max = p.shear_rate * hy;
+      else if (p.imposed_flow == "planar extension")
+        u_max = p.shear_rate * std::sqrt(hx * hx + hy * hy);
+      if (u_max == 0)
+        return p;
+      const double limit =
+        std::min(h_min / u_max, 2. * p.viscosity / (p.density() * u_max * u_max));
+      if (p.time_step > limit)
+        {
+          std::ostringstream message;
+          message << "is " << p.time_step
+                  << ", above the limit of the explicit convection for the "
+                     "imposed flow, "
+                  << limit
+                  << " (min of h/|u|_max and 2 mu/(rho |u|_max^2)); choose a "
+                     "time step below it.";
+          throw InputError(
+            ParameterReader::entry_error("Fluid", "Time step", message.str()));
+        }
+      return p;
+    }
+  } // namespace
+
+
+
+  ProjectionStepper::ProjectionStepper(MPI_Comm               communicator,
+                                       const FluidParameters &parameters)
+    : parameters(checked(parameters))
+    , reference_density(parameters.density())
+    , cartesian_grid(communicator,
+                     parameters.extent,
+                     parameters.n_cells,
+                     parameters.periodic())
+    , lattice(parameters.n_cells, parameters.periodic(), spacing_of(parameters))
+    , adi(lattice)
+    , fd_pressure(cartesian_grid)
+    , timer_output(communicator,
+                   std::cout,
+                   TimerOutput::never,
+                   TimerOutput::wall_times)
+  {
+    const std::size_t n = lattice.size();
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        velocity[c].assign(n, 0.);
+        u_star[c].assign(n, 0.);
+        force[c].assign(n, parameters.body_force[c]);
+      }
+    pressure.assign(n, 0.);
+    point_values.assign(n, 0.);
+    density.assign(n, reference_density);
+    viscosity.assign(n, parameters.viscosity);
+    on_wall.assign(n, 0);
+    for (unsigned int k = 0; k < lattice.n_points(2); ++k)
+      for (unsigned int j = 0; j < lattice.n_points(1); ++j)
+        for (unsigned int i = 0; i < lattice.n_points(0); ++i)
+          {
+            const std::array<unsigned int, 3> ijk = {{i, j, k}};
+            const std::size_t                 p   = lattice.index(i, j, k);
+            for (unsigned int d = 0; d < 3; ++d)
+              if (!lattice.is_periodic(d) &&
+                  (ijk[d] == 0 || ijk[d] + 1 == lattice.n_points(d)))
+                on_wall[p] = 1;
+            const auto u = imposed_velocity(position(i, j, k));
+            for (unsigned int c = 0; c < 3; ++c)
+              velocity[c][p] = u[c];
+          }
+
+    // DoF <-> lattice maps, and the gather pattern of the pressure.
+    const IndexSet &owned = cartesian_grid.locally_owned_dofs();
+    for (const auto dof : owned)
+      {
+        auto ijk = cartesian_grid.lattice_index(dof);
+        for (unsigned int d = 0; d < 3; ++d)
+          if (lattice.is_periodic(d))
+            ijk[d] %= lattice.n_points(d); // the copy at n is point 0
+        const std::size_t p = lattice.index(ijk[0], ijk[1], ijk[2]);
+        owned_point.push_back(p);
+        if (!cartesian_grid.constraints().is_constrained(dof))
+          owned_unconstrained.push_back(dof);
+      }
+    std::vector<std::size_t> my_points;
+    for (const auto dof : owned_unconstrained)
+      my_points.push_back(
+        owned_point[owned.index_within_set(dof)]);
+    const auto all_points =
+      Utilities::MPI::all_gather(communicator, my_points);
+    for (const auto &points : all_points)
+      {
+        gather_offsets.push_back(gathered_point.size());
+        gather_counts.push_back(points.size());
+        gathered_point.insert(gathered_point.end(), points.begin(), points.end());
+      }
+    send_buffer.resize(my_points.size());
+    receive_buffer.resize(gathered_point.size());
+    rhs.reinit(owned, communicator);
+    phi.reinit(owned, communicator);
+  }
+
+
+
+  std::array<double, 3>
+  ProjectionStepper::position(const unsigned int i,
+                              const unsigned int j,
+                              const unsigned int k) const
+  {
+    const auto &lower = cartesian_grid.lower_corner();
+    return {{lower[0] + i * lattice.spacing(0),
+             lower[1] + j * lattice.spacing(1),
+             lower[2] + k * lattice.spacing(2)}};
+  }
+
+
+
+  std::array<double, 3>
+  ProjectionStepper::imposed_velocity(const std::array<double, 3> &x) const
+  {
+    const double g = parameters.shear_rate;
+    if (parameters.imposed_flow == "simple shear")
+      return {{g * x[1], 0., 0.}};
+    if (parameters.imposed_flow == "planar extension")
+      return {{g * x[0], -g * x[1], 0.}};
+    return {{0., 0., 0.}};
+  }
+
+
+
+  std::size_t
+  ProjectionStepper::neighbour(const std::array<unsigned int, 3> &ijk,
+                               const unsigned int                 d,
+                               const int                          step) const
+  {
+    std::array<unsigned int, 3> q = ijk;
+    const int n = lattice.n_points(d);
+    q[d]        = static_cast<unsigned int>((int(ijk[d]) + step + n) % n);
+    return lattice.index(q[0], q[1], q[2]);
+  }
+
+
+
+  void
+  ProjectionStepper::predictor(const double dt)
+  {
+    const auto  &u   = velocity;
+    const auto  &rho = density;
+    const auto  &mu  = viscosity;
+    std::array<double, 3> inv_h;
+    for (unsigned int d = 0; d < 3; ++d)
+      inv_h[d] = 1. / lattice.spacing(d);
+
+    for (unsigned int k = 0; k < lattice.n_points(2); ++k)
+      for (unsigned int j = 0; j < lattice.n_points(1); ++j)
+        for (unsigned int i = 0; i < lattice.n_points(0); ++i)
+          {
+            const std::size_t p = lattice.index(i, j, k);
+            if (on_wall[p])
+              {
+                for (unsigned int c = 0; c < 3; ++c)
+                  u_star[c][p] = u[c][p];
+                continue;
+              }
+            const std::array<unsigned int, 3> ijk = {{i, j, k}};
+            std::array<std::size_t, 3>        plus, minus;
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                plus[d]  = neighbour(ijk, d, 1);
+                minus[d] = neighbour(ijk, d, -1);
+              }
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                double rate = force[c][p];
+                for (unsigned int d = 0; d < 3; ++d)
+                  {
+                    // Conservative central convection: face fluxes of
+                    // rho u_d u_c from face averages.
+                    const auto flux = [&](const std::size_t a,
+                                          const std::size_t b) {
+                      return 0.125 * (rho[a] + rho[b]) * (u[d][a] + u[d][b]) *
+                             (u[c][a] + u[c][b]);
+                    };
+                    rate -= (flux(p, plus[d]) - flux(minus[d], p)) * inv_h[d];
+                    if (d == c)
+                      continue;
+                    // Mixed viscous term d/dx_d (mu du_d/dx_c), central.
+                    const auto mixed = [&](const int s) {
+                      std::array<unsigned int, 3> q = ijk;
+                      const int                   n = lattice.n_points(d);
+                      q[d] = static_cast<unsigned int>((int(ijk[d]) + s + n) % n);
+                      return mu[lattice.index(q[0], q[1], q[2])] * 0.5 *
+                             inv_h[c] *
+                             (u[d][neighbour(q, c, 1)] - u[d][neighbour(q, c, -1)]);
+                    };
+                    rate += 0.5 * inv_h[d] * (mixed(1) - mixed(-1));
+                  }
+                u_star[c][p] = u[c][p] + dt * rate / rho[p];
+              }
+          }
+  }
+
+
+
+  void
+  ProjectionStepper::divergence(const std::array<std::vector<double>, 3> &u,
+                                std::vector<double> &div) const
+  {
+    for (unsigned int k = 0; k < lattice.n_points(2); ++k)
+      for (unsigned int j = 0; j < lattice.n_points(1); ++j)
+        for (unsigned int i = 0; i < lattice.n_points(0); ++i)
+          {
+            const std::array<unsigned int, 3> ijk = {{i, j, k}};
+            const std::size_t                 p   = lattice.index(i, j, k);
+            double                            sum = 0;
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                const double h = lattice.spacing(d);
+                if (lattice.is_periodic(d))
+                  sum += (u[d][neighbour(ijk, d, 1)] -
+                          u[d][neighbour(ijk, d, -1)]) /
+                         (2. * h);
+                else if (ijk[d] == 0)
+                  sum += (u[d][neighbour(ijk, d, 1)] - u[d][p]) / h;
+                else if (ijk[d] + 1 == lattice.n_points(d))
+                  sum += (u[d][p] - u[d][neighbour(ijk, d, -1)]) / h;
+                else
+                  sum += (u[d][neighbour(ijk, d, 1)] -
+                          u[d][neighbour(ijk, d, -1)]) /
+                         (2. * h);
+              }
+            div[p] = sum;
+          }
+  }
+
+
+
+  ProjectionStepper::StepReport
+  ProjectionStepper::step()
+  {
+    const double dt = parameters.time_step;
+    StepReport   report;
+    {
+      TimerOutput::Scope scope(timer_output, "predictor (explicit terms)");
+      predictor(dt);
+    }
+    {
+      TimerOutput::Scope scope(timer_output, "ADI sweeps");
+      for (unsigned int c = 0; c < 3; ++c)
+        adi.apply(c, dt, density.data(), viscosity.data(), u_star[c].data());
+    }
+    {
+      TimerOutput::Scope scope(timer_output, "pressure");
+      divergence(u_star, point_values);
+      const auto &owned = cartesian_grid.locally_owned_dofs();
+      unsigned int n = 0;
+      for (const auto dof : owned)
+        rhs[dof] = -reference_density / dt * point_values[owned_point[n++]];
+      rhs.compress(VectorOperation::insert);
+      report.pressure_iterations =
+        fd_pressure.solve(rhs, phi, parameters.pressure_tolerance);
+
+      for (unsigned int m = 0; m < owned_unconstrained.size(); ++m)
+        send_buffer[m] = phi[owned_unconstrained[m]];
+      MPI_Allgatherv(send_buffer.data(),
+                     send_buffer.size(),
+                     MPI_DOUBLE,
+                     receive_buffer.data(),
+                     gather_counts.data(),
+                     gather_offsets.data(),
+                     MPI_DOUBLE,
+                     cartesian_grid.get_communicator());
+      for (std::size_t m = 0; m < gathered_point.size(); ++m)
+        pressure[gathered_point[m]] = receive_buffer[m];
+    }
+    {
+      TimerOutput::Scope scope(timer_output, "correction");
+      const double       factor = dt / reference_density;
+      for (unsigned int k = 0; k < lattice.n_points(2); ++k)
+        for (unsigned int j = 0; j < lattice.n_points(1); ++j)
+          for (unsigned int i = 0; i < lattice.n_points(0); ++i)
+            {
+              const std::size_t p = lattice.index(i, j, k);
+              for (unsigned int c = 0; c < 3; ++c)
+                velocity[c][p] = u_star[c][p];
+              if (on_wall[p])
+                continue;
+              const std::array<unsigned int, 3> ijk = {{i, j, k}};
+              for (unsigned int c = 0; c < 3; ++c)
+                velocity[c][p] -= factor *
+                                  (pressure[neighbour(ijk, c, 1)] -
+                                   pressure[neighbour(ijk, c, -1)]) /
+                                  (2. * lattice.spacing(c));
+            }
+    }
+    current_time += dt;
+    report.divergence = max_divergence();
+    return report;
+  }
+
+
+
+  double
+  ProjectionStepper::max_divergence() const
+  {
+    std::vector<double> div(lattice.size());
+    divergence(velocity, div);
+    double max = 0;
+    for (std::size_t p = 0; p < div.size(); ++p)
+      if (!on_wall[p])
+        max = std::max(max, std::abs(div[p]));
+    return max;
+  }
+
+
+
+  double
+  ProjectionStepper::convective_time_step_limit() const
+  {
+    double u_max = 0, h_min = lattice.spacing(0);
+    for (unsigned int d = 0; d < 3; ++d)
+      h_min = std::min(h_min, lattice.spacing(d));
+    for (std::size_t p = 0; p < lattice.size(); ++p)
+      u_max = std::max(u_max,
+                       std::sqrt(velocity[0][p] * velocity[0][p] +
+                                 velocity[1][p] * velocity[1][p] +
+                                 velocity[2][p] * velocity[2][p]));
+    if (u_max == 0)
+      return std::numeric_limits<double>::max();
+    return std::min(h_min / u_max,
+                    2. * parameters.viscosity /
+                      (reference_density * u_max * u_max));
+  }
+
+
+
+  double
+  ProjectionStepper::time() const
+  {
+    return current_time;
+  }
+
+
+
+  const LatticeLayout &
+  ProjectionStepper::layout() const
+  {
+    return lattice;
+  }
+
+
+
+  const CartesianGrid &
+  ProjectionStepper::grid() const
+  {
+    return cartesian_grid;
+  }
+
+
+
+  TimerOutput &
+  ProjectionStepper::timer()
+  {
+    return timer_output;
+  }
+} // namespace Capsule

@@ -1,0 +1,161 @@
+// The finite-difference projection step: exact and analytic flows, the
+// divergence left by the approximate projection, refused time steps.
+#include <capsule/base/input_error.h>
+#include <capsule/fluid/projection_stepper.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace Capsule;
+
+namespace
+{
+  FluidParameters
+  shear_box(const unsigned int n)
+  {
+    FluidParameters p;
+    p.extent             = {{2., 2., 1.}};
+    p.n_cells            = {{n, n, n / 2}};
+    p.imposed_flow       = "simple shear";
+    p.reynolds_number    = 1.;
+    p.time_step          = 1e-3;
+    p.pressure_tolerance = 1e-12;
+    return p;
+  }
+
+  /** Max over the lattice of |u_c - exact_c(x, t)|. */
+  template <typename Exact>
+  double
+  max_error(const ProjectionStepper &fluid, const Exact &exact)
+  {
+    const auto &l     = fluid.layout();
+    double      error = 0;
+    for (unsigned int k = 0; k < l.n_points(2); ++k)
+      for (unsigned int j = 0; j < l.n_points(1); ++j)
+        for (unsigned int i = 0; i < l.n_points(0); ++i)
+          {
+            const auto u = exact(fluid.position(i, j, k));
+            for (unsigned int c = 0; c < 3; ++c)
+              error = std::max(error,
+                               std::abs(fluid.velocity[c][l.index(i, j, k)] -
+                                        u[c]));
+          }
+    return error;
+  }
+} // namespace
+
+TEST(ProjectionStepper, SteadyCouetteIsKeptToRoundOff)
+{
+  ProjectionStepper fluid(MPI_COMM_WORLD, shear_box(16));
+  for (unsigned int n = 0; n < 100; ++n)
+    {
+      const auto report = fluid.step();
+      EXPECT_LT(report.divergence, 1e-12);
+    }
+  EXPECT_LT(max_error(fluid,
+                      [](const std::array<double, 3> &x) {
+                        return std::array<double, 3>{{x[1], 0., 0.}};
+                      }),
+            1e-12);
+}
+
+TEST(ProjectionStepper, StartUpCouetteConvergesAtSecondOrderInSpace)
+{
+  // Walls at y = -+1 set in motion with -+1 at t = 0 from rest:
+  // u = y - sum_n 2 (-1)^(n+1)/(n pi) sin(n pi y) exp(-nu n^2 pi^2 t).
+  const double        t_end = 0.05;
+  std::vector<double> errors;
+  for (const unsigned int n : {8u, 16u, 32u})
+    {
+      FluidParameters p = shear_box(n);
+      p.n_cells         = {{8, n, 8}};
+      p.time_step       = 1e-4;
+      ProjectionStepper fluid(MPI_COMM_WORLD, p);
+      for (auto &u : fluid.velocity[0])
+        u = 0.;
+      const auto &l = fluid.layout();
+      for (unsigned int k = 0; k < l.n_points(2); ++k)
+        for (unsigned int i = 0; i < l.n_points(0); ++i)
+          {
+            fluid.velocity[0][l.index(i, 0, k)]  = -1.;
+            fluid.velocity[0][l.index(i, n, k)] = 1.;
+          }
+      while (fluid.time() < t_end - 1e-12)
+        fluid.step();
+
+      const double nu = p.viscosity / p.density();
+      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
+        double u = x[1];
+        for (unsigned int m = 1; m < 200; ++m)
+          u -= 2. * (m % 2 ? 1. : -1.) / (m * M_PI) * std::sin(m * M_PI * x[1]) *
+               std::exp(-nu * m * m * M_PI * M_PI * fluid.time());
+        return std::array<double, 3>{{u, 0., 0.}};
+      }));
+      std::cout << "start-up Couette n = " << n << ": max error "
+                << errors.back() << std::endl;
+    }
+  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+    EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+      << errors[k] << " -> " << errors[k + 1];
+}
+
+TEST(ProjectionStepper, TaylorGreenVortexDecay)
+{
+  // u = sin x cos y, v = -cos x sin y in a periodic box of side 2 pi: an
+  // exact Navier-Stokes solution decaying as exp(-2 nu t); the pressure
+  // balances the convection.
+  std::vector<double> errors;
+  for (const unsigned int n : {8u, 16u, 32u})
+    {
+      FluidParameters p;
+      p.extent             = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
+      p.n_cells            = {{n, n, 8}};
+      p.imposed_flow       = "periodic box";
+      p.reynolds_number    = 1.;
+      p.time_step          = 1e-3;
+      p.pressure_tolerance = 1e-12;
+      ProjectionStepper fluid(MPI_COMM_WORLD, p);
+      const auto       &l = fluid.layout();
+      for (unsigned int k = 0; k < l.n_points(2); ++k)
+        for (unsigned int j = 0; j < l.n_points(1); ++j)
+          for (unsigned int i = 0; i < l.n_points(0); ++i)
+            {
+              const auto x = fluid.position(i, j, k);
+              fluid.velocity[0][l.index(i, j, k)] =
+                std::sin(x[0]) * std::cos(x[1]);
+              fluid.velocity[1][l.index(i, j, k)] =
+                -std::cos(x[0]) * std::sin(x[1]);
+            }
+      double max_divergence = 0;
+      for (unsigned int step = 0; step < 100; ++step)
+        max_divergence = std::max(max_divergence, fluid.step().divergence);
+      const double decay = std::exp(-2. * p.viscosity / p.density() * fluid.time());
+      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
+        return std::array<double, 3>{{decay * std::sin(x[0]) * std::cos(x[1]),
+                                      -decay * std::cos(x[0]) * std::sin(x[1]),
+                                      0.}};
+      }));
+      std::cout << "Taylor-Green n = " << n << ": max error " << errors.back()
+                << ", max divergence " << max_divergence << std::endl;
+    }
+  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+    EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+      << errors[k] << " -> " << errors[k + 1];
+}
+
+TEST(ProjectionStepper, TooLargeTimeStepIsRefused)
+{
+  FluidParameters p = shear_box(16);
+  p.time_step       = 1.;
+  try
+    {
+      ProjectionStepper fluid(MPI_COMM_WORLD, p);
+      ADD_FAILURE() << "accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Time step"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("limit"), std::string::npos);
+    }
+}
