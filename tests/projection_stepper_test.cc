@@ -100,6 +100,45 @@ TEST(ProjectionStepper, StartUpCouetteConvergesAtSecondOrderInSpace)
       << errors[k] << " -> " << errors[k + 1];
 }
 
+TEST(ProjectionStepper, StartUpCouetteFirstOrderInTime)
+{
+  // Same flow on one grid: the error against a run at a 16x smaller step
+  // isolates the time discretization error.
+  const auto run = [](const double dt) {
+    FluidParameters p = shear_box(8);
+    p.n_cells         = {{8, 8, 8}};
+    p.time_step       = dt;
+    ProjectionStepper fluid(MPI_COMM_SELF, p);
+    for (auto &u : fluid.velocity[0])
+      u = 0.;
+    const auto &l = fluid.layout();
+    for (unsigned int k = 0; k < l.n_points(2); ++k)
+      for (unsigned int i = 0; i < l.n_points(0); ++i)
+        {
+          fluid.velocity[0][l.index(i, 0, k)] = -1.;
+          fluid.velocity[0][l.index(i, 8, k)] = 1.;
+        }
+    while (fluid.time() < 0.1 - 1e-12)
+      fluid.step();
+    return fluid.velocity[0];
+  };
+  const auto          reference = run(1.25e-4);
+  std::vector<double> errors;
+  for (const double dt : {2e-3, 1e-3, 5e-4})
+    {
+      const auto u     = run(dt);
+      double     error = 0;
+      for (std::size_t n = 0; n < u.size(); ++n)
+        error = std::max(error, std::abs(u[n] - reference[n]));
+      errors.push_back(error);
+      std::cout << "start-up Couette dt = " << dt << ": max difference "
+                << error << std::endl;
+    }
+  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+    EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 0.9)
+      << errors[k] << " -> " << errors[k + 1];
+}
+
 TEST(ProjectionStepper, TaylorGreenVortexDecay)
 {
   // u = sin x cos y, v = -cos x sin y in a periodic box of side 2 pi: an

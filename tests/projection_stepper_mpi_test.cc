@@ -1,0 +1,53 @@
+// The projection step under MPI equals the serial one to solver tolerance:
+// a perturbed shear flow run on all ranks and, for reference, on each rank
+// alone.
+#include <capsule/fluid/projection_stepper.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace Capsule;
+
+TEST(ProjectionStepperMpi, ParallelEqualsSerial)
+{
+  FluidParameters p;
+  p.extent             = {{2., 2., 1.}};
+  p.n_cells            = {{16, 16, 8}};
+  p.reynolds_number    = 1.;
+  p.time_step          = 1e-3;
+  p.pressure_tolerance = 1e-12;
+  ProjectionStepper parallel(MPI_COMM_WORLD, p);
+  ProjectionStepper serial(MPI_COMM_SELF, p);
+  ASSERT_GT(parallel.grid().locally_owned_dofs().n_elements(), 0u);
+  ASSERT_LT(parallel.grid().locally_owned_dofs().n_elements(),
+            serial.grid().locally_owned_dofs().n_elements());
+  const auto &l = parallel.layout();
+  for (unsigned int k = 0; k < l.n_points(2); ++k)
+    for (unsigned int j = 1; j + 1 < l.n_points(1); ++j)
+      for (unsigned int i = 0; i < l.n_points(0); ++i)
+        {
+          const auto   x = parallel.position(i, j, k);
+          const double bump =
+            0.3 * std::sin(M_PI * x[0]) * std::cos(0.5 * M_PI * x[1]) *
+            std::sin(2 * M_PI * x[2]);
+          parallel.velocity[1][l.index(i, j, k)] = bump;
+          serial.velocity[1][l.index(i, j, k)]   = bump;
+        }
+  for (unsigned int step = 0; step < 20; ++step)
+    {
+      parallel.step();
+      serial.step();
+    }
+  double difference = 0, size = 0;
+  for (unsigned int c = 0; c < 3; ++c)
+    for (std::size_t n = 0; n < l.size(); ++n)
+      {
+        difference = std::max(difference,
+                              std::abs(parallel.velocity[c][n] -
+                                       serial.velocity[c][n]));
+        size = std::max(size, std::abs(serial.velocity[c][n]));
+      }
+  EXPECT_LT(difference, 1e-9 * size);
+  EXPECT_GT(size, 0.5);
+}
