@@ -37,67 +37,82 @@ namespace
           {
             const auto u = exact(fluid.position(i, j, k));
             for (unsigned int c = 0; c < 3; ++c)
-              error = std::max(error,
-                               std::abs(fluid.velocity[c][l.index(i, j, k)] -
-                                        u[c]));
+              error =
+                std::max(error,
+                         std::abs(fluid.velocity[c][l.index(i, j, k)] - u[c]));
           }
     return error;
   }
 } // namespace
 
+const std::vector<std::string> pressure_solvers = {"finite difference",
+                                                   "finite element"};
+
 TEST(ProjectionStepper, SteadyCouetteIsKeptToRoundOff)
 {
-  ProjectionStepper fluid(MPI_COMM_WORLD, shear_box(16));
-  for (unsigned int n = 0; n < 100; ++n)
+  for (const auto &solver : pressure_solvers)
     {
-      const auto report = fluid.step();
-      EXPECT_LT(report.divergence, 1e-12);
+      FluidParameters p = shear_box(16);
+      p.pressure_solver = solver;
+      ProjectionStepper fluid(MPI_COMM_WORLD, p);
+      for (unsigned int n = 0; n < 100; ++n)
+        {
+          const auto report = fluid.step();
+          EXPECT_LT(report.divergence, 1e-12) << solver;
+        }
+      EXPECT_LT(max_error(fluid,
+                          [](const std::array<double, 3> &x) {
+                            return std::array<double, 3>{{x[1], 0., 0.}};
+                          }),
+                1e-12)
+        << solver;
     }
-  EXPECT_LT(max_error(fluid,
-                      [](const std::array<double, 3> &x) {
-                        return std::array<double, 3>{{x[1], 0., 0.}};
-                      }),
-            1e-12);
 }
 
 TEST(ProjectionStepper, StartUpCouetteConvergesAtSecondOrderInSpace)
 {
   // Walls at y = -+1 set in motion with -+1 at t = 0 from rest:
   // u = y - sum_n 2 (-1)^(n+1)/(n pi) sin(n pi y) exp(-nu n^2 pi^2 t).
-  const double        t_end = 0.05;
-  std::vector<double> errors;
-  for (const unsigned int n : {8u, 16u, 32u})
+  const double t_end = 0.05;
+  for (const auto &solver : pressure_solvers)
     {
-      FluidParameters p = shear_box(n);
-      p.n_cells         = {{8, n, 8}};
-      p.time_step       = 1e-4;
-      ProjectionStepper fluid(MPI_COMM_WORLD, p);
-      for (auto &u : fluid.velocity[0])
-        u = 0.;
-      const auto &l = fluid.layout();
-      for (unsigned int k = 0; k < l.n_points(2); ++k)
-        for (unsigned int i = 0; i < l.n_points(0); ++i)
-          {
-            fluid.velocity[0][l.index(i, 0, k)]  = -1.;
-            fluid.velocity[0][l.index(i, n, k)] = 1.;
-          }
-      while (fluid.time() < t_end - 1e-12)
-        fluid.step();
+      std::vector<double> errors;
+      for (const unsigned int n : {8u, 16u, 32u})
+        {
+          FluidParameters p = shear_box(n);
+          p.pressure_solver = solver;
+          p.n_cells         = {{8, n, 8}};
+          p.time_step       = 1e-4;
+          ProjectionStepper fluid(MPI_COMM_WORLD, p);
+          for (auto &u : fluid.velocity[0])
+            u = 0.;
+          const auto &l = fluid.layout();
+          for (unsigned int k = 0; k < l.n_points(2); ++k)
+            for (unsigned int i = 0; i < l.n_points(0); ++i)
+              {
+                fluid.velocity[0][l.index(i, 0, k)] = -1.;
+                fluid.velocity[0][l.index(i, n, k)] = 1.;
+              }
+          while (fluid.time() < t_end - 1e-12)
+            fluid.step();
 
-      const double nu = p.viscosity / p.density();
-      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
-        double u = x[1];
-        for (unsigned int m = 1; m < 200; ++m)
-          u -= 2. * (m % 2 ? 1. : -1.) / (m * M_PI) * std::sin(m * M_PI * x[1]) *
-               std::exp(-nu * m * m * M_PI * M_PI * fluid.time());
-        return std::array<double, 3>{{u, 0., 0.}};
-      }));
-      std::cout << "start-up Couette n = " << n << ": max error "
-                << errors.back() << std::endl;
+          const double nu = p.viscosity / p.density();
+          errors.push_back(
+            max_error(fluid, [&](const std::array<double, 3> &x) {
+              double u = x[1];
+              for (unsigned int m = 1; m < 200; ++m)
+                u -= 2. * (m % 2 ? 1. : -1.) / (m * M_PI) *
+                     std::sin(m * M_PI * x[1]) *
+                     std::exp(-nu * m * m * M_PI * M_PI * fluid.time());
+              return std::array<double, 3>{{u, 0., 0.}};
+            }));
+          std::cout << "start-up Couette, " << solver << ", n = " << n
+                    << ": max error " << errors.back() << std::endl;
+        }
+      for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+        EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+          << solver << ": " << errors[k] << " -> " << errors[k + 1];
     }
-  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
-    EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
-      << errors[k] << " -> " << errors[k + 1];
 }
 
 TEST(ProjectionStepper, StartUpCouetteFirstOrderInTime)
@@ -144,43 +159,58 @@ TEST(ProjectionStepper, TaylorGreenVortexDecay)
   // u = sin x cos y, v = -cos x sin y in a periodic box of side 2 pi: an
   // exact Navier-Stokes solution decaying as exp(-2 nu t); the pressure
   // balances the convection.
-  std::vector<double> errors;
-  for (const unsigned int n : {8u, 16u, 32u})
+  for (const auto &solver : pressure_solvers)
     {
-      FluidParameters p;
-      p.extent             = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
-      p.n_cells            = {{n, n, 8}};
-      p.imposed_flow       = "periodic box";
-      p.reynolds_number    = 1.;
-      p.time_step          = 1e-3;
-      p.pressure_tolerance = 1e-12;
-      ProjectionStepper fluid(MPI_COMM_WORLD, p);
-      const auto       &l = fluid.layout();
-      for (unsigned int k = 0; k < l.n_points(2); ++k)
-        for (unsigned int j = 0; j < l.n_points(1); ++j)
-          for (unsigned int i = 0; i < l.n_points(0); ++i)
-            {
-              const auto x = fluid.position(i, j, k);
-              fluid.velocity[0][l.index(i, j, k)] =
-                std::sin(x[0]) * std::cos(x[1]);
-              fluid.velocity[1][l.index(i, j, k)] =
-                -std::cos(x[0]) * std::sin(x[1]);
-            }
-      double max_divergence = 0;
-      for (unsigned int step = 0; step < 100; ++step)
-        max_divergence = std::max(max_divergence, fluid.step().divergence);
-      const double decay = std::exp(-2. * p.viscosity / p.density() * fluid.time());
-      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
-        return std::array<double, 3>{{decay * std::sin(x[0]) * std::cos(x[1]),
-                                      -decay * std::cos(x[0]) * std::sin(x[1]),
-                                      0.}};
-      }));
-      std::cout << "Taylor-Green n = " << n << ": max error " << errors.back()
-                << ", max divergence " << max_divergence << std::endl;
+      std::vector<double> errors, divergences;
+      for (const unsigned int n : {8u, 16u, 32u})
+        {
+          FluidParameters p;
+          p.pressure_solver    = solver;
+          p.extent             = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
+          p.n_cells            = {{n, n, 8}};
+          p.imposed_flow       = "periodic box";
+          p.reynolds_number    = 1.;
+          p.time_step          = 1e-3;
+          p.pressure_tolerance = 1e-12;
+          ProjectionStepper fluid(MPI_COMM_WORLD, p);
+          const auto       &l = fluid.layout();
+          for (unsigned int k = 0; k < l.n_points(2); ++k)
+            for (unsigned int j = 0; j < l.n_points(1); ++j)
+              for (unsigned int i = 0; i < l.n_points(0); ++i)
+                {
+                  const auto x = fluid.position(i, j, k);
+                  fluid.velocity[0][l.index(i, j, k)] =
+                    std::sin(x[0]) * std::cos(x[1]);
+                  fluid.velocity[1][l.index(i, j, k)] =
+                    -std::cos(x[0]) * std::sin(x[1]);
+                }
+          double max_divergence = 0;
+          for (unsigned int step = 0; step < 100; ++step)
+            max_divergence = std::max(max_divergence, fluid.step().divergence);
+          divergences.push_back(max_divergence);
+          const double decay =
+            std::exp(-2. * p.viscosity / p.density() * fluid.time());
+          errors.push_back(
+            max_error(fluid, [&](const std::array<double, 3> &x) {
+              return std::array<double, 3>{
+                {decay * std::sin(x[0]) * std::cos(x[1]),
+                 -decay * std::cos(x[0]) * std::sin(x[1]),
+                 0.}};
+            }));
+          std::cout << "Taylor-Green, " << solver << ", n = " << n
+                    << ": max error " << errors.back() << ", max divergence "
+                    << max_divergence << std::endl;
+        }
+      for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+        EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+          << solver << ": " << errors[k] << " -> " << errors[k + 1];
+      // What the approximate projection leaves: measured 9.4e-4, 2.8e-4,
+      // 7.5e-5 (order 1.7, 1.9) for both discretizations.
+      EXPECT_LT(divergences.back(), 1e-4) << solver;
+      for (unsigned int k = 0; k + 1 < divergences.size(); ++k)
+        EXPECT_GT(std::log2(divergences[k] / divergences[k + 1]), 1.6)
+          << solver;
     }
-  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
-    EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
-      << errors[k] << " -> " << errors[k + 1];
 }
 
 TEST(ProjectionStepper, TooLargeTimeStepIsRefused)

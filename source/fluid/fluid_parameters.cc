@@ -66,6 +66,15 @@ namespace Capsule
                       Patterns::Double(0.),
                       "Simulated time at which the run stops, in units of "
                       "1/gamma_dot.");
+    prm.declare_entry("Pressure solver",
+                      "finite difference",
+                      Patterns::Selection("finite difference|finite element"),
+                      "Discretization of the pressure projection, both on the "
+                      "grid vertices and solved by CG with ML AMG: finite "
+                      "difference (7-point Laplacian, central divergence and "
+                      "gradient; uniform grids) or finite element (Q1 "
+                      "stiffness, weak divergence, lumped-mass gradient; "
+                      "works with hanging nodes).");
     prm.declare_entry("Pressure tolerance",
                       "1e-8",
                       Patterns::Double(1e-14, 1e-2),
@@ -80,12 +89,12 @@ namespace Capsule
   FluidParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Fluid");
-    const auto e =
-      Utilities::string_to_double(Utilities::split_string_list(prm.get("Box extent")));
+    const auto e = Utilities::string_to_double(
+      Utilities::split_string_list(prm.get("Box extent")));
     const auto n =
       Utilities::string_to_int(Utilities::split_string_list(prm.get("Cells")));
-    const auto b =
-      Utilities::string_to_double(Utilities::split_string_list(prm.get("Body force")));
+    const auto b = Utilities::string_to_double(
+      Utilities::split_string_list(prm.get("Body force")));
     for (unsigned int d = 0; d < 3; ++d)
       {
         extent[d]     = e[d];
@@ -98,13 +107,17 @@ namespace Capsule
     viscosity          = prm.get_double("Viscosity");
     time_step          = prm.get_double("Time step");
     end_time           = prm.get_double("End time");
+    pressure_solver    = prm.get("Pressure solver");
     pressure_tolerance = prm.get_double("Pressure tolerance");
     prm.leave_subsection();
 
     const auto positive = [](const char *entry, const double value) {
       if (!(value > 0))
-        throw InputError(ParameterReader::entry_error(
-          "Fluid", entry, "must be positive, not " + std::to_string(value) + "."));
+        throw InputError(ParameterReader::entry_error("Fluid",
+                                                      entry,
+                                                      "must be positive, not " +
+                                                        std::to_string(value) +
+                                                        "."));
     };
     for (const double l : extent)
       positive("Box extent", l);

@@ -1,8 +1,8 @@
-#include <deal.II/lac/affine_constraints.h>
-
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
 #include <capsule/fluid/projection_stepper.h>
+
+#include <deal.II/lac/affine_constraints.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,7 +41,8 @@ namespace Capsule
       if (u_max == 0)
         return p;
       const double limit =
-        std::min(h_min / u_max, 2. * p.viscosity / (p.density() * u_max * u_max));
+        std::min(h_min / u_max,
+                 2. * p.viscosity / (p.density() * u_max * u_max));
       if (p.time_step > limit)
         {
           std::ostringstream message;
@@ -70,7 +71,10 @@ namespace Capsule
                      parameters.periodic())
     , lattice(parameters.n_cells, parameters.periodic(), spacing_of(parameters))
     , adi(lattice)
-    , fd_pressure(cartesian_grid)
+    , projection(PressureProjection::create(parameters.pressure_solver,
+                                            cartesian_grid,
+                                            lattice,
+                                            parameters.pressure_tolerance))
     , timer_output(communicator,
                    std::cout,
                    TimerOutput::never,
@@ -84,7 +88,6 @@ namespace Capsule
         force[c].assign(n, parameters.body_force[c]);
       }
     pressure.assign(n, 0.);
-    point_values.assign(n, 0.);
     density.assign(n, reference_density);
     viscosity.assign(n, parameters.viscosity);
     on_wall.assign(n, 0);
@@ -102,36 +105,6 @@ namespace Capsule
             for (unsigned int c = 0; c < 3; ++c)
               velocity[c][p] = u[c];
           }
-
-    // DoF <-> lattice maps, and the gather pattern of the pressure.
-    const IndexSet &owned = cartesian_grid.locally_owned_dofs();
-    for (const auto dof : owned)
-      {
-        auto ijk = cartesian_grid.lattice_index(dof);
-        for (unsigned int d = 0; d < 3; ++d)
-          if (lattice.is_periodic(d))
-            ijk[d] %= lattice.n_points(d); // the copy at n is point 0
-        const std::size_t p = lattice.index(ijk[0], ijk[1], ijk[2]);
-        owned_point.push_back(p);
-        if (!cartesian_grid.constraints().is_constrained(dof))
-          owned_unconstrained.push_back(dof);
-      }
-    std::vector<std::size_t> my_points;
-    for (const auto dof : owned_unconstrained)
-      my_points.push_back(
-        owned_point[owned.index_within_set(dof)]);
-    const auto all_points =
-      Utilities::MPI::all_gather(communicator, my_points);
-    for (const auto &points : all_points)
-      {
-        gather_offsets.push_back(gathered_point.size());
-        gather_counts.push_back(points.size());
-        gathered_point.insert(gathered_point.end(), points.begin(), points.end());
-      }
-    send_buffer.resize(my_points.size());
-    receive_buffer.resize(gathered_point.size());
-    rhs.reinit(owned, communicator);
-    phi.reinit(owned, communicator);
   }
 
 
@@ -162,25 +135,12 @@ namespace Capsule
 
 
 
-  std::size_t
-  ProjectionStepper::neighbour(const std::array<unsigned int, 3> &ijk,
-                               const unsigned int                 d,
-                               const int                          step) const
-  {
-    std::array<unsigned int, 3> q = ijk;
-    const int n = lattice.n_points(d);
-    q[d]        = static_cast<unsigned int>((int(ijk[d]) + step + n) % n);
-    return lattice.index(q[0], q[1], q[2]);
-  }
-
-
-
   void
   ProjectionStepper::predictor(const double dt)
   {
-    const auto  &u   = velocity;
-    const auto  &rho = density;
-    const auto  &mu  = viscosity;
+    const auto           &u   = velocity;
+    const auto           &rho = density;
+    const auto           &mu  = viscosity;
     std::array<double, 3> inv_h;
     for (unsigned int d = 0; d < 3; ++d)
       inv_h[d] = 1. / lattice.spacing(d);
@@ -200,8 +160,8 @@ namespace Capsule
             std::array<std::size_t, 3>        plus, minus;
             for (unsigned int d = 0; d < 3; ++d)
               {
-                plus[d]  = neighbour(ijk, d, 1);
-                minus[d] = neighbour(ijk, d, -1);
+                plus[d]  = lattice.neighbour(ijk, d, 1);
+                minus[d] = lattice.neighbour(ijk, d, -1);
               }
             for (unsigned int c = 0; c < 3; ++c)
               {
@@ -222,48 +182,17 @@ namespace Capsule
                     const auto mixed = [&](const int s) {
                       std::array<unsigned int, 3> q = ijk;
                       const int                   n = lattice.n_points(d);
-                      q[d] = static_cast<unsigned int>((int(ijk[d]) + s + n) % n);
+                      q[d] =
+                        static_cast<unsigned int>((int(ijk[d]) + s + n) % n);
                       return mu[lattice.index(q[0], q[1], q[2])] * 0.5 *
                              inv_h[c] *
-                             (u[d][neighbour(q, c, 1)] - u[d][neighbour(q, c, -1)]);
+                             (u[d][lattice.neighbour(q, c, 1)] -
+                              u[d][lattice.neighbour(q, c, -1)]);
                     };
                     rate += 0.5 * inv_h[d] * (mixed(1) - mixed(-1));
                   }
                 u_star[c][p] = u[c][p] + dt * rate / rho[p];
               }
-          }
-  }
-
-
-
-  void
-  ProjectionStepper::divergence(const std::array<std::vector<double>, 3> &u,
-                                std::vector<double> &div) const
-  {
-    for (unsigned int k = 0; k < lattice.n_points(2); ++k)
-      for (unsigned int j = 0; j < lattice.n_points(1); ++j)
-        for (unsigned int i = 0; i < lattice.n_points(0); ++i)
-          {
-            const std::array<unsigned int, 3> ijk = {{i, j, k}};
-            const std::size_t                 p   = lattice.index(i, j, k);
-            double                            sum = 0;
-            for (unsigned int d = 0; d < 3; ++d)
-              {
-                const double h = lattice.spacing(d);
-                if (lattice.is_periodic(d))
-                  sum += (u[d][neighbour(ijk, d, 1)] -
-                          u[d][neighbour(ijk, d, -1)]) /
-                         (2. * h);
-                else if (ijk[d] == 0)
-                  sum += (u[d][neighbour(ijk, d, 1)] - u[d][p]) / h;
-                else if (ijk[d] + 1 == lattice.n_points(d))
-                  sum += (u[d][p] - u[d][neighbour(ijk, d, -1)]) / h;
-                else
-                  sum += (u[d][neighbour(ijk, d, 1)] -
-                          u[d][neighbour(ijk, d, -1)]) /
-                         (2. * h);
-              }
-            div[p] = sum;
           }
   }
 
@@ -284,48 +213,11 @@ namespace Capsule
         adi.apply(c, dt, density.data(), viscosity.data(), u_star[c].data());
     }
     {
-      TimerOutput::Scope scope(timer_output, "pressure");
-      divergence(u_star, point_values);
-      const auto &owned = cartesian_grid.locally_owned_dofs();
-      unsigned int n = 0;
-      for (const auto dof : owned)
-        rhs[dof] = -reference_density / dt * point_values[owned_point[n++]];
-      rhs.compress(VectorOperation::insert);
+      TimerOutput::Scope scope(timer_output, "pressure and correction");
       report.pressure_iterations =
-        fd_pressure.solve(rhs, phi, parameters.pressure_tolerance);
-
-      for (unsigned int m = 0; m < owned_unconstrained.size(); ++m)
-        send_buffer[m] = phi[owned_unconstrained[m]];
-      MPI_Allgatherv(send_buffer.data(),
-                     send_buffer.size(),
-                     MPI_DOUBLE,
-                     receive_buffer.data(),
-                     gather_counts.data(),
-                     gather_offsets.data(),
-                     MPI_DOUBLE,
-                     cartesian_grid.get_communicator());
-      for (std::size_t m = 0; m < gathered_point.size(); ++m)
-        pressure[gathered_point[m]] = receive_buffer[m];
-    }
-    {
-      TimerOutput::Scope scope(timer_output, "correction");
-      const double       factor = dt / reference_density;
-      for (unsigned int k = 0; k < lattice.n_points(2); ++k)
-        for (unsigned int j = 0; j < lattice.n_points(1); ++j)
-          for (unsigned int i = 0; i < lattice.n_points(0); ++i)
-            {
-              const std::size_t p = lattice.index(i, j, k);
-              for (unsigned int c = 0; c < 3; ++c)
-                velocity[c][p] = u_star[c][p];
-              if (on_wall[p])
-                continue;
-              const std::array<unsigned int, 3> ijk = {{i, j, k}};
-              for (unsigned int c = 0; c < 3; ++c)
-                velocity[c][p] -= factor *
-                                  (pressure[neighbour(ijk, c, 1)] -
-                                   pressure[neighbour(ijk, c, -1)]) /
-                                  (2. * lattice.spacing(c));
-            }
+        projection->project(dt, reference_density, on_wall, u_star, pressure);
+      for (unsigned int c = 0; c < 3; ++c)
+        velocity[c].swap(u_star[c]);
     }
     current_time += dt;
     report.divergence = max_divergence();
@@ -335,15 +227,9 @@ namespace Capsule
 
 
   double
-  ProjectionStepper::max_divergence() const
+  ProjectionStepper::max_divergence()
   {
-    std::vector<double> div(lattice.size());
-    divergence(velocity, div);
-    double max = 0;
-    for (std::size_t p = 0; p < div.size(); ++p)
-      if (!on_wall[p])
-        max = std::max(max, std::abs(div[p]));
-    return max;
+    return projection->max_divergence(velocity, on_wall);
   }
 
 

@@ -33,11 +33,13 @@ namespace Capsule
     std::string imposed_flow = "simple shear";
     double      shear_rate   = 1.;
     /** Body force per volume (the "channel" drive). */
-    std::array<double, 3> body_force = {{0., 0., 0.}};
+    std::array<double, 3> body_force      = {{0., 0., 0.}};
     double                reynolds_number = 0.1;
     double                viscosity       = 1.;
     double                time_step       = 5e-4;
     double                end_time        = 1.;
+    /** "finite difference" or "finite element". */
+    std::string pressure_solver = "finite difference";
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;
 

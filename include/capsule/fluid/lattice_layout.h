@@ -42,6 +42,19 @@ namespace Capsule
       return i + std::size_t(points[0]) * (j + std::size_t(points[1]) * k);
     }
 
+    /** Index of the point @p step points from (i, j, k) along direction
+     * @p d, wrapped on periodic directions (the caller keeps wall
+     * directions in range). */
+    std::size_t
+    neighbour(std::array<unsigned int, 3> ijk,
+              const unsigned int          d,
+              const int                   step) const
+    {
+      const int n = points[d];
+      ijk[d]      = static_cast<unsigned int>((int(ijk[d]) + step + n) % n);
+      return index(ijk[0], ijk[1], ijk[2]);
+    }
+
     /** Distance between neighbouring entries along direction @p d. */
     std::size_t
     stride(const unsigned int d) const

@@ -1,0 +1,55 @@
+#ifndef capsule_fluid_pressure_projection_h
+#define capsule_fluid_pressure_projection_h
+
+#include <capsule/fluid/cartesian_grid.h>
+#include <capsule/fluid/lattice_layout.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * The pressure half of the projection step (paper eqs. 16-17): from the
+   * predicted velocity u*, solve -div grad phi = -(rho/dt) div u* and set
+   * u = u* - (dt/rho) grad phi at the points off the walls. The
+   * discretizations of div, grad and the Laplacian differ between the
+   * implementations; velocity and pressure share the grid vertices, so each
+   * is an approximate projection and max_divergence() measures what is left
+   * in its own discrete divergence.
+   */
+  class PressureProjection
+  {
+  public:
+    virtual ~PressureProjection() = default;
+
+    /**
+     * Projects @p u (lattice arrays; in: u*, out: corrected) and writes phi
+     * into @p pressure. @p on_wall marks the Dirichlet points. Returns the
+     * CG iteration count.
+     */
+    virtual unsigned int
+    project(double                              dt,
+            double                              density,
+            const std::vector<unsigned char>   &on_wall,
+            std::array<std::vector<double>, 3> &u,
+            std::vector<double>                &pressure) = 0;
+
+    /** Max |div u| over the points off the walls. */
+    virtual double
+    max_divergence(const std::array<std::vector<double>, 3> &u,
+                   const std::vector<unsigned char>         &on_wall) = 0;
+
+    /** "finite difference" or "finite element". Add a discretization here
+     * (one file and one line). */
+    static std::unique_ptr<PressureProjection>
+    create(const std::string   &name,
+           const CartesianGrid &grid,
+           const LatticeLayout &layout,
+           double               relative_tolerance);
+  };
+} // namespace Capsule
+
+#endif

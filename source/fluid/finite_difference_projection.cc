@@ -1,0 +1,102 @@
+#include <capsule/fluid/finite_difference_projection.h>
+
+#include <cmath>
+
+namespace Capsule
+{
+  FiniteDifferenceProjection::FiniteDifferenceProjection(
+    const CartesianGrid &grid,
+    const LatticeLayout &layout,
+    const double         relative_tolerance)
+    : layout(layout)
+    , laplacian(grid)
+    , transfer(grid, layout)
+    , tolerance(relative_tolerance)
+    , point_values(layout.size())
+    , rhs(grid.locally_owned_dofs(), grid.get_communicator())
+    , phi(rhs)
+  {}
+
+
+
+  void
+  FiniteDifferenceProjection::divergence(
+    const std::array<std::vector<double>, 3> &u,
+    std::vector<double>                      &div) const
+  {
+    for (unsigned int k = 0; k < layout.n_points(2); ++k)
+      for (unsigned int j = 0; j < layout.n_points(1); ++j)
+        for (unsigned int i = 0; i < layout.n_points(0); ++i)
+          {
+            const std::array<unsigned int, 3> ijk = {{i, j, k}};
+            const std::size_t                 p   = layout.index(i, j, k);
+            double                            sum = 0;
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                const double h     = layout.spacing(d);
+                const bool   first = !layout.is_periodic(d) && ijk[d] == 0;
+                const bool   last =
+                  !layout.is_periodic(d) && ijk[d] + 1 == layout.n_points(d);
+                // Half dual cells on the walls: one-sided differences.
+                if (first)
+                  sum += (u[d][layout.neighbour(ijk, d, 1)] - u[d][p]) / h;
+                else if (last)
+                  sum += (u[d][p] - u[d][layout.neighbour(ijk, d, -1)]) / h;
+                else
+                  sum += (u[d][layout.neighbour(ijk, d, 1)] -
+                          u[d][layout.neighbour(ijk, d, -1)]) /
+                         (2. * h);
+              }
+            div[p] = sum;
+          }
+  }
+
+
+
+  unsigned int
+  FiniteDifferenceProjection::project(const double                      dt,
+                                      const double                      density,
+                                      const std::vector<unsigned char> &on_wall,
+                                      std::array<std::vector<double>, 3> &u,
+                                      std::vector<double> &pressure)
+  {
+    divergence(u, point_values);
+    for (auto &v : point_values)
+      v *= -density / dt;
+    transfer.to_dofs(point_values, rhs);
+    const unsigned int iterations = laplacian.solve(rhs, phi, tolerance);
+    transfer.to_lattice(phi, pressure);
+
+    const double factor = dt / density;
+    for (unsigned int k = 0; k < layout.n_points(2); ++k)
+      for (unsigned int j = 0; j < layout.n_points(1); ++j)
+        for (unsigned int i = 0; i < layout.n_points(0); ++i)
+          {
+            const std::size_t p = layout.index(i, j, k);
+            if (on_wall[p])
+              continue;
+            const std::array<unsigned int, 3> ijk = {{i, j, k}};
+            for (unsigned int c = 0; c < 3; ++c)
+              u[c][p] -= factor *
+                         (pressure[layout.neighbour(ijk, c, 1)] -
+                          pressure[layout.neighbour(ijk, c, -1)]) /
+                         (2. * layout.spacing(c));
+          }
+    return iterations;
+  }
+
+
+
+  double
+  FiniteDifferenceProjection::max_divergence(
+    const std::array<std::vector<double>, 3> &u,
+    const std::vector<unsigned char>         &on_wall)
+  {
+    divergence(u, point_values);
+    double max = 0;
+    for (std::size_t p = 0; p < point_values.size(); ++p)
+      if (!on_wall[p])
+        max = std::max(max, std::abs(point_values[p]));
+    return max;
+  }
+} // namespace Capsule

@@ -1,0 +1,26 @@
+#include <capsule/fluid/finite_difference_projection.h>
+#include <capsule/fluid/finite_element_projection.h>
+#include <capsule/fluid/pressure_projection.h>
+
+#include <stdexcept>
+
+namespace Capsule
+{
+  std::unique_ptr<PressureProjection>
+  PressureProjection::create(const std::string   &name,
+                             const CartesianGrid &grid,
+                             const LatticeLayout &layout,
+                             const double         relative_tolerance)
+  {
+    if (name == "finite difference")
+      return std::make_unique<FiniteDifferenceProjection>(grid,
+                                                          layout,
+                                                          relative_tolerance);
+    if (name == "finite element")
+      return std::make_unique<FiniteElementProjection>(grid,
+                                                       layout,
+                                                       relative_tolerance);
+    throw std::logic_error("PressureProjection::create: <" + name +
+                           "> is in the parameter pattern but not here.");
+  }
+} // namespace Capsule
