@@ -9,9 +9,15 @@
 
 using namespace Capsule;
 
-TEST(ProjectionStepperMpi, ParallelEqualsSerial)
+class ProjectionStepperMpi
+  : public ::testing::TestWithParam<std::pair<std::string, std::string>>
+{};
+
+TEST_P(ProjectionStepperMpi, ParallelEqualsSerial)
 {
   FluidParameters p;
+  p.pressure_solver    = GetParam().first;
+  p.viscous_solver     = GetParam().second;
   p.extent             = {{2., 2., 1.}};
   p.n_cells            = {{16, 16, 8}};
   p.reynolds_number    = 1.;
@@ -27,10 +33,10 @@ TEST(ProjectionStepperMpi, ParallelEqualsSerial)
     for (unsigned int j = 1; j + 1 < l.n_points(1); ++j)
       for (unsigned int i = 0; i < l.n_points(0); ++i)
         {
-          const auto   x = parallel.position(i, j, k);
-          const double bump =
-            0.3 * std::sin(M_PI * x[0]) * std::cos(0.5 * M_PI * x[1]) *
-            std::sin(2 * M_PI * x[2]);
+          const auto   x    = parallel.position(i, j, k);
+          const double bump = 0.3 * std::sin(M_PI * x[0]) *
+                              std::cos(0.5 * M_PI * x[1]) *
+                              std::sin(2 * M_PI * x[2]);
           parallel.velocity[1][l.index(i, j, k)] = bump;
           serial.velocity[1][l.index(i, j, k)]   = bump;
         }
@@ -43,11 +49,19 @@ TEST(ProjectionStepperMpi, ParallelEqualsSerial)
   for (unsigned int c = 0; c < 3; ++c)
     for (std::size_t n = 0; n < l.size(); ++n)
       {
-        difference = std::max(difference,
-                              std::abs(parallel.velocity[c][n] -
-                                       serial.velocity[c][n]));
+        difference =
+          std::max(difference,
+                   std::abs(parallel.velocity[c][n] - serial.velocity[c][n]));
         size = std::max(size, std::abs(serial.velocity[c][n]));
       }
   EXPECT_LT(difference, 1e-9 * size);
   EXPECT_GT(size, 0.5);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+  AllSolvers,
+  ProjectionStepperMpi,
+  ::testing::Values(std::make_pair("finite difference", "ADI"),
+                    std::make_pair("finite element", "ADI"),
+                    std::make_pair("finite difference", "implicit"),
+                    std::make_pair("finite element", "implicit")));

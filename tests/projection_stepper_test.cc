@@ -50,23 +50,75 @@ const std::vector<std::string> pressure_solvers = {"finite difference",
 
 TEST(ProjectionStepper, SteadyCouetteIsKeptToRoundOff)
 {
-  for (const auto &solver : pressure_solvers)
+  for (const auto &[solver, viscous] :
+       std::vector<std::pair<std::string, std::string>>{
+         {"finite difference", "ADI"},
+         {"finite element", "ADI"},
+         {"finite difference", "implicit"},
+         {"finite element", "implicit"}})
     {
       FluidParameters p = shear_box(16);
       p.pressure_solver = solver;
+      p.viscous_solver  = viscous;
       ProjectionStepper fluid(MPI_COMM_WORLD, p);
       for (unsigned int n = 0; n < 100; ++n)
         {
           const auto report = fluid.step();
-          EXPECT_LT(report.divergence, 1e-12) << solver;
+          EXPECT_LT(report.divergence, 1e-12) << solver << ", " << viscous;
         }
       EXPECT_LT(max_error(fluid,
                           [](const std::array<double, 3> &x) {
                             return std::array<double, 3>{{x[1], 0., 0.}};
                           }),
                 1e-12)
-        << solver;
+        << solver << ", " << viscous;
     }
+}
+
+TEST(ProjectionStepper, AdiAndImplicitAgreeToFirstOrderInTime)
+{
+  // A 3D flow (Taylor-Green modes in x-y plus a z shear wave) where the ADI
+  // splitting error is non-zero: the ADI - implicit difference after a fixed
+  // time must halve with the time step.
+  const auto run = [](const std::string &viscous, const double dt) {
+    FluidParameters p;
+    p.extent             = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
+    p.n_cells            = {{16, 16, 16}};
+    p.imposed_flow       = "periodic box";
+    p.reynolds_number    = 0.2;
+    p.time_step          = dt;
+    p.viscous_solver     = viscous;
+    p.pressure_tolerance = 1e-12;
+    ProjectionStepper fluid(MPI_COMM_SELF, p);
+    const auto       &l = fluid.layout();
+    for (unsigned int k = 0; k < l.n_points(2); ++k)
+      for (unsigned int j = 0; j < l.n_points(1); ++j)
+        for (unsigned int i = 0; i < l.n_points(0); ++i)
+          {
+            const auto x = fluid.position(i, j, k);
+            const auto n = l.index(i, j, k);
+            fluid.velocity[0][n] =
+              std::sin(x[0]) * std::cos(x[1]) + std::sin(x[2]) * std::cos(x[1]);
+            fluid.velocity[1][n] = -std::cos(x[0]) * std::sin(x[1]);
+          }
+    while (fluid.time() < 0.2 - 1e-12)
+      fluid.step();
+    return fluid.velocity[0];
+  };
+  std::vector<double> differences;
+  for (const double dt : {0.02, 0.01, 0.005})
+    {
+      const auto adi      = run("ADI", dt);
+      const auto implicit = run("implicit", dt);
+      double     max      = 0;
+      for (std::size_t n = 0; n < adi.size(); ++n)
+        max = std::max(max, std::abs(adi[n] - implicit[n]));
+      differences.push_back(max);
+      std::cout << "ADI - implicit, dt = " << dt << ": " << max << std::endl;
+    }
+  EXPECT_GT(differences[0], 1e-6); // the splitting error is really there
+  for (unsigned int k = 0; k + 1 < differences.size(); ++k)
+    EXPECT_GT(std::log2(differences[k] / differences[k + 1]), 0.9);
 }
 
 TEST(ProjectionStepper, StartUpCouetteConvergesAtSecondOrderInSpace)

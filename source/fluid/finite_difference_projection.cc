@@ -63,9 +63,9 @@ namespace Capsule
     divergence(u, point_values);
     for (auto &v : point_values)
       v *= -density / dt;
-    transfer.to_dofs(point_values, rhs);
+    transfer.to_dofs(point_values.data(), rhs);
     const unsigned int iterations = laplacian.solve(rhs, phi, tolerance);
-    transfer.to_lattice(phi, pressure);
+    transfer.to_lattice(phi, pressure.data());
 
     const double factor = dt / density;
     for (unsigned int k = 0; k < layout.n_points(2); ++k)

@@ -130,7 +130,7 @@ namespace Capsule
     weak = 0;
     for (unsigned int d = 0; d < 3; ++d)
       {
-        transfer.to_dofs(u[d], component);
+        transfer.to_dofs(u[d].data(), component);
         weak_derivative[d].vmult_add(weak, component);
       }
   }
@@ -158,14 +158,14 @@ namespace Capsule
     cg.solve(stiffness, phi, weak, amg);
     pinned_constraints.distribute(phi);
     phi.add(-(phi * lumped_mass) / lumped_mass.l1_norm());
-    transfer.to_lattice(phi, pressure);
+    transfer.to_lattice(phi, pressure.data());
 
     const double factor = dt / density;
     for (unsigned int d = 0; d < 3; ++d)
       {
         weak_derivative[d].vmult(component, phi);
         component.scale(inverse_mass);
-        transfer.to_lattice(component, point_values);
+        transfer.to_lattice(component, point_values.data());
         for (std::size_t p = 0; p < point_values.size(); ++p)
           if (!on_wall[p])
             u[d][p] -= factor * point_values[p];
@@ -182,7 +182,7 @@ namespace Capsule
   {
     weak_divergence(u);
     weak.scale(inverse_mass);
-    transfer.to_lattice(weak, point_values);
+    transfer.to_lattice(weak, point_values.data());
     double max = 0;
     for (std::size_t p = 0; p < point_values.size(); ++p)
       if (!on_wall[p])

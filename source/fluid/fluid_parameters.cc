@@ -66,6 +66,13 @@ namespace Capsule
                       Patterns::Double(0.),
                       "Simulated time at which the run stops, in units of "
                       "1/gamma_dot.");
+    prm.declare_entry("Viscous solver",
+                      "ADI",
+                      Patterns::Selection("ADI|implicit"),
+                      "Implicit part of the viscous term: ADI (three "
+                      "tridiagonal line sweeps z, y, x, paper eq. 19), or "
+                      "implicit (the same operator unsplit, one CG solve per "
+                      "component on an assembled matrix).");
     prm.declare_entry("Pressure solver",
                       "finite difference",
                       Patterns::Selection("finite difference|finite element"),
@@ -107,6 +114,7 @@ namespace Capsule
     viscosity          = prm.get_double("Viscosity");
     time_step          = prm.get_double("Time step");
     end_time           = prm.get_double("End time");
+    viscous_solver     = prm.get("Viscous solver");
     pressure_solver    = prm.get("Pressure solver");
     pressure_tolerance = prm.get_double("Pressure tolerance");
     prm.leave_subsection();

@@ -40,7 +40,7 @@ namespace Capsule
 
 
   void
-  LatticeTransfer::to_dofs(const std::vector<double>     &lattice,
+  LatticeTransfer::to_dofs(const double                  *lattice,
                            TrilinosWrappers::MPI::Vector &vector) const
   {
     unsigned int n = 0;
@@ -53,7 +53,7 @@ namespace Capsule
 
   void
   LatticeTransfer::to_lattice(const TrilinosWrappers::MPI::Vector &vector,
-                              std::vector<double>                 &lattice)
+                              double                              *lattice)
   {
     for (unsigned int m = 0; m < owned_unconstrained.size(); ++m)
       send[m] = vector[owned_unconstrained[m]];

@@ -105,6 +105,21 @@ namespace Capsule
             for (unsigned int c = 0; c < 3; ++c)
               velocity[c][p] = u[c];
           }
+    if (parameters.viscous_solver == "implicit")
+      implicit_viscous =
+        std::make_unique<ImplicitViscousStep>(cartesian_grid, lattice);
+    update_material();
+  }
+
+
+
+  void
+  ProjectionStepper::update_material()
+  {
+    if (implicit_viscous)
+      implicit_viscous->assemble(parameters.time_step,
+                                 density.data(),
+                                 viscosity.data());
   }
 
 
@@ -208,9 +223,12 @@ namespace Capsule
       predictor(dt);
     }
     {
-      TimerOutput::Scope scope(timer_output, "ADI sweeps");
+      TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
       for (unsigned int c = 0; c < 3; ++c)
-        adi.apply(c, dt, density.data(), viscosity.data(), u_star[c].data());
+        if (implicit_viscous)
+          implicit_viscous->apply(c, u_star[c].data());
+        else
+          adi.apply(c, dt, density.data(), viscosity.data(), u_star[c].data());
     }
     {
       TimerOutput::Scope scope(timer_output, "pressure and correction");

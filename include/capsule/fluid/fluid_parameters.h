@@ -38,6 +38,8 @@ namespace Capsule
     double                viscosity       = 1.;
     double                time_step       = 5e-4;
     double                end_time        = 1.;
+    /** "ADI" or "implicit". */
+    std::string viscous_solver = "ADI";
     /** "finite difference" or "finite element". */
     std::string pressure_solver = "finite difference";
     /** Relative tolerance of the pressure CG solve. */

@@ -24,13 +24,13 @@ namespace Capsule
     /** Owned entries of @p vector from the lattice (periodic copies take
      * the value of point 0). */
     void
-    to_dofs(const std::vector<double>             &lattice,
+    to_dofs(const double                          *lattice,
             dealii::TrilinosWrappers::MPI::Vector &vector) const;
 
     /** The lattice from the owned, unconstrained entries of every rank. */
     void
     to_lattice(const dealii::TrilinosWrappers::MPI::Vector &vector,
-               std::vector<double>                         &lattice);
+               double                                      *lattice);
 
   private:
     MPI_Comm communicator;

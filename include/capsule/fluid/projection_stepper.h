@@ -4,6 +4,7 @@
 #include <capsule/fluid/adi_viscous_step.h>
 #include <capsule/fluid/cartesian_grid.h>
 #include <capsule/fluid/fluid_parameters.h>
+#include <capsule/fluid/implicit_viscous_step.h>
 #include <capsule/fluid/lattice_layout.h>
 #include <capsule/fluid/pressure_projection.h>
 
@@ -20,7 +21,8 @@ namespace Capsule
    * 1. predictor: rho u**** = rho u^n + dt [-div(rho u u) + f + D_mixed(u^n)]
    *    with conservative central convection and the mixed viscous
    *    derivatives, explicit;
-   * 2. ADI sweeps z, y, x (AdiViscousStep) for the double derivatives;
+   * 2. the double derivatives implicitly: ADI sweeps z, y, x
+   *    (AdiViscousStep) or the unsplit ImplicitViscousStep;
    * 3.-4. pressure Poisson -Lap phi = -(rho_c/dt) div u* and correction
    *    u = u* - (dt/rho_c) grad phi off the walls, by the PressureProjection
    *    the parameters name (finite difference or finite element). phi is
@@ -48,6 +50,11 @@ namespace Capsule
      * state. Throws InputError, before building anything, if the time step
      * exceeds the explicit convective limits of the imposed flow. */
     ProjectionStepper(MPI_Comm communicator, const FluidParameters &parameters);
+
+    /** To be called after changing #density or #viscosity: the implicit
+     * viscous matrices are re-assembled (ADI needs nothing). */
+    void
+    update_material();
 
     /** Advances by the parameters' time step. */
     StepReport
@@ -95,14 +102,16 @@ namespace Capsule
     void
     predictor(double dt);
 
-    const FluidParameters               parameters;
-    const double                        reference_density;
-    CartesianGrid                       cartesian_grid;
-    LatticeLayout                       lattice;
-    AdiViscousStep                      adi;
-    std::unique_ptr<PressureProjection> projection;
-    dealii::TimerOutput                 timer_output;
-    double                              current_time = 0;
+    const FluidParameters parameters;
+    const double          reference_density;
+    CartesianGrid         cartesian_grid;
+    LatticeLayout         lattice;
+    AdiViscousStep        adi;
+    /** Only with Viscous solver = implicit. */
+    std::unique_ptr<ImplicitViscousStep> implicit_viscous;
+    std::unique_ptr<PressureProjection>  projection;
+    dealii::TimerOutput                  timer_output;
+    double                               current_time = 0;
 
     /** 1 on the wall (Dirichlet) points. */
     std::vector<unsigned char>         on_wall;
