@@ -128,28 +128,43 @@ namespace Capsule
 
 
 
+  void
+  FiniteDifferencePressure::right_hand_side(
+    const TrilinosWrappers::MPI::Vector &f,
+    TrilinosWrappers::MPI::Vector       &b) const
+  {
+    // b = V (f - mean_V(f)): consistent with the constant null space.
+    b = f;
+    b.scale(volume);
+    const double mean = b.mean_value() * b.size() / volume.l1_norm();
+    b.add(-mean, volume);
+    if (b.in_local_range(pinned))
+      b[pinned] = 0.;
+    b.compress(VectorOperation::insert);
+  }
+
+
+
+  void
+  FiniteDifferencePressure::normalize(TrilinosWrappers::MPI::Vector &p) const
+  {
+    p.scale(ones);
+    const double p_mean = (p * volume) / volume.l1_norm();
+    p.add(-p_mean, ones);
+  }
+
+
+
   unsigned int
   FiniteDifferencePressure::solve(const TrilinosWrappers::MPI::Vector &f,
                                   TrilinosWrappers::MPI::Vector       &p,
                                   const double relative_tolerance)
   {
-    // rhs = V (f - mean_V(f)): consistent with the constant null space.
-    rhs = f;
-    rhs.scale(volume);
-    const double mean = rhs.mean_value() * rhs.size() / volume.l1_norm();
-    rhs.add(-mean, volume);
-    if (rhs.in_local_range(pinned))
-      rhs[pinned] = 0.;
-    rhs.compress(VectorOperation::insert);
-
+    right_hand_side(f, rhs);
     SolverControl control(1000, relative_tolerance * rhs.l2_norm());
     SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
     cg.solve(laplacian, p, rhs, amg);
-
-    // Zero volume-weighted mean, copies zeroed (filled by distribute()).
-    p.scale(ones);
-    const double p_mean = (p * volume) / volume.l1_norm();
-    p.add(-p_mean, ones);
+    normalize(p);
     return control.last_step();
   }
 } // namespace Capsule

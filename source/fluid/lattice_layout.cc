@@ -1,5 +1,7 @@
 #include <capsule/fluid/lattice_layout.h>
 
+#include <cmath>
+
 namespace Capsule
 {
   LatticeLayout::LatticeLayout(const std::array<unsigned int, 3> &n_cells,
@@ -10,5 +12,22 @@ namespace Capsule
   {
     for (unsigned int d = 0; d < 3; ++d)
       points[d] = periodic[d] ? n_cells[d] : n_cells[d] + 1;
+  }
+
+
+
+  double
+  LatticeLayout::checkerboard(const double *field) const
+  {
+    double alternating = 0, total = 0;
+    for (unsigned int k = 0; k < points[2]; ++k)
+      for (unsigned int j = 0; j < points[1]; ++j)
+        for (unsigned int i = 0; i < points[0]; ++i)
+          {
+            const double f = field[index(i, j, k)];
+            alternating += ((i + j + k) % 2 ? -f : f);
+            total += std::abs(f);
+          }
+    return total > 0 ? std::abs(alternating) / total : 0.;
   }
 } // namespace Capsule

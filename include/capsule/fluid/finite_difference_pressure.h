@@ -43,6 +43,17 @@ namespace Capsule
           dealii::TrilinosWrappers::MPI::Vector       &p,
           double                                       relative_tolerance);
 
+    /** The pinned, volume-weighted, mean-free right-hand side for point
+     * values @p f: what solve() hands to CG with matrix(). */
+    void
+    right_hand_side(const dealii::TrilinosWrappers::MPI::Vector &f,
+                    dealii::TrilinosWrappers::MPI::Vector       &rhs) const;
+
+    /** Zero volume-weighted mean and zero periodic copies: the
+     * normalization of solve()'s result. */
+    void
+    normalize(dealii::TrilinosWrappers::MPI::Vector &p) const;
+
     const dealii::TrilinosWrappers::SparseMatrix &
     matrix() const;
 

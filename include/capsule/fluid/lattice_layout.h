@@ -55,6 +55,15 @@ namespace Capsule
       return index(ijk[0], ijk[1], ijk[2]);
     }
 
+    /**
+     * The share of the odd-even ("checkerboard") mode (-1)^(i+j+k) in a
+     * field: |sum (-1)^(i+j+k) f| / sum |f|. A pressure that decouples on
+     * the collocated grid shows it as a value of order 1; a smooth field
+     * gives almost 0.
+     */
+    double
+    checkerboard(const double *field) const;
+
     /** Distance between neighbouring entries along direction @p d. */
     std::size_t
     stride(const unsigned int d) const
