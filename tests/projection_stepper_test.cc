@@ -265,6 +265,54 @@ TEST(ProjectionStepper, TaylorGreenVortexDecay)
     }
 }
 
+TEST(ProjectionStepper, TwoLayerCouetteWithViscosityJump)
+{
+  // mu1 for y < 0, mu2 for y > 0 between the shear walls (velocity -+1 at
+  // y = -+1): steady piecewise-linear profile with mu1 u'_1 = mu2 u'_2.
+  // First order under refinement (the jump is smeared over one cell; see
+  // adi_viscous_step_test), for both viscous solvers.
+  const double mu1 = 1., mu2 = 4.;
+  const double slope1 = 2. / (1. + mu1 / mu2), slope2 = slope1 * mu1 / mu2;
+  for (const std::string viscous : {"ADI", "implicit"})
+    {
+      std::vector<double> errors;
+      for (const unsigned int n : {8u, 16u, 32u})
+        {
+          FluidParameters p = shear_box(n);
+          p.n_cells         = {{8, n, 8}};
+          p.viscous_solver  = viscous;
+          p.time_step       = 0.02;
+          ProjectionStepper fluid(MPI_COMM_SELF, p);
+          const auto       &l = fluid.layout();
+          for (unsigned int k = 0; k < l.n_points(2); ++k)
+            for (unsigned int j = 0; j < l.n_points(1); ++j)
+              for (unsigned int i = 0; i < l.n_points(0); ++i)
+                {
+                  const double y = fluid.position(i, j, k)[1];
+                  fluid.viscosity[l.index(i, j, k)] = y < 0 ? mu1 :
+                                                      y > 0 ? mu2 :
+                                                              0.5 * (mu1 + mu2);
+                }
+          fluid.update_material();
+          for (unsigned int step = 0; step < 400; ++step)
+            fluid.step();
+          errors.push_back(
+            max_error(fluid, [&](const std::array<double, 3> &x) {
+              const double y = x[1];
+              return std::array<double, 3>{
+                {y < 0 ? -1. + slope1 * (y + 1.) : 1. - slope2 * (1. - y),
+                 0.,
+                 0.}};
+            }));
+          std::cout << "two-layer Couette, " << viscous << ", n = " << n
+                    << ": max error " << errors.back() << std::endl;
+        }
+      EXPECT_LT(errors.back(), 0.03) << viscous;
+      for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+        EXPECT_GT(errors[k] / errors[k + 1], 1.6) << viscous;
+    }
+}
+
 TEST(ProjectionStepper, TooLargeTimeStepIsRefused)
 {
   FluidParameters p = shear_box(16);

@@ -1,0 +1,76 @@
+// Bad fluid input is refused with a message naming the entry and the
+// allowed range, before anything is built.
+#include <capsule/base/input_error.h>
+#include <capsule/fluid/fluid_parameters.h>
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace Capsule;
+
+namespace
+{
+  /** The error message of parsing @p body in subsection Fluid, or "". */
+  std::string
+  error_of(const std::string &body)
+  {
+    dealii::ParameterHandler prm;
+    FluidParameters::declare_parameters(prm);
+    try
+      {
+        prm.parse_input_from_string("subsection Fluid\n" + body + "\nend\n");
+        FluidParameters p;
+        p.parse_parameters(prm);
+      }
+    catch (const InputError &e)
+      {
+        return e.what();
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        return e.what();
+      }
+    return "";
+  }
+} // namespace
+
+TEST(FluidParameters, DefaultsAreValid)
+{
+  EXPECT_EQ(error_of(""), "");
+}
+
+TEST(FluidParameters, NonPositiveValuesAreRefused)
+{
+  for (const std::string entry :
+       {"Viscosity", "Reynolds number", "Time step", "End time", "Shear rate"})
+    {
+      const std::string message = error_of("set " + entry + " = 0");
+      EXPECT_NE(message.find(entry), std::string::npos) << message;
+      EXPECT_NE(message.find("must be positive"), std::string::npos) << message;
+    }
+  const std::string negative = error_of("set Viscosity = -1");
+  EXPECT_NE(negative.find("Viscosity"), std::string::npos) << negative;
+}
+
+TEST(FluidParameters, TooFewCellsAreRefused)
+{
+  const std::string message = error_of("set Cells = 96, 4, 48");
+  EXPECT_NE(message.find("Cells"), std::string::npos) << message;
+  EXPECT_NE(message.find("Integer range 8"), std::string::npos) << message;
+}
+
+TEST(FluidParameters, PeriodicityFollowsTheFlow)
+{
+  FluidParameters p;
+  p.imposed_flow = "simple shear";
+  EXPECT_EQ(p.periodic(), (std::array<bool, 3>{{true, false, true}}));
+  p.imposed_flow = "planar extension";
+  EXPECT_EQ(p.periodic(), (std::array<bool, 3>{{false, false, true}}));
+  p.imposed_flow = "periodic box";
+  EXPECT_EQ(p.periodic(), (std::array<bool, 3>{{true, true, true}}));
+  p.reynolds_number = 0.1;
+  p.viscosity       = 2.;
+  p.shear_rate      = 4.;
+  EXPECT_DOUBLE_EQ(p.density(), 0.05);
+}
