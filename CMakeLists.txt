@@ -40,6 +40,8 @@ target_include_directories(capsuleft PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(capsuleft Eigen3::Eigen)
 deal_ii_setup_target(capsuleft)
 
+add_subdirectory(benchmarks)
+
 add_executable(capsule-ft source/main.cc)
 target_link_libraries(capsule-ft capsuleft)
 deal_ii_setup_target(capsule-ft)
