@@ -32,12 +32,18 @@ if(CCACHE_PROGRAM)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(FFTW3_INCLUDE_DIR fftw3.h)
+find_library(FFTW3_LIBRARY fftw3)
+if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY)
+  message(FATAL_ERROR "\n*** FFTW3 was not found (Debian: libfftw3-dev).\n")
+endif()
 
 file(GLOB_RECURSE CAPSULE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*/*.cc)
 add_library(capsuleft ${CAPSULE_SOURCES})
 target_include_directories(capsuleft PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(capsuleft Eigen3::Eigen)
+target_include_directories(capsuleft PUBLIC ${FFTW3_INCLUDE_DIR})
+target_link_libraries(capsuleft Eigen3::Eigen ${FFTW3_LIBRARY})
 deal_ii_setup_target(capsuleft)
 
 add_subdirectory(benchmarks)

@@ -4,7 +4,9 @@
 // phi and of the left-over velocity, FD and FE agreeing to the
 // discretization difference, the FD CG solve against a direct solve, no
 // checkerboard.
+#include <capsule/fluid/fft_pressure.h>
 #include <capsule/fluid/finite_difference_pressure.h>
+#include <capsule/fluid/lattice_transfer.h>
 #include <capsule/fluid/pressure_projection.h>
 
 #include <deal.II/lac/trilinos_solver.h>
@@ -94,7 +96,8 @@ namespace
 
 TEST(PressureProjection, GradientFieldIsRemovedAtSecondOrder)
 {
-  for (const std::string solver : {"finite difference", "finite element"})
+  for (const std::string solver :
+       {"finite difference", "finite difference FFT", "finite element"})
     {
       std::vector<Result> results;
       for (const unsigned int n : {16u, 32u, 64u})
@@ -167,4 +170,39 @@ TEST(PressureProjection, FiniteDifferenceCgMatchesDirectSolve)
   pressure.normalize(p_direct);
   p_direct -= p_cg;
   EXPECT_LT(p_direct.linfty_norm(), 1e-8 * p_cg.linfty_norm());
+}
+
+TEST(PressureProjection, FftEqualsConvergedCg)
+{
+  // The FFT solve is the exact reference of the FD operator: CG + AMG at a
+  // tight tolerance must reproduce it, walls in y and periodic y alike.
+  for (const bool periodic_y : {false, true})
+    {
+      const std::array<unsigned int, 3> cells    = {{16, 12, 8}};
+      const std::array<bool, 3>         periodic = {{true, periodic_y, true}};
+      const CartesianGrid grid(MPI_COMM_WORLD, {{Lx, Ly, Lz}}, cells, periodic);
+      const LatticeLayout layout(cells, periodic, {{Lx / 16, Ly / 12, Lz / 8}});
+      LatticeTransfer     transfer(grid, layout);
+      std::vector<double> f(layout.size()), p_fft(layout.size()),
+        p_cg(layout.size());
+      for (std::size_t q = 0; q < f.size(); ++q)
+        f[q] = std::sin(0.37 * q) + 0.2 * std::cos(1.3 * q);
+      FftPressure(layout).solve(f.data(), p_fft.data());
+
+      FiniteDifferencePressure              cg(grid);
+      dealii::TrilinosWrappers::MPI::Vector f_dofs(grid.locally_owned_dofs(),
+                                                   MPI_COMM_WORLD),
+        p_dofs(f_dofs);
+      transfer.to_dofs(f.data(), f_dofs);
+      cg.solve(f_dofs, p_dofs, 1e-13);
+      transfer.to_lattice(p_dofs, p_cg.data());
+      double max = 0, size = 0;
+      for (std::size_t q = 0; q < f.size(); ++q)
+        {
+          max  = std::max(max, std::abs(p_fft[q] - p_cg[q]));
+          size = std::max(size, std::abs(p_fft[q]));
+        }
+      EXPECT_LT(max, 1e-9 * size) << "periodic y: " << periodic_y;
+      EXPECT_GT(size, 1e-3);
+    }
 }

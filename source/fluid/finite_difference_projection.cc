@@ -7,9 +7,12 @@ namespace Capsule
   FiniteDifferenceProjection::FiniteDifferenceProjection(
     const CartesianGrid &grid,
     const LatticeLayout &layout,
-    const double         relative_tolerance)
+    const double         relative_tolerance,
+    const bool           use_fft)
     : layout(layout)
-    , laplacian(grid)
+    , cg_solver(use_fft ? nullptr :
+                          std::make_unique<FiniteDifferencePressure>(grid))
+    , fft_solver(use_fft ? std::make_unique<FftPressure>(layout) : nullptr)
     , transfer(grid, layout)
     , tolerance(relative_tolerance)
     , point_values(layout.size())
@@ -63,9 +66,15 @@ namespace Capsule
     divergence(u, point_values);
     for (auto &v : point_values)
       v *= -density / dt;
-    transfer.to_dofs(point_values.data(), rhs);
-    const unsigned int iterations = laplacian.solve(rhs, phi, tolerance);
-    transfer.to_lattice(phi, pressure.data());
+    unsigned int iterations = 0;
+    if (fft_solver)
+      fft_solver->solve(point_values.data(), pressure.data());
+    else
+      {
+        transfer.to_dofs(point_values.data(), rhs);
+        iterations = cg_solver->solve(rhs, phi, tolerance);
+        transfer.to_lattice(phi, pressure.data());
+      }
 
     const double factor = dt / density;
     for (unsigned int k = 0; k < layout.n_points(2); ++k)

@@ -75,13 +75,16 @@ namespace Capsule
                       "component on an assembled matrix).");
     prm.declare_entry("Pressure solver",
                       "finite difference",
-                      Patterns::Selection("finite difference|finite element"),
-                      "Discretization of the pressure projection, both on the "
-                      "grid vertices and solved by CG with ML AMG: finite "
-                      "difference (7-point Laplacian, central divergence and "
-                      "gradient; uniform grids) or finite element (Q1 "
-                      "stiffness, weak divergence, lumped-mass gradient; "
-                      "works with hanging nodes).");
+                      Patterns::Selection("finite difference|finite "
+                                          "difference FFT|finite element"),
+                      "Discretization of the pressure projection, on the grid "
+                      "vertices: finite difference (7-point Laplacian, "
+                      "central divergence and gradient; uniform grids; CG "
+                      "with ML AMG), finite difference FFT (the same operator "
+                      "solved directly by FFT in x and z; needs x and z "
+                      "periodic; the fast path), or finite element (Q1 "
+                      "stiffness, weak divergence, lumped-mass gradient; CG "
+                      "with ML AMG; works with hanging nodes).");
     prm.declare_entry("Pressure tolerance",
                       "1e-8",
                       Patterns::Double(1e-14, 1e-2),

@@ -12,10 +12,9 @@ namespace Capsule
                              const LatticeLayout &layout,
                              const double         relative_tolerance)
   {
-    if (name == "finite difference")
-      return std::make_unique<FiniteDifferenceProjection>(grid,
-                                                          layout,
-                                                          relative_tolerance);
+    if (name == "finite difference" || name == "finite difference FFT")
+      return std::make_unique<FiniteDifferenceProjection>(
+        grid, layout, relative_tolerance, name == "finite difference FFT");
     if (name == "finite element")
       return std::make_unique<FiniteElementProjection>(grid,
                                                        layout,

@@ -1,6 +1,7 @@
 #ifndef capsule_fluid_finite_difference_projection_h
 #define capsule_fluid_finite_difference_projection_h
 
+#include <capsule/fluid/fft_pressure.h>
 #include <capsule/fluid/finite_difference_pressure.h>
 #include <capsule/fluid/lattice_transfer.h>
 #include <capsule/fluid/pressure_projection.h>
@@ -10,15 +11,20 @@ namespace Capsule
   /**
    * Finite-difference projection on the uniform lattice: dual-cell
    * divergence (central differences inside, one-sided half cells on the
-   * walls), the 7-point Laplacian of FiniteDifferencePressure, and central
-   * differences for the gradient.
+   * walls), the 7-point dual-cell Laplacian, and central differences for
+   * the gradient. The Laplacian is solved either by CG with AMG on the
+   * distributed DoFs (FiniteDifferencePressure) or directly by FFT on the
+   * lattice (FftPressure; x and z periodic): the same discrete operator.
    */
   class FiniteDifferenceProjection : public PressureProjection
   {
   public:
+    /** With @p use_fft the FFT direct solve, else CG + AMG to
+     * @p relative_tolerance. */
     FiniteDifferenceProjection(const CartesianGrid &grid,
                                const LatticeLayout &layout,
-                               double               relative_tolerance);
+                               double               relative_tolerance,
+                               bool                 use_fft);
 
     unsigned int
     project(double                              dt,
@@ -37,12 +43,13 @@ namespace Capsule
                std::vector<double>                      &div) const;
 
   private:
-    const LatticeLayout                  &layout;
-    FiniteDifferencePressure              laplacian;
-    LatticeTransfer                       transfer;
-    const double                          tolerance;
-    std::vector<double>                   point_values;
-    dealii::TrilinosWrappers::MPI::Vector rhs, phi;
+    const LatticeLayout                      &layout;
+    std::unique_ptr<FiniteDifferencePressure> cg_solver;
+    std::unique_ptr<FftPressure>              fft_solver;
+    LatticeTransfer                           transfer;
+    const double                              tolerance;
+    std::vector<double>                       point_values;
+    dealii::TrilinosWrappers::MPI::Vector     rhs, phi;
   };
 } // namespace Capsule
 

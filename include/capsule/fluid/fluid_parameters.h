@@ -40,7 +40,7 @@ namespace Capsule
     double                end_time        = 1.;
     /** "ADI" or "implicit". */
     std::string viscous_solver = "ADI";
-    /** "finite difference" or "finite element". */
+    /** "finite difference", "finite difference FFT" or "finite element". */
     std::string pressure_solver = "finite difference";
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;

@@ -42,8 +42,8 @@ namespace Capsule
     max_divergence(const std::array<std::vector<double>, 3> &u,
                    const std::vector<unsigned char>         &on_wall) = 0;
 
-    /** "finite difference" or "finite element". Add a discretization here
-     * (one file and one line). */
+    /** "finite difference", "finite difference FFT" or "finite element".
+     * Add a discretization here (one file and one line). */
     static std::unique_ptr<PressureProjection>
     create(const std::string   &name,
            const CartesianGrid &grid,
