@@ -35,7 +35,10 @@ namespace Capsule
                         double            *u)
   {
     for (const unsigned int d : {2u, 1u, 0u})
-      sweep(d, component, dt, rho, mu, u);
+      {
+        const unsigned int slab = (d + 1) % 3;
+        sweep(d, component, dt, rho, mu, u, slab, 0, layout.n_points(slab));
+      }
   }
 
 
@@ -46,7 +49,10 @@ namespace Capsule
                         const double       dt,
                         const double      *rho,
                         const double      *mu,
-                        double            *u)
+                        double            *u,
+                        const unsigned int slab_direction,
+                        const unsigned int slab_begin,
+                        const unsigned int slab_end)
   {
     const unsigned int d = direction;
     const unsigned int e = (d + 1) % 3, f = (d + 2) % 3;
@@ -56,31 +62,38 @@ namespace Capsule
     const double       factor =
       (component == d ? 2. : 1.) / (layout.spacing(d) * layout.spacing(d));
     // Unknowns along the line: all n points if periodic, else 1..n-2.
-    const unsigned int first = periodic ? 0 : 1;
-    const unsigned int m     = periodic ? n : n - 2;
+    const unsigned int first  = periodic ? 0 : 1;
+    const unsigned int m      = periodic ? n : n - 2;
+    const double       inv_dt = 1. / dt;
+
+    std::array<unsigned int, 3> lo = {{0, 0, 0}}, hi;
+    for (unsigned int c = 0; c < 3; ++c)
+      hi[c] = layout.n_points(c);
+    lo[slab_direction] = slab_begin;
+    hi[slab_direction] = slab_end;
 
     std::array<unsigned int, 3> p;
-    for (unsigned int b = 0; b < layout.n_points(f); ++b)
-      for (unsigned int a = 0; a < layout.n_points(e); ++a)
+    p[d] = 0;
+    for (p[f] = lo[f]; p[f] < hi[f]; ++p[f])
+      for (p[e] = lo[e]; p[e] < hi[e]; ++p[e])
         {
-          p[d]                    = 0;
-          p[e]                    = a;
-          p[f]                    = b;
-          const std::size_t start = layout.index(p[0], p[1], p[2]);
-          const auto        at    = [&](const unsigned int i) {
-            return start + stride * ((i + n) % n);
-          };
+          const std::size_t start    = layout.index(p[0], p[1], p[2]);
+          const double     *mu_line  = mu + start;
+          const double     *rho_line = rho + start;
+          double           *u_line   = u + start;
           for (unsigned int r = 0; r < m; ++r)
             {
-              const unsigned int i = first + r;
-              const double       a_lo =
-                0.5 * (mu[at(i)] + mu[at(i + n - 1)]) * factor;
-              const double a_hi = 0.5 * (mu[at(i)] + mu[at(i + 1)]) * factor;
-              const double mass = rho[at(i)] / dt;
+              const unsigned int i    = first + r;
+              const unsigned int im   = i == 0 ? n - 1 : i - 1;
+              const unsigned int ip   = i + 1 == n ? 0 : i + 1;
+              const double       mu_i = mu_line[stride * i];
+              const double a_lo = 0.5 * (mu_i + mu_line[stride * im]) * factor;
+              const double a_hi = 0.5 * (mu_i + mu_line[stride * ip]) * factor;
+              const double mass = rho_line[stride * i] * inv_dt;
               lower[r]          = -a_lo;
               upper[r]          = -a_hi;
               diag[r]           = mass + a_lo + a_hi;
-              line[r]           = mass * u[at(i)];
+              line[r]           = mass * u_line[stride * i];
             }
           if (periodic)
             solver.solve_periodic(
@@ -88,13 +101,13 @@ namespace Capsule
           else
             {
               // Wall values are known: move them to the right-hand side.
-              line[0] -= lower[0] * u[at(0)];
-              line[m - 1] -= upper[m - 1] * u[at(n - 1)];
+              line[0] -= lower[0] * u_line[0];
+              line[m - 1] -= upper[m - 1] * u_line[stride * (n - 1)];
               solver.solve(
                 lower.data(), diag.data(), upper.data(), line.data(), m);
             }
           for (unsigned int r = 0; r < m; ++r)
-            u[at(first + r)] = line[r];
+            u_line[stride * (first + r)] = line[r];
         }
   }
 } // namespace Capsule

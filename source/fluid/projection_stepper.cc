@@ -70,6 +70,7 @@ namespace Capsule
                      parameters.n_cells,
                      parameters.periodic())
     , lattice(parameters.n_cells, parameters.periodic(), spacing_of(parameters))
+    , slabs(lattice, communicator)
     , adi(lattice)
     , projection(PressureProjection::create(parameters.pressure_solver,
                                             cartesian_grid,
@@ -91,6 +92,18 @@ namespace Capsule
     density.assign(n, reference_density);
     viscosity.assign(n, parameters.viscosity);
     on_wall.assign(n, 0);
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        // Offsets to the neighbours along d, wrapped on periodic
+        // directions; the wall ends are never used.
+        const long         stride = lattice.stride(d);
+        const unsigned int nd     = lattice.n_points(d);
+        plus_offset[d].assign(nd, stride);
+        minus_offset[d].assign(nd, -stride);
+        plus_offset[d][nd - 1] =
+          lattice.is_periodic(d) ? -long(nd - 1) * stride : 0;
+        minus_offset[d][0] = lattice.is_periodic(d) ? long(nd - 1) * stride : 0;
+      }
     for (unsigned int k = 0; k < lattice.n_points(2); ++k)
       for (unsigned int j = 0; j < lattice.n_points(1); ++j)
         for (unsigned int i = 0; i < lattice.n_points(0); ++i)
@@ -159,8 +172,10 @@ namespace Capsule
     std::array<double, 3> inv_h;
     for (unsigned int d = 0; d < 3; ++d)
       inv_h[d] = 1. / lattice.spacing(d);
+    const auto &up = plus_offset;
+    const auto &dn = minus_offset;
 
-    for (unsigned int k = 0; k < lattice.n_points(2); ++k)
+    for (unsigned int k = slabs.k_begin; k < slabs.k_end; ++k)
       for (unsigned int j = 0; j < lattice.n_points(1); ++j)
         for (unsigned int i = 0; i < lattice.n_points(0); ++i)
           {
@@ -172,11 +187,11 @@ namespace Capsule
                 continue;
               }
             const std::array<unsigned int, 3> ijk = {{i, j, k}};
-            std::array<std::size_t, 3>        plus, minus;
+            std::array<long, 3>               plus, minus;
             for (unsigned int d = 0; d < 3; ++d)
               {
-                plus[d]  = lattice.neighbour(ijk, d, 1);
-                minus[d] = lattice.neighbour(ijk, d, -1);
+                plus[d]  = up[d][ijk[d]];
+                minus[d] = dn[d][ijk[d]];
               }
             for (unsigned int c = 0; c < 3; ++c)
               {
@@ -185,26 +200,24 @@ namespace Capsule
                   {
                     // Conservative central convection: face fluxes of
                     // rho u_d u_c from face averages.
-                    const auto flux = [&](const std::size_t a,
-                                          const std::size_t b) {
-                      return 0.125 * (rho[a] + rho[b]) * (u[d][a] + u[d][b]) *
-                             (u[c][a] + u[c][b]);
-                    };
-                    rate -= (flux(p, plus[d]) - flux(minus[d], p)) * inv_h[d];
+                    const std::size_t a = p + plus[d], b = p + minus[d];
+                    const double      flux_plus = (rho[p] + rho[a]) *
+                                             (u[d][p] + u[d][a]) *
+                                             (u[c][p] + u[c][a]);
+                    const double flux_minus = (rho[b] + rho[p]) *
+                                              (u[d][b] + u[d][p]) *
+                                              (u[c][b] + u[c][p]);
+                    rate -= 0.125 * (flux_plus - flux_minus) * inv_h[d];
                     if (d == c)
                       continue;
                     // Mixed viscous term d/dx_d (mu du_d/dx_c), central.
-                    const auto mixed = [&](const int s) {
-                      std::array<unsigned int, 3> q = ijk;
-                      const int                   n = lattice.n_points(d);
-                      q[d] =
-                        static_cast<unsigned int>((int(ijk[d]) + s + n) % n);
-                      return mu[lattice.index(q[0], q[1], q[2])] * 0.5 *
-                             inv_h[c] *
-                             (u[d][lattice.neighbour(q, c, 1)] -
-                              u[d][lattice.neighbour(q, c, -1)]);
-                    };
-                    rate += 0.5 * inv_h[d] * (mixed(1) - mixed(-1));
+                    // Offsets along different directions add.
+                    const double mixed_plus =
+                      mu[a] * (u[d][a + plus[c]] - u[d][a + minus[c]]);
+                    const double mixed_minus =
+                      mu[b] * (u[d][b + plus[c]] - u[d][b + minus[c]]);
+                    rate +=
+                      0.25 * inv_h[d] * inv_h[c] * (mixed_plus - mixed_minus);
                   }
                 u_star[c][p] = u[c][p] + dt * rate / rho[p];
               }
@@ -221,6 +234,8 @@ namespace Capsule
     {
       TimerOutput::Scope scope(timer_output, "predictor (explicit terms)");
       predictor(dt);
+      for (auto &component : u_star)
+        slabs.share_k_slab(component.data());
     }
     {
       TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
@@ -228,7 +243,18 @@ namespace Capsule
         if (implicit_viscous)
           implicit_viscous->apply(c, u_star[c].data());
         else
-          adi.apply(c, dt, density.data(), viscosity.data(), u_star[c].data());
+          {
+            // z lines by j-slabs, then y and x lines by k-slabs: both of
+            // the latter lie in a k-plane, so one exchange serves them.
+            double *const       u   = u_star[c].data();
+            const double *const rho = density.data(), *const mu =
+                                                        viscosity.data();
+            adi.sweep(2, c, dt, rho, mu, u, 1, slabs.j_begin, slabs.j_end);
+            slabs.share_j_slab(u);
+            adi.sweep(1, c, dt, rho, mu, u, 2, slabs.k_begin, slabs.k_end);
+            adi.sweep(0, c, dt, rho, mu, u, 2, slabs.k_begin, slabs.k_end);
+            slabs.share_k_slab(u);
+          }
     }
     {
       TimerOutput::Scope scope(timer_output, "pressure and correction");

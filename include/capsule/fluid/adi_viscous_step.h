@@ -27,7 +27,8 @@ namespace Capsule
   public:
     explicit AdiViscousStep(const LatticeLayout &layout);
 
-    /** The three sweeps z, y, x for component @p component of @p u. */
+    /** The three sweeps z, y, x for component @p component of @p u, all
+     * lines (one rank). */
     void
     apply(unsigned int  component,
           double        dt,
@@ -35,14 +36,21 @@ namespace Capsule
           const double *mu,
           double       *u);
 
-    /** One sweep along @p direction. */
+    /**
+     * One sweep along @p direction, over the lines whose coordinate in
+     * @p slab_direction (not @p direction) lies in [@p slab_begin,
+     * @p slab_end): a rank's share under LatticeSlabs.
+     */
     void
     sweep(unsigned int  direction,
           unsigned int  component,
           double        dt,
           const double *rho,
           const double *mu,
-          double       *u);
+          double       *u,
+          unsigned int  slab_direction,
+          unsigned int  slab_begin,
+          unsigned int  slab_end);
 
   private:
     const LatticeLayout &layout;

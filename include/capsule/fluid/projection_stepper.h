@@ -6,6 +6,7 @@
 #include <capsule/fluid/fluid_parameters.h>
 #include <capsule/fluid/implicit_viscous_step.h>
 #include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/lattice_slabs.h>
 #include <capsule/fluid/pressure_projection.h>
 
 #include <deal.II/base/timer.h>
@@ -30,8 +31,11 @@ namespace Capsule
    *    pressure make this an approximate projection: max_divergence()
    *    measures what is left.
    *
-   * The fields are lattice arrays of the whole grid on every rank; only the
-   * pressure solve is distributed (Trilinos on the p4est partition). The
+   * The fields are lattice arrays of the whole grid on every rank. The
+   * predictor and the ADI sweeps are divided into slabs of whole grid lines
+   * (LatticeSlabs) and shared after each; the CG pressure and implicit
+   * viscous solves are distributed by Trilinos on the p4est partition; the
+   * FFT pressure solve runs whole on every rank. The
    * viscosity and density arrays may vary in space; the pressure operator
    * uses the constant density rho_c (neutrally buoyant capsules, as in the
    * paper: a density ratio would need the operator re-assembled each step).
@@ -106,6 +110,7 @@ namespace Capsule
     const double          reference_density;
     CartesianGrid         cartesian_grid;
     LatticeLayout         lattice;
+    LatticeSlabs          slabs;
     AdiViscousStep        adi;
     /** Only with Viscous solver = implicit. */
     std::unique_ptr<ImplicitViscousStep> implicit_viscous;
@@ -116,6 +121,9 @@ namespace Capsule
     /** 1 on the wall (Dirichlet) points. */
     std::vector<unsigned char>         on_wall;
     std::array<std::vector<double>, 3> u_star;
+    /** Layout-index offsets to the neighbour at +1 / -1 along d, by the
+     * coordinate along d. */
+    std::array<std::vector<long>, 3> plus_offset, minus_offset;
   };
 } // namespace Capsule
 
