@@ -74,3 +74,50 @@ TEST(TridiagonalSolver, PeriodicConstantLineIsExact)
   for (const double v : x)
     EXPECT_NEAR(v, 3., 1e-13);
 }
+
+TEST(TridiagonalSolver, BatchesEqualSingleSolves)
+{
+  std::mt19937                           rng(3);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  const unsigned int                     n = 13, batch = 7;
+  for (const bool periodic : {false, true})
+    {
+      std::vector<double> lower(n * batch), diag(n * batch), upper(n * batch),
+        x(n * batch);
+      for (unsigned int q = 0; q < n * batch; ++q)
+        {
+          lower[q] = u(rng);
+          upper[q] = u(rng);
+          diag[q]  = 2.5 + u(rng);
+          x[q]     = u(rng);
+        }
+      std::vector<double> expected = x;
+      TridiagonalSolver   single(n), batched(n * batch);
+      for (unsigned int b = 0; b < batch; ++b)
+        {
+          std::vector<double> l(n), d(n), up(n), r(n);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              l[i]  = lower[i * batch + b];
+              d[i]  = diag[i * batch + b];
+              up[i] = upper[i * batch + b];
+              r[i]  = expected[i * batch + b];
+            }
+          if (periodic)
+            single.solve_periodic(l.data(), d.data(), up.data(), r.data(), n);
+          else
+            single.solve(l.data(), d.data(), up.data(), r.data(), n);
+          for (unsigned int i = 0; i < n; ++i)
+            expected[i * batch + b] = r[i];
+        }
+      if (periodic)
+        batched.solve_periodic_batch(
+          lower.data(), diag.data(), upper.data(), x.data(), n, batch);
+      else
+        batched.solve_batch(
+          lower.data(), diag.data(), upper.data(), x.data(), n, batch);
+      for (unsigned int q = 0; q < n * batch; ++q)
+        EXPECT_NEAR(x[q], expected[q], 1e-14)
+          << (periodic ? "periodic" : "plain");
+    }
+}

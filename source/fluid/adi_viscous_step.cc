@@ -18,11 +18,15 @@ namespace Capsule
 
   AdiViscousStep::AdiViscousStep(const LatticeLayout &layout)
     : layout(layout)
-    , solver(longest_line(layout))
+    , solver(std::size_t(longest_line(layout)) * layout.n_points(0))
     , lower(longest_line(layout))
     , diag(longest_line(layout))
     , upper(longest_line(layout))
     , line(longest_line(layout))
+    , batch_lower(std::size_t(longest_line(layout)) * layout.n_points(0))
+    , batch_diag(batch_lower.size())
+    , batch_upper(batch_lower.size())
+    , batch_x(batch_lower.size())
   {}
 
 
@@ -71,6 +75,70 @@ namespace Capsule
       hi[c] = layout.n_points(c);
     lo[slab_direction] = slab_begin;
     hi[slab_direction] = slab_end;
+
+    if (d != 0)
+      {
+        // Lines along y or z are strided: solve a whole x-row of them at
+        // once so that the inner loops run along contiguous x.
+        const unsigned int g  = 3 - d; // the remaining direction, 2 or 1
+        const unsigned int nb = hi[0] - lo[0];
+        for (unsigned int pg = lo[g]; pg < hi[g]; ++pg)
+          {
+            const std::size_t base = pg * layout.stride(g) + lo[0];
+            for (unsigned int r = 0; r < m; ++r)
+              {
+                const unsigned int i     = first + r;
+                const unsigned int im    = i == 0 ? n - 1 : i - 1;
+                const unsigned int ip    = i + 1 == n ? 0 : i + 1;
+                const std::size_t  row   = base + stride * i;
+                const std::size_t  row_m = base + stride * im;
+                const std::size_t  row_p = base + stride * ip;
+                const std::size_t  o     = std::size_t(r) * nb;
+                for (unsigned int b = 0; b < nb; ++b)
+                  {
+                    const double mu_i  = mu[row + b];
+                    const double a_lo  = 0.5 * (mu_i + mu[row_m + b]) * factor;
+                    const double a_hi  = 0.5 * (mu_i + mu[row_p + b]) * factor;
+                    const double mass  = rho[row + b] * inv_dt;
+                    batch_lower[o + b] = -a_lo;
+                    batch_upper[o + b] = -a_hi;
+                    batch_diag[o + b]  = mass + a_lo + a_hi;
+                    batch_x[o + b]     = mass * u[row + b];
+                  }
+              }
+            if (periodic)
+              solver.solve_periodic_batch(batch_lower.data(),
+                                          batch_diag.data(),
+                                          batch_upper.data(),
+                                          batch_x.data(),
+                                          m,
+                                          nb);
+            else
+              {
+                const std::size_t last = std::size_t(m - 1) * nb;
+                for (unsigned int b = 0; b < nb; ++b)
+                  {
+                    batch_x[b] -= batch_lower[b] * u[base + b];
+                    batch_x[last + b] -=
+                      batch_upper[last + b] * u[base + stride * (n - 1) + b];
+                  }
+                solver.solve_batch(batch_lower.data(),
+                                   batch_diag.data(),
+                                   batch_upper.data(),
+                                   batch_x.data(),
+                                   m,
+                                   nb);
+              }
+            for (unsigned int r = 0; r < m; ++r)
+              {
+                const std::size_t row = base + stride * (first + r);
+                const std::size_t o   = std::size_t(r) * nb;
+                for (unsigned int b = 0; b < nb; ++b)
+                  u[row + b] = batch_x[o + b];
+              }
+          }
+        return;
+      }
 
     std::array<unsigned int, 3> p;
     p[d] = 0;

@@ -56,6 +56,8 @@ namespace Capsule
     const LatticeLayout &layout;
     TridiagonalSolver    solver;
     std::vector<double>  lower, diag, upper, line;
+    /** Interleaved systems of one x-row of y or z lines. */
+    std::vector<double> batch_lower, batch_diag, batch_upper, batch_x;
   };
 } // namespace Capsule
 

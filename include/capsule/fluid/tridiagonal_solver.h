@@ -16,8 +16,9 @@ namespace Capsule
   class TridiagonalSolver
   {
   public:
-    /** Work space for lines of up to @p max_size unknowns. */
-    explicit TridiagonalSolver(unsigned int max_size);
+    /** Work space for lines of up to @p max_size unknowns (or batches of
+     * up to @p max_size unknowns in all). */
+    explicit TridiagonalSolver(std::size_t max_size);
 
     /**
      * Solves row i: lower[i] x[i-1] + diag[i] x[i] + upper[i] x[i+1] = rhs[i]
@@ -41,6 +42,30 @@ namespace Capsule
                    const double *upper,
                    double       *x,
                    unsigned int  n);
+
+    /**
+     * @p batch independent systems of @p n unknowns at once, stored
+     * interleaved: entry r of system b at r * batch + b. The inner loops run
+     * over the systems, contiguous in memory, which is what makes sweeps
+     * across strided grid lines fast. Needs work space for n * batch.
+     */
+    void
+    solve_batch(const double *lower,
+                const double *diag,
+                const double *upper,
+                double       *x,
+                unsigned int  n,
+                unsigned int  batch);
+
+    /** The periodic counterpart of solve_batch(); modifies nothing but
+     * @p x. Needs n >= 3. */
+    void
+    solve_periodic_batch(const double *lower,
+                         const double *diag,
+                         const double *upper,
+                         double       *x,
+                         unsigned int  n,
+                         unsigned int  batch);
 
   private:
     std::vector<double> c_prime, modified_diag, correction;
