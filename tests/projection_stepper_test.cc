@@ -313,6 +313,29 @@ TEST(ProjectionStepper, TwoLayerCouetteWithViscosityJump)
     }
 }
 
+TEST(ProjectionStepper, ChannelFlowReachesPoiseuille)
+{
+  // Walls at rest at y = -+1, body force f in x: u = f (1 - y^2) / (2 mu).
+  // The 3-point second difference is exact for the parabola, so the steady
+  // discrete solution is exact up to the solver tolerance.
+  FluidParameters p = shear_box(16);
+  p.n_cells         = {{8, 16, 8}};
+  p.imposed_flow    = "channel";
+  p.body_force      = {{3., 0., 0.}};
+  p.time_step       = 0.05;
+  ProjectionStepper fluid(MPI_COMM_SELF, p);
+  for (unsigned int step = 0; step < 400; ++step)
+    fluid.step();
+  EXPECT_LT(max_error(fluid,
+                      [&](const std::array<double, 3> &x) {
+                        return std::array<double, 3>{
+                          {3. * (1. - x[1] * x[1]) / (2. * p.viscosity),
+                           0.,
+                           0.}};
+                      }),
+            1e-9);
+}
+
 TEST(ProjectionStepper, TooLargeTimeStepIsRefused)
 {
   FluidParameters p = shear_box(16);

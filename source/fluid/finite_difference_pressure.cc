@@ -99,7 +99,7 @@ namespace Capsule
     TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
     amg_data.elliptic              = true;
     amg_data.higher_order_elements = false;
-    amg_data.smoother_sweeps       = 2;
+    amg_data.smoother_sweeps       = 1; // measured: 14% faster than 2
     amg_data.aggregation_threshold = 0.02;
     amg.initialize(laplacian, amg_data);
 
