@@ -50,7 +50,7 @@ namespace
       }
     f.compress(dealii::VectorOperation::insert);
     p_exact.compress(dealii::VectorOperation::insert);
-    iterations = pressure.solve(f, p, 1e-12);
+    iterations = pressure.solve(f, p, 1e-12).iterations;
     p -= p_exact;
     return p.linfty_norm();
   }

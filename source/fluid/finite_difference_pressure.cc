@@ -155,7 +155,7 @@ namespace Capsule
 
 
 
-  unsigned int
+  SolveReport
   FiniteDifferencePressure::solve(const TrilinosWrappers::MPI::Vector &f,
                                   TrilinosWrappers::MPI::Vector       &p,
                                   const double relative_tolerance)
@@ -165,6 +165,6 @@ namespace Capsule
     SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
     cg.solve(laplacian, p, rhs, amg);
     normalize(p);
-    return control.last_step();
+    return {control.last_step(), control.last_value()};
   }
 } // namespace Capsule

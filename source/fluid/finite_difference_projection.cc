@@ -56,7 +56,7 @@ namespace Capsule
 
 
 
-  unsigned int
+  SolveReport
   FiniteDifferenceProjection::project(const double                      dt,
                                       const double                      density,
                                       const std::vector<unsigned char> &on_wall,
@@ -66,13 +66,13 @@ namespace Capsule
     divergence(u, point_values);
     for (auto &v : point_values)
       v *= -density / dt;
-    unsigned int iterations = 0;
+    SolveReport report;
     if (fft_solver)
       fft_solver->solve(point_values.data(), pressure.data());
     else
       {
         transfer.to_dofs(point_values.data(), rhs);
-        iterations = cg_solver->solve(rhs, phi, tolerance);
+        report = cg_solver->solve(rhs, phi, tolerance);
         transfer.to_lattice(phi, pressure.data());
       }
 
@@ -91,7 +91,7 @@ namespace Capsule
                           pressure[layout.neighbour(ijk, c, -1)]) /
                          (2. * layout.spacing(c));
           }
-    return iterations;
+    return report;
   }
 
 

@@ -137,7 +137,7 @@ namespace Capsule
 
 
 
-  unsigned int
+  SolveReport
   FiniteElementProjection::project(const double                        dt,
                                    const double                        density,
                                    const std::vector<unsigned char>   &on_wall,
@@ -170,7 +170,7 @@ namespace Capsule
           if (!on_wall[p])
             u[d][p] -= factor * point_values[p];
       }
-    return control.last_step();
+    return {control.last_step(), control.last_value()};
   }
 
 

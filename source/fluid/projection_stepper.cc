@@ -258,8 +258,10 @@ namespace Capsule
     }
     {
       TimerOutput::Scope scope(timer_output, "pressure and correction");
-      report.pressure_iterations =
+      const SolveReport solve =
         projection->project(dt, reference_density, on_wall, u_star, pressure);
+      report.pressure_iterations = solve.iterations;
+      report.pressure_residual   = solve.residual;
       for (unsigned int c = 0; c < 3; ++c)
         velocity[c].swap(u_star[c]);
     }

@@ -2,6 +2,7 @@
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
 #include <capsule/simulation/application.h>
+#include <capsule/simulation/fluid_run.h>
 #include <capsule/simulation/membrane_demo.h>
 #include <capsule/simulation/run_parameters.h>
 
@@ -106,12 +107,16 @@ namespace Capsule
             used.commit();
           }
 
-        MembraneDemo       demo(parameters);
         std::ostringstream discard;
-        demo.run(root ? out : discard);
+        std::ostream      &log    = root ? out : discard;
+        int                status = 0;
+        if (parameters.problem == "fluid only")
+          status = FluidRun(parameters).run(log);
+        else
+          MembraneDemo(parameters).run(log);
         if (root)
           out << "\nResults are in " << parameters.output_folder << "/\n";
-        return 0;
+        return status;
       }
     catch (const InputError &e)
       {

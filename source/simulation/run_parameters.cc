@@ -13,10 +13,12 @@ namespace Capsule
   {
     prm.declare_entry("Problem",
                       "membrane demonstration",
-                      Patterns::Selection("membrane demonstration"),
+                      Patterns::Selection("membrane demonstration|fluid only"),
                       "What to run. 'membrane demonstration': the capsule "
                       "membrane under a prescribed deformation map, without "
-                      "fluid (see subsection 'Prescribed deformation').");
+                      "fluid (see subsection 'Prescribed deformation'). "
+                      "'fluid only': the fluid of subsection 'Fluid' without "
+                      "a capsule, to the end time.");
     prm.declare_entry("Output folder",
                       "results",
                       Patterns::FileName(Patterns::FileName::output),
@@ -28,7 +30,13 @@ namespace Capsule
                       Patterns::Bool(),
                       "Write the membrane with per-element stretches and "
                       "tensions for ParaView (membrane_*.vtu, membrane.pvd).");
+    prm.declare_entry("Log every",
+                      "100",
+                      Patterns::Integer(1),
+                      "Time steps between progress lines (and rows of the "
+                      "time-series CSV).");
     MembraneParameters::declare_parameters(prm);
+    FluidParameters::declare_parameters(prm);
 
     prm.enter_subsection("Prescribed deformation");
     prm.declare_entry("Map",
@@ -59,7 +67,9 @@ namespace Capsule
       throw InputError(ParameterReader::entry_error("(top level)",
                                                     "Output folder",
                                                     "must not be empty."));
+    log_every = prm.get_integer("Log every");
     membrane.parse_parameters(prm);
+    fluid.parse_parameters(prm);
 
     prm.enter_subsection("Prescribed deformation");
     deformation.map        = prm.get("Map");

@@ -2,6 +2,7 @@
 #define capsule_fluid_finite_difference_pressure_h
 
 #include <capsule/fluid/cartesian_grid.h>
+#include <capsule/fluid/pressure_projection.h>
 
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -35,10 +36,9 @@ namespace Capsule
 
     /**
      * Solves -Delta p = f with f given at the owned DoFs (values of copies
-     * are ignored). @p p is the initial guess (warm start) and the result;
-     * returns the CG iteration count.
+     * are ignored). @p p is the initial guess (warm start) and the result.
      */
-    unsigned int
+    SolveReport
     solve(const dealii::TrilinosWrappers::MPI::Vector &f,
           dealii::TrilinosWrappers::MPI::Vector       &p,
           double                                       relative_tolerance);

@@ -26,7 +26,7 @@ namespace Capsule
                                double               relative_tolerance,
                                bool                 use_fft);
 
-    unsigned int
+    SolveReport
     project(double                              dt,
             double                              density,
             const std::vector<unsigned char>   &on_wall,

@@ -28,7 +28,7 @@ namespace Capsule
                             const LatticeLayout &layout,
                             double               relative_tolerance);
 
-    unsigned int
+    SolveReport
     project(double                              dt,
             double                              density,
             const std::vector<unsigned char>   &on_wall,

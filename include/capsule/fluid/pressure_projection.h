@@ -20,6 +20,14 @@ namespace Capsule
    * is an approximate projection and max_divergence() measures what is left
    * in its own discrete divergence.
    */
+  /** What an iterative solve did: CG steps and the final residual norm
+   * (0 and 0 for a direct solve). */
+  struct SolveReport
+  {
+    unsigned int iterations = 0;
+    double       residual   = 0.;
+  };
+
   class PressureProjection
   {
   public:
@@ -27,10 +35,9 @@ namespace Capsule
 
     /**
      * Projects @p u (lattice arrays; in: u*, out: corrected) and writes phi
-     * into @p pressure. @p on_wall marks the Dirichlet points. Returns the
-     * CG iteration count.
+     * into @p pressure. @p on_wall marks the Dirichlet points.
      */
-    virtual unsigned int
+    virtual SolveReport
     project(double                              dt,
             double                              density,
             const std::vector<unsigned char>   &on_wall,

@@ -46,6 +46,8 @@ namespace Capsule
     struct StepReport
     {
       unsigned int pressure_iterations;
+      /** Final residual norm of the pressure CG (0 for the FFT solve). */
+      double pressure_residual;
       /** Max over the points off the walls of |div u^{n+1}|. */
       double divergence;
     };

@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_run_parameters_h
 #define capsule_simulation_run_parameters_h
 
+#include <capsule/fluid/fluid_parameters.h>
 #include <capsule/membrane/membrane_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -26,14 +27,17 @@ namespace Capsule
     parse_parameters(dealii::ParameterHandler &prm);
 
     /** "membrane demonstration": a prescribed deformation of the capsule,
-     * no fluid. */
+     * no fluid; "fluid only": the fluid solver on the imposed flow. */
     std::string problem = "membrane demonstration";
     /** Folder for every output file; created if missing. */
     std::string output_folder = "results";
     /** Write ParaView files of the membrane. */
     bool write_vtu = true;
+    /** Steps between progress lines and CSV rows. */
+    unsigned int log_every = 100;
 
     MembraneParameters membrane;
+    FluidParameters    fluid;
 
     /** Subsection "Prescribed deformation". */
     struct PrescribedDeformation

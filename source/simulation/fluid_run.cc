@@ -1,0 +1,126 @@
+#include <capsule/base/atomic_output_file.h>
+#include <capsule/fluid/projection_stepper.h>
+#include <capsule/simulation/fluid_run.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+
+namespace Capsule
+{
+  FluidRun::FluidRun(const RunParameters &parameters)
+    : parameters(parameters)
+  {}
+
+
+
+  int
+  FluidRun::run(std::ostream &log)
+  {
+    const FluidParameters &p = parameters.fluid;
+    const bool             root =
+      dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    dealii::Timer     setup;
+    ProjectionStepper fluid(MPI_COMM_WORLD, p);
+    const auto       &l = fluid.layout();
+    log << "Fluid: " << p.n_cells[0] << " x " << p.n_cells[1] << " x "
+        << p.n_cells[2] << " cells, " << p.imposed_flow << ", Re "
+        << p.reynolds_number << ", rho " << p.density() << ", dt "
+        << p.time_step << " (convective limit "
+        << fluid.convective_time_step_limit() << "), pressure "
+        << p.pressure_solver << " (tolerance " << p.pressure_tolerance
+        << "), viscous " << p.viscous_solver << "; set-up " << setup.wall_time()
+        << " s\n";
+
+    const unsigned int n_steps =
+      static_cast<unsigned int>(std::ceil(p.end_time / p.time_step - 1e-9));
+    const double cell_volume =
+      p.extent[0] * p.extent[1] * p.extent[2] /
+      (double(p.n_cells[0]) * p.n_cells[1] * p.n_cells[2]);
+    std::ostringstream csv;
+    csv << "step,t,pressure_iterations,pressure_residual,max_divergence,"
+           "kinetic_energy,max_speed\n"
+        << std::setprecision(10);
+
+    const auto write_csv = [&]() {
+      if (!root)
+        return;
+      AtomicOutputFile file(parameters.output_folder + "/fluid.csv");
+      file.stream() << csv.str();
+      file.commit();
+    };
+
+    dealii::Timer clock;
+    int           status = 0;
+    for (unsigned int step = 1; step <= n_steps; ++step)
+      {
+        const auto report = fluid.step();
+        double     energy = 0, speed = 0;
+        for (std::size_t q = 0; q < l.size(); ++q)
+          {
+            const double u2 = fluid.velocity[0][q] * fluid.velocity[0][q] +
+                              fluid.velocity[1][q] * fluid.velocity[1][q] +
+                              fluid.velocity[2][q] * fluid.velocity[2][q];
+            energy += 0.5 * fluid.density[q] * u2 * cell_volume;
+            speed = std::max(speed, u2);
+          }
+        speed               = std::sqrt(speed);
+        const bool blown_up = !std::isfinite(energy) ||
+                              speed > 1e3 * (1. + p.shear_rate * p.extent[1]);
+        if (step % parameters.log_every == 0 || step == n_steps || blown_up)
+          {
+            csv << step << ',' << fluid.time() << ','
+                << report.pressure_iterations << ',' << report.pressure_residual
+                << ',' << report.divergence << ',' << energy << ',' << speed
+                << '\n';
+            const double per_step = clock.wall_time() / step;
+            char         line[200];
+            std::snprintf(line,
+                          sizeof(line),
+                          "step %6u  t %9.4f  CG %3u  residual %.2e  "
+                          "div %.2e  |u|max %.4f  %.3f s/step  %.0f s left\n",
+                          step,
+                          fluid.time(),
+                          report.pressure_iterations,
+                          report.pressure_residual,
+                          report.divergence,
+                          speed,
+                          per_step,
+                          per_step * (n_steps - step));
+            log << line << std::flush;
+          }
+        if (blown_up)
+          {
+            log << "The run blew up at step " << step
+                << " (t = " << fluid.time() << "): max speed " << speed
+                << ". Try a smaller time step. Output so far is in "
+                << parameters.output_folder << "/.\n";
+            status = 1;
+            break;
+          }
+      }
+    write_csv();
+
+    if (root)
+      {
+        // u(y) on the grid line nearest x = z = 0.
+        AtomicOutputFile file(parameters.output_folder + "/profile.csv");
+        file.stream() << "y,u_x,u_y,u_z\n" << std::setprecision(10);
+        const unsigned int i = l.n_points(0) / 2, k = l.n_points(2) / 2;
+        for (unsigned int j = 0; j < l.n_points(1); ++j)
+          {
+            const auto q = l.index(i, j, k);
+            file.stream() << fluid.position(i, j, k)[1] << ','
+                          << fluid.velocity[0][q] << ',' << fluid.velocity[1][q]
+                          << ',' << fluid.velocity[2][q] << '\n';
+          }
+        file.commit();
+      }
+    fluid.timer().print_summary();
+    return status;
+  }
+} // namespace Capsule
