@@ -82,7 +82,7 @@ namespace Capsule
             std::snprintf(line,
                           sizeof(line),
                           "step %6u  t %9.4f  CG %3u  residual %.2e  "
-                          "div %.2e  |u|max %.4f  %.3f s/step  %.0f s left\n",
+                          "div %.2e  |u|max %.4f  %.4f s/step  %.0f s left\n",
                           step,
                           fluid.time(),
                           report.pressure_iterations,
