@@ -1,0 +1,62 @@
+#ifndef capsule_coupling_marker_coupling_h
+#define capsule_coupling_marker_coupling_h
+
+#include <capsule/coupling/kernel.h>
+#include <capsule/fluid/lattice_layout.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * Spreading and interpolation between membrane nodes and the grid
+   * (paper eq. 10) through the lattice, without any point search. update()
+   * finds, for every node X_j, the first lattice point of its stencil and
+   * the 1D kernel weights per direction (3 x 2s values for a support of s);
+   * spread() and interpolate() then reuse them:
+   *   f(x_q) += F_j prod_d phi_d / (h_x h_y h_z)   (force density),
+   *   U_j     = sum_q u(x_q) prod_d phi_d           (D Delta V = prod phi).
+   * With the same weights the two are adjoint:
+   * sum_q f_q . u_q Delta V = sum_j F_j . U_j. Periodic directions wrap; a
+   * stencil that would reach a wall point is refused. The membrane is
+   * replicated on every rank and so is this work: it is small.
+   */
+  class MarkerCoupling
+  {
+  public:
+    /** @p lower is the position of lattice point (0, 0, 0). */
+    MarkerCoupling(const LatticeLayout         &layout,
+                   const std::array<double, 3> &lower,
+                   const Kernel                &kernel);
+
+    /** Stencils and weights for @p positions; throws std::runtime_error
+     * naming the node if a stencil reaches a wall or leaves the box. */
+    void
+    update(const Eigen::Matrix3Xd &positions);
+
+    /** Adds the spread nodal forces @p forces to @p density. */
+    void
+    spread(const Eigen::Matrix3Xd             &forces,
+           std::array<std::vector<double>, 3> &density) const;
+
+    /** The velocity @p u interpolated at the nodes. */
+    void
+    interpolate(const std::array<std::vector<double>, 3> &u,
+                Eigen::Matrix3Xd                         &velocities) const;
+
+  private:
+    const LatticeLayout  &layout;
+    std::array<double, 3> lower;
+    const Kernel         &kernel;
+    const unsigned int    width; ///< stencil points per direction
+    /** Per node and direction: the first stencil index (unwrapped). */
+    std::vector<std::array<int, 3>> first;
+    /** Per node: width weights for x, then y, then z. */
+    std::vector<double> weights;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,134 @@
+// Kernels and the spreading/interpolation pair: partition of unity,
+// adjointness, force conservation, exact uniform interpolation, markers
+// near periodic faces, and the wall check.
+#include <capsule/coupling/kernel.h>
+#include <capsule/coupling/marker_coupling.h>
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+
+using namespace Capsule;
+
+namespace
+{
+  const std::vector<std::string> kernels = {"cosine",
+                                            "peskin 4-point",
+                                            "linear"};
+
+  /** Random positions in the box, some within a kernel width of the
+   * periodic x and z faces, all clear of the y walls. */
+  Eigen::Matrix3Xd
+  markers(const unsigned int n, std::mt19937 &rng)
+  {
+    std::uniform_real_distribution<double> u(-1., 1.);
+    Eigen::Matrix3Xd                       x(3, n);
+    for (unsigned int j = 0; j < n; ++j)
+      {
+        x(0, j) = (j % 3 == 0) ? 1.97 + 0.03 * u(rng) : 2. * u(rng);
+        x(1, j) = 0.45 * u(rng);
+        x(2, j) = (j % 4 == 0) ? -0.99 + 0.02 * u(rng) : u(rng);
+      }
+    return x;
+  }
+} // namespace
+
+TEST(Kernel, PartitionOfUnity)
+{
+  std::mt19937                           rng(5);
+  std::uniform_real_distribution<double> u(-3., 3.);
+  for (const auto &name : kernels)
+    {
+      const auto kernel = Kernel::create(name);
+      for (unsigned int n = 0; n < 100; ++n)
+        {
+          const double r   = u(rng);
+          double       sum = 0;
+          for (int i = -10; i <= 10; ++i)
+            sum += kernel->weight(r - i);
+          EXPECT_NEAR(sum, 1., 1e-14) << name << " at r = " << r;
+        }
+      EXPECT_EQ(kernel->weight(kernel->support()), 0.);
+    }
+}
+
+TEST(MarkerCoupling, ConservationAdjointnessAndUniformFlow)
+{
+  // Box [-2, 2] x [-1, 1] x [-1, 1], periodic x and z, walls in y.
+  const LatticeLayout         layout({{16, 8, 8}},
+                             {{true, false, true}},
+                             {{0.25, 0.25, 0.25}});
+  const std::array<double, 3> lower = {{-2., -1., -1.}};
+  const double                cell  = 0.25 * 0.25 * 0.25;
+  std::mt19937                rng(9);
+  for (const auto &name : kernels)
+    {
+      const auto       kernel = Kernel::create(name);
+      MarkerCoupling   coupling(layout, lower, *kernel);
+      Eigen::Matrix3Xd x = markers(50, rng);
+      coupling.update(x);
+
+      Eigen::Matrix3Xd                   F = Eigen::Matrix3Xd::Random(3, 50);
+      std::array<std::vector<double>, 3> f;
+      for (auto &c : f)
+        c.assign(layout.size(), 0.);
+      coupling.spread(F, f);
+      // Total force: sum_q f_q Delta V = sum_j F_j.
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          double total = 0;
+          for (const double v : f[d])
+            total += v * cell;
+          EXPECT_NEAR(total, F.row(d).sum(), 1e-12) << name;
+        }
+
+      // Adjointness with a random grid field.
+      std::array<std::vector<double>, 3>     u;
+      std::uniform_real_distribution<double> r(-1., 1.);
+      for (auto &c : u)
+        {
+          c.resize(layout.size());
+          for (auto &v : c)
+            v = r(rng);
+        }
+      Eigen::Matrix3Xd U;
+      coupling.interpolate(u, U);
+      double grid = 0;
+      for (unsigned int d = 0; d < 3; ++d)
+        for (std::size_t q = 0; q < layout.size(); ++q)
+          grid += f[d][q] * u[d][q] * cell;
+      EXPECT_NEAR(grid, (F.array() * U.array()).sum(), 1e-12) << name;
+
+      // A uniform velocity is interpolated exactly.
+      for (unsigned int d = 0; d < 3; ++d)
+        u[d].assign(layout.size(), 0.5 + d);
+      coupling.interpolate(u, U);
+      for (unsigned int j = 0; j < 50; ++j)
+        for (unsigned int d = 0; d < 3; ++d)
+          EXPECT_NEAR(U(d, j), 0.5 + d, 1e-14) << name;
+    }
+}
+
+TEST(MarkerCoupling, StencilReachingAWallIsRefused)
+{
+  const LatticeLayout layout({{16, 8, 8}},
+                             {{true, false, true}},
+                             {{0.25, 0.25, 0.25}});
+  const auto          kernel = Kernel::create("cosine");
+  MarkerCoupling      coupling(layout, {{-2., -1., -1.}}, *kernel);
+  Eigen::Matrix3Xd    x(3, 2);
+  x << 0., 0.1, 0., 0.7, 0., 0.;
+  coupling.update(x.leftCols(1)); // y = 0: fine
+  try
+    {
+      coupling.update(x); // y = 0.7: the stencil reaches y = 1
+      ADD_FAILURE() << "accepted";
+    }
+  catch (const std::runtime_error &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("node 1"), std::string::npos)
+        << e.what();
+      EXPECT_NE(std::string(e.what()).find("wall"), std::string::npos);
+    }
+}
