@@ -47,10 +47,13 @@ capsule_add_test(fluid_parameters_test unit)
 capsule_add_test(pressure_projection_test unit)
 capsule_add_test(pressure_projection_test mpi NP 2)
 capsule_add_test(marker_coupling_test unit)
+capsule_add_test(front_tracking_test unit)
+capsule_add_test(front_tracking_mpi_test mpi NP 2)
 capsule_add_test(projection_stepper_test unit)
 capsule_add_test(projection_stepper_mpi_test mpi NP 2)
 capsule_add_test(parameter_test unit)
 capsule_add_test(membrane_demo_test regression)
+capsule_add_test(capsule_shear_test regression)
 capsule_add_test(membrane_replication_test mpi NP 2)
 
 # Every shipped case must parse and run (results go below the build tree).

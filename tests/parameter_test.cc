@@ -45,7 +45,8 @@ namespace
   write_prm(const std::string &name, const std::string &body)
   {
     const auto file = scratch(name);
-    std::ofstream(file) << "set Output folder = "
+    std::ofstream(file) << "set Problem = membrane demonstration\n"
+                        << "set Output folder = "
                         << scratch(name + ".out").string() << "\n"
                         << body;
     return file.string();
@@ -82,13 +83,13 @@ TEST(Parameters, PrintedDefaultsAreDocumentedAndReadBack)
   EXPECT_TRUE(contains(text.str(), "subsection Membrane"));
   // Reading it back runs the default case; point its output to scratch.
   std::ofstream(file, std::ios::app)
-    << "set Output folder = " << scratch("defaults.out").string() << "\n";
+    << "set Output folder = " << scratch("defaults.out").string() << "\n"
+    << "subsection Fluid\n  set End time = 0.01\nend\n";
   const Result result = run({file});
   EXPECT_EQ(result.code, 0) << result.err;
   EXPECT_TRUE(
     std::filesystem::exists(scratch("defaults.out") / "parameters.prm"));
-  EXPECT_TRUE(
-    std::filesystem::exists(scratch("defaults.out") / "deformation.csv"));
+  EXPECT_TRUE(std::filesystem::exists(scratch("defaults.out") / "capsule.csv"));
 }
 
 TEST(Parameters, MisspeltKeyNamesFileLineAndKey)
@@ -101,7 +102,7 @@ TEST(Parameters, MisspeltKeyNamesFileLineAndKey)
   EXPECT_EQ(result.code, 2);
   EXPECT_TRUE(contains(result.err, file)) << result.err;
   EXPECT_TRUE(contains(result.err, "Capilary number")) << result.err;
-  EXPECT_TRUE(contains(result.err, "Line <3>")) << result.err;
+  EXPECT_TRUE(contains(result.err, "Line <4>")) << result.err;
   EXPECT_FALSE(std::filesystem::exists(scratch("misspelt.prm.out")));
 }
 

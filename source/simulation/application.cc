@@ -3,6 +3,7 @@
 #include <capsule/base/parameter_reader.h>
 #include <capsule/simulation/application.h>
 #include <capsule/simulation/fluid_run.h>
+#include <capsule/simulation/front_tracking_simulation.h>
 #include <capsule/simulation/membrane_demo.h>
 #include <capsule/simulation/run_parameters.h>
 
@@ -110,7 +111,9 @@ namespace Capsule
         std::ostringstream discard;
         std::ostream      &log    = root ? out : discard;
         int                status = 0;
-        if (parameters.problem == "fluid only")
+        if (parameters.problem == "capsule in flow")
+          status = FrontTrackingSimulation(parameters).run(log);
+        else if (parameters.problem == "fluid only")
           status = FluidRun(parameters).run(log);
         else
           MembraneDemo(parameters).run(log);

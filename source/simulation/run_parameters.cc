@@ -12,9 +12,13 @@ namespace Capsule
   RunParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.declare_entry("Problem",
-                      "membrane demonstration",
-                      Patterns::Selection("membrane demonstration|fluid only"),
-                      "What to run. 'membrane demonstration': the capsule "
+                      "capsule in flow",
+                      Patterns::Selection(
+                        "capsule in flow|membrane demonstration|fluid only"),
+                      "What to run. 'capsule in flow': the front-tracking "
+                      "simulation of the capsule (subsection Membrane) in "
+                      "the fluid (subsection Fluid). "
+                      "'membrane demonstration': the capsule "
                       "membrane under a prescribed deformation map, without "
                       "fluid (see subsection 'Prescribed deformation'). "
                       "'fluid only': the fluid of subsection 'Fluid' without "
@@ -37,6 +41,7 @@ namespace Capsule
                       "time-series CSV).");
     MembraneParameters::declare_parameters(prm);
     FluidParameters::declare_parameters(prm);
+    FrontTrackingParameters::declare_parameters(prm);
 
     prm.enter_subsection("Prescribed deformation");
     prm.declare_entry("Map",
@@ -70,6 +75,7 @@ namespace Capsule
     log_every = prm.get_integer("Log every");
     membrane.parse_parameters(prm);
     fluid.parse_parameters(prm);
+    front_tracking.parse_parameters(prm);
 
     prm.enter_subsection("Prescribed deformation");
     deformation.map        = prm.get("Map");

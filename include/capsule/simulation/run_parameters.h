@@ -3,6 +3,7 @@
 
 #include <capsule/fluid/fluid_parameters.h>
 #include <capsule/membrane/membrane_parameters.h>
+#include <capsule/simulation/front_tracking_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -26,9 +27,10 @@ namespace Capsule
     void
     parse_parameters(dealii::ParameterHandler &prm);
 
-    /** "membrane demonstration": a prescribed deformation of the capsule,
-     * no fluid; "fluid only": the fluid solver on the imposed flow. */
-    std::string problem = "membrane demonstration";
+    /** "capsule in flow": the front-tracking simulation; "membrane
+     * demonstration": a prescribed deformation of the capsule, no fluid;
+     * "fluid only": the fluid solver on the imposed flow. */
+    std::string problem = "capsule in flow";
     /** Folder for every output file; created if missing. */
     std::string output_folder = "results";
     /** Write ParaView files of the membrane. */
@@ -36,8 +38,9 @@ namespace Capsule
     /** Steps between progress lines and CSV rows. */
     unsigned int log_every = 100;
 
-    MembraneParameters membrane;
-    FluidParameters    fluid;
+    MembraneParameters      membrane;
+    FluidParameters         fluid;
+    FrontTrackingParameters front_tracking;
 
     /** Subsection "Prescribed deformation". */
     struct PrescribedDeformation

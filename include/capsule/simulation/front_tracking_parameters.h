@@ -1,0 +1,30 @@
+#ifndef capsule_simulation_front_tracking_parameters_h
+#define capsule_simulation_front_tracking_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace Capsule
+{
+  /** Parameters of subsection "Front tracking": the coupling between the
+   * membrane and the fluid, and the output cadence of a capsule run. */
+  struct FrontTrackingParameters
+  {
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /** "cosine", "peskin 4-point" or "linear". */
+    std::string kernel = "cosine";
+    /** Simulated time between ParaView outputs of the membrane (0: none). */
+    double vtu_interval = 0.5;
+    /** Fraction of the run at its end over which the steady D_xy and
+     * theta are averaged. */
+    double averaging_window = 0.25;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,83 @@
+#ifndef capsule_simulation_front_tracking_simulation_h
+#define capsule_simulation_front_tracking_simulation_h
+
+#include <capsule/coupling/kernel.h>
+#include <capsule/coupling/marker_coupling.h>
+#include <capsule/fluid/projection_stepper.h>
+#include <capsule/membrane/constitutive_law.h>
+#include <capsule/membrane/elastic_force.h>
+#include <capsule/membrane/shell_mesh.h>
+#include <capsule/simulation/run_parameters.h>
+
+#include <memory>
+#include <ostream>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * The front-tracking simulation (paper §3–4): a capsule in the imposed
+   * flow. One step, in the order of ARCHITECTURE.md:
+   * 1. membrane: elastic nodal forces from the current positions;
+   * 2. coupling: kernel weights once, spread the forces onto the grid;
+   * 3. fluid: one projection step with that body force;
+   * 4. coupling: interpolate the new velocity with the same weights;
+   * 5. membrane: advance the nodes (forward Euler, as the paper);
+   * 6. diagnostics and output on their own cadence.
+   * The viscosity ratio is 1 (no indicator function yet).
+   */
+  class FrontTrackingSimulation
+  {
+  public:
+    /** One row of the time series. */
+    struct Sample
+    {
+      double          time, taylor_deformation, theta;
+      double          L, B, W, volume_ratio, area_ratio;
+      Eigen::Vector3d centroid, tracked_node;
+      double          tau_min, tau_max, compressive_fraction;
+    };
+
+    /** The fluid is distributed over @p communicator; the membrane is
+     * replicated on each of its ranks. */
+    FrontTrackingSimulation(const RunParameters &parameters,
+                            MPI_Comm             communicator = MPI_COMM_WORLD);
+
+    /** Runs to the end time with progress lines on @p log; writes
+     * capsule.csv, summary.txt and membrane files. Returns 0, or 1 if the
+     * run blew up (the output so far is kept). */
+    int
+    run(std::ostream &log);
+
+    /** Advances one step; throws std::runtime_error if the membrane
+     * reaches a wall or a position is not finite. */
+    void
+    step();
+
+    /** Diagnostics of the current state. */
+    Sample
+    sample() const;
+
+    /** The fluid, e.g. to set an initial velocity field. */
+    ProjectionStepper &
+    fluid();
+
+    const ShellMesh &
+    membrane() const;
+
+  private:
+    const RunParameters                    &parameters;
+    ShellMesh                               mesh;
+    std::unique_ptr<ConstitutiveLaw>        law;
+    ElasticForce                            elastic;
+    ProjectionStepper                       stepper;
+    std::unique_ptr<Kernel>                 kernel;
+    MarkerCoupling                          coupling;
+    double                                  reference_volume, reference_area;
+    unsigned int                            tracked_node;
+    Eigen::Matrix3Xd                        forces, node_velocity;
+    std::vector<ElasticForce::ElementState> states;
+  };
+} // namespace Capsule
+
+#endif

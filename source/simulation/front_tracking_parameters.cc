@@ -1,0 +1,41 @@
+#include <capsule/simulation/front_tracking_parameters.h>
+
+namespace Capsule
+{
+  using namespace dealii;
+
+  void
+  FrontTrackingParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Front tracking");
+    prm.declare_entry("Kernel",
+                      "cosine",
+                      Patterns::Selection("cosine|peskin 4-point|linear"),
+                      "Regularized delta function for spreading and "
+                      "interpolation: cosine (paper eq. 9, support 4h), "
+                      "peskin 4-point (support 4h), linear (support 2h).");
+    prm.declare_entry("Membrane output interval",
+                      "0.5",
+                      Patterns::Double(0.),
+                      "Simulated time (units of 1/gamma_dot) between "
+                      "ParaView files of the membrane; 0 writes none.");
+    prm.declare_entry("Averaging window",
+                      "0.25",
+                      Patterns::Double(0.01, 1.),
+                      "Fraction of the run, at its end, over which the "
+                      "steady D_xy and theta of summary.txt are averaged.");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  FrontTrackingParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Front tracking");
+    kernel           = prm.get("Kernel");
+    vtu_interval     = prm.get_double("Membrane output interval");
+    averaging_window = prm.get_double("Averaging window");
+    prm.leave_subsection();
+  }
+} // namespace Capsule

@@ -1,0 +1,273 @@
+#include <capsule/base/atomic_output_file.h>
+#include <capsule/base/input_error.h>
+#include <capsule/membrane/shape_diagnostics.h>
+#include <capsule/membrane/shell_mesh_factory.h>
+#include <capsule/simulation/front_tracking_simulation.h>
+#include <capsule/simulation/membrane_writer.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace Capsule
+{
+  FrontTrackingSimulation::FrontTrackingSimulation(
+    const RunParameters &parameters,
+    MPI_Comm             communicator)
+    : parameters(parameters)
+    , mesh(ShellMeshFactory::create(parameters.membrane))
+    , law(ConstitutiveLaw::create(parameters.membrane))
+    , elastic(mesh, *law)
+    , stepper(communicator, parameters.fluid)
+    , kernel(Kernel::create(parameters.front_tracking.kernel))
+    , coupling(stepper.layout(), stepper.grid().lower_corner(), *kernel)
+  {
+    const ShapeDiagnostics shape(mesh, mesh.current_positions);
+    reference_volume = shape.volume;
+    reference_area   = shape.area;
+    // The node initially at the top of the capsule (largest y).
+    mesh.current_positions.row(1).maxCoeff(&tracked_node);
+    try
+      {
+        coupling.update(mesh.current_positions);
+      }
+    catch (const std::runtime_error &e)
+      {
+        throw InputError(
+          "the capsule does not fit in the fluid box with the kernel "
+          "support: " +
+          std::string(e.what()) +
+          " Enlarge 'Box extent' or refine 'Cells' (subsection Fluid), or "
+          "move 'Center' (subsection Membrane).");
+      }
+  }
+
+
+
+  void
+  FrontTrackingSimulation::step()
+  {
+    Eigen::Matrix3Xd &x = mesh.current_positions;
+    elastic.compute(x, forces);
+    coupling.update(x);
+    for (unsigned int d = 0; d < 3; ++d)
+      std::fill(stepper.force[d].begin(),
+                stepper.force[d].end(),
+                parameters.fluid.body_force[d]);
+    coupling.spread(forces, stepper.force);
+    stepper.step();
+    coupling.interpolate(stepper.velocity, node_velocity);
+    x += parameters.fluid.time_step * node_velocity;
+    if (!x.allFinite())
+      throw std::runtime_error("a membrane position is not finite (NaN or "
+                               "Inf): the run is unstable; try a smaller "
+                               "time step.");
+  }
+
+
+
+  FrontTrackingSimulation::Sample
+  FrontTrackingSimulation::sample() const
+  {
+    const ShapeDiagnostics shape(mesh, mesh.current_positions);
+    Sample                 s;
+    s.time               = stepper.time();
+    s.taylor_deformation = shape.taylor_deformation();
+    s.theta              = shape.theta;
+    s.L                  = shape.L;
+    s.B                  = shape.B;
+    s.W                  = shape.W;
+    s.volume_ratio       = shape.volume / reference_volume;
+    s.area_ratio         = shape.area / reference_area;
+    s.centroid           = shape.centroid;
+    s.tracked_node       = mesh.current_positions.col(tracked_node);
+    std::vector<ElasticForce::ElementState> element;
+    elastic.element_states(mesh.current_positions, element);
+    s.tau_min          = std::numeric_limits<double>::max();
+    s.tau_max          = -std::numeric_limits<double>::max();
+    double compressive = 0, total = 0;
+    for (const auto &e : element)
+      {
+        s.tau_min = std::min(s.tau_min, e.tau_2);
+        s.tau_max = std::max(s.tau_max, e.tau_1);
+        total += e.reference_area;
+        if (e.compressive)
+          compressive += e.reference_area;
+      }
+    s.compressive_fraction = compressive / total;
+    return s;
+  }
+
+
+
+  int
+  FrontTrackingSimulation::run(std::ostream &log)
+  {
+    const bool root = dealii::Utilities::MPI::this_mpi_process(
+                        stepper.grid().get_communicator()) == 0;
+    const FluidParameters &f       = parameters.fluid;
+    const double           epsilon = parameters.membrane.capillary_number;
+    log << "Capsule: " << mesh.n_nodes() << " nodes, law " << law->name()
+        << ", capillary number " << epsilon << "; fluid " << f.n_cells[0]
+        << " x " << f.n_cells[1] << " x " << f.n_cells[2] << ", "
+        << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
+        << f.time_step << " (convective limit "
+        << stepper.convective_time_step_limit() << "), pressure "
+        << f.pressure_solver << ", viscous " << f.viscous_solver << ", kernel "
+        << parameters.front_tracking.kernel << "\n";
+
+    std::ostringstream csv;
+    csv << "t [1/gamma_dot],D_xy [-],theta/pi [-],L [R],B [R],W [R],V/V0 "
+           "[-],A/A0 [-],centroid_x [R],centroid_y [R],centroid_z [R],"
+           "tau_min [mu gamma_dot R],tau_max [mu gamma_dot R],"
+           "compressive_area_fraction [-],tracked_x [R],tracked_y [R],"
+           "tracked_z [R]\n"
+        << std::setprecision(10);
+    std::vector<Sample> samples;
+    const auto          record = [&]() {
+      const Sample s = sample();
+      samples.push_back(s);
+      csv << s.time << ',' << s.taylor_deformation << ',' << s.theta / M_PI
+          << ',' << s.L << ',' << s.B << ',' << s.W << ',' << s.volume_ratio
+          << ',' << s.area_ratio << ',' << s.centroid[0] << ',' << s.centroid[1]
+          << ',' << s.centroid[2] << ',' << s.tau_min << ',' << s.tau_max << ','
+          << s.compressive_fraction << ',' << s.tracked_node[0] << ','
+          << s.tracked_node[1] << ',' << s.tracked_node[2] << '\n';
+    };
+    const auto write_csv = [&]() {
+      if (!root)
+        return;
+      AtomicOutputFile file(parameters.output_folder + "/capsule.csv");
+      file.stream() << csv.str();
+      file.commit();
+    };
+
+    MembraneWriter writer(parameters.output_folder, "membrane");
+    const auto     write_membrane = [&]() {
+      if (!root || parameters.front_tracking.vtu_interval <= 0)
+        return;
+      elastic.element_states(mesh.current_positions, states);
+      writer.write(stepper.time(), mesh, states);
+    };
+
+    const unsigned int n_steps =
+      static_cast<unsigned int>(std::ceil(f.end_time / f.time_step - 1e-9));
+    const unsigned int vtu_every =
+      parameters.front_tracking.vtu_interval > 0 ?
+        std::max(1u,
+                 static_cast<unsigned int>(std::lround(
+                   parameters.front_tracking.vtu_interval / f.time_step))) :
+        0;
+    record();
+    write_membrane();
+    dealii::Timer clock;
+    int           status = 0;
+    for (unsigned int n = 1; n <= n_steps; ++n)
+      {
+        try
+          {
+            step();
+          }
+        catch (const std::runtime_error &e)
+          {
+            log << "The run stopped at step " << n << " (t = " << stepper.time()
+                << "): " << e.what() << "\nThe output up to here is kept.\n";
+            status = 1;
+            break;
+          }
+        if (n % parameters.log_every == 0 || n == n_steps)
+          {
+            record();
+            const Sample &s = samples.back();
+            if (samples.size() > 2 &&
+                std::abs(s.taylor_deformation -
+                         samples[samples.size() - 2].taylor_deformation) > 0.2)
+              {
+                log << "The run stopped at step " << n << ": D_xy jumped from "
+                    << samples[samples.size() - 2].taylor_deformation << " to "
+                    << s.taylor_deformation
+                    << " within one log interval; the run is unstable "
+                       "(try a smaller time step). The output up to here "
+                       "is kept.\n";
+                status = 1;
+                break;
+              }
+            const double per_step = clock.wall_time() / n;
+            char         line[200];
+            std::snprintf(line,
+                          sizeof(line),
+                          "step %7u  t %8.3f  D_xy %.4f  theta/pi %.4f  "
+                          "V/V0 %.5f  %.4f s/step  %.0f s left\n",
+                          n,
+                          s.time,
+                          s.taylor_deformation,
+                          s.theta / M_PI,
+                          s.volume_ratio,
+                          per_step,
+                          per_step * (n_steps - n));
+            log << line << std::flush;
+            write_csv();
+          }
+        if (vtu_every > 0 && n % vtu_every == 0)
+          write_membrane();
+      }
+    write_csv();
+
+    // Steady values: averages over the last part of the run.
+    const double t_end = samples.back().time;
+    const double t_start =
+      t_end * (1. - parameters.front_tracking.averaging_window);
+    double       d = 0, theta = 0;
+    unsigned int count = 0;
+    for (const auto &s : samples)
+      if (s.time >= t_start)
+        {
+          d += s.taylor_deformation;
+          theta += s.theta;
+          ++count;
+        }
+    d /= count;
+    theta /= count;
+    const double       small_deformation = 25. * epsilon / 12.;
+    std::ostringstream summary;
+    summary << std::setprecision(6) << "steady D_xy            " << d
+            << "   (mean over t in [" << t_start << ", " << t_end << "], "
+            << count << " samples)\n"
+            << "steady theta/pi        " << theta / M_PI << "\n"
+            << "small-deformation D_xy " << small_deformation
+            << "   (25 epsilon / 12, Barthes-Biesel; valid for small "
+               "epsilon)\n"
+            << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
+            << "\nsteps                  " << n_steps << "\ntime per step      "
+            << "    " << clock.wall_time() / std::max(1u, n_steps) << " s\n";
+    log << "\n" << summary.str();
+    if (root)
+      {
+        AtomicOutputFile file(parameters.output_folder + "/summary.txt");
+        file.stream() << summary.str();
+        file.commit();
+      }
+    return status;
+  }
+
+
+
+  ProjectionStepper &
+  FrontTrackingSimulation::fluid()
+  {
+    return stepper;
+  }
+
+
+
+  const ShellMesh &
+  FrontTrackingSimulation::membrane() const
+  {
+    return mesh;
+  }
+} // namespace Capsule

@@ -1,0 +1,43 @@
+// The coupled simulation under mpirun -np 2 equals the serial one to
+// solver tolerance: a capsule in shear, 50 steps, with the distributed CG
+// pressure and with the FFT pressure.
+#include <capsule/simulation/front_tracking_simulation.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace Capsule;
+
+TEST(FrontTrackingMpi, ParallelEqualsSerial)
+{
+  for (const std::string solver :
+       {"finite difference", "finite difference FFT"})
+    {
+      RunParameters p;
+      p.output_folder =
+        (std::filesystem::temp_directory_path() / "capsule_ft_mpi").string();
+      p.membrane.icosphere_level  = 3;
+      p.membrane.capillary_number = 0.1;
+      p.fluid.n_cells             = {{32, 32, 16}};
+      p.fluid.time_step           = 2e-3;
+      p.fluid.pressure_solver     = solver;
+      p.fluid.pressure_tolerance  = 1e-12;
+      FrontTrackingSimulation parallel(p, MPI_COMM_WORLD);
+      FrontTrackingSimulation serial(p, MPI_COMM_SELF);
+      for (unsigned int n = 0; n < 50; ++n)
+        {
+          parallel.step();
+          serial.step();
+        }
+      const Eigen::Matrix3Xd moved = serial.membrane().current_positions -
+                                     serial.membrane().reference_positions();
+      EXPECT_GT(moved.cwiseAbs().maxCoeff(), 1e-3) << solver;
+      EXPECT_LT((parallel.membrane().current_positions -
+                 serial.membrane().current_positions)
+                  .cwiseAbs()
+                  .maxCoeff(),
+                1e-9 * moved.cwiseAbs().maxCoeff())
+        << solver;
+    }
+}

@@ -1,0 +1,68 @@
+// The coupled simulation: a capsule in fluid at rest stays at rest, and a
+// capsule carried by a uniform stream across the periodic box neither
+// deforms nor loses volume.
+#include <capsule/simulation/front_tracking_simulation.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace Capsule;
+
+namespace
+{
+  RunParameters
+  small_case(const std::string &flow)
+  {
+    RunParameters p;
+    p.output_folder =
+      (std::filesystem::temp_directory_path() / "capsule_front_tracking")
+        .string();
+    std::filesystem::create_directories(p.output_folder);
+    p.membrane.icosphere_level  = 3;
+    p.membrane.capillary_number = 0.1;
+    p.fluid.imposed_flow        = flow;
+    p.fluid.extent              = {{5., 5., 5.}};
+    p.fluid.n_cells             = {{16, 16, 16}};
+    p.fluid.time_step           = 5e-3;
+    p.fluid.pressure_solver     = "finite difference FFT";
+    return p;
+  }
+} // namespace
+
+TEST(FrontTracking, CapsuleAtRestStaysAtRest)
+{
+  const RunParameters     p = small_case("channel");
+  FrontTrackingSimulation simulation(p);
+  for (unsigned int n = 0; n < 50; ++n)
+    simulation.step();
+  double speed = 0;
+  for (const auto &component : simulation.fluid().velocity)
+    for (const double u : component)
+      speed = std::max(speed, std::abs(u));
+  EXPECT_LT(speed, 1e-10);
+  EXPECT_LT((simulation.membrane().current_positions -
+             simulation.membrane().reference_positions())
+              .cwiseAbs()
+              .maxCoeff(),
+            1e-10);
+}
+
+TEST(FrontTracking, UniformStreamCarriesTheCapsuleUndeformed)
+{
+  // Periodic box of length 5 moving at u = 1 along x: one transit is t = 5.
+  RunParameters p   = small_case("periodic box");
+  p.fluid.time_step = 0.02;
+  FrontTrackingSimulation simulation(p);
+  for (auto &u : simulation.fluid().velocity[0])
+    u = 1.;
+  const auto start = simulation.sample();
+  while (simulation.fluid().time() < 5. - 1e-9)
+    simulation.step();
+  const auto end = simulation.sample();
+  EXPECT_LT(end.taylor_deformation, 1e-3);
+  EXPECT_NEAR(end.volume_ratio, 1., 1e-3);
+  // The centroid moved one box length (the mesh is not wrapped).
+  EXPECT_NEAR(end.centroid[0] - start.centroid[0], 5., 1e-6);
+  EXPECT_NEAR(end.centroid[1], start.centroid[1], 1e-9);
+}
