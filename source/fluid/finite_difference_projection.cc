@@ -102,10 +102,6 @@ namespace Capsule
     const std::vector<unsigned char>         &on_wall)
   {
     divergence(u, point_values);
-    double max = 0;
-    for (std::size_t p = 0; p < point_values.size(); ++p)
-      if (!on_wall[p])
-        max = std::max(max, std::abs(point_values[p]));
-    return max;
+    return max_off_wall(point_values, on_wall);
   }
 } // namespace Capsule

@@ -183,10 +183,6 @@ namespace Capsule
     weak_divergence(u);
     weak.scale(inverse_mass);
     transfer.to_lattice(weak, point_values.data());
-    double max = 0;
-    for (std::size_t p = 0; p < point_values.size(); ++p)
-      if (!on_wall[p])
-        max = std::max(max, std::abs(point_values[p]));
-    return max;
+    return max_off_wall(point_values, on_wall);
   }
 } // namespace Capsule

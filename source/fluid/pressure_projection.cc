@@ -2,6 +2,7 @@
 #include <capsule/fluid/finite_element_projection.h>
 #include <capsule/fluid/pressure_projection.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace Capsule
@@ -21,5 +22,18 @@ namespace Capsule
                                                        relative_tolerance);
     throw std::logic_error("PressureProjection::create: <" + name +
                            "> is in the parameter pattern but not here.");
+  }
+
+
+
+  double
+  PressureProjection::max_off_wall(const std::vector<double>        &values,
+                                   const std::vector<unsigned char> &on_wall)
+  {
+    double max = 0;
+    for (std::size_t p = 0; p < values.size(); ++p)
+      if (!on_wall[p])
+        max = std::max(max, std::abs(values[p]));
+    return max;
   }
 } // namespace Capsule

@@ -258,7 +258,7 @@ namespace Capsule
     }
     {
       TimerOutput::Scope scope(timer_output, "pressure and correction");
-      const SolveReport solve =
+      const SolveReport  solve =
         projection->project(dt, reference_density, on_wall, u_star, pressure);
       report.pressure_iterations = solve.iterations;
       report.pressure_residual   = solve.residual;

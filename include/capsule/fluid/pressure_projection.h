@@ -56,6 +56,12 @@ namespace Capsule
            const CartesianGrid &grid,
            const LatticeLayout &layout,
            double               relative_tolerance);
+
+  protected:
+    /** max |values| over the points off the walls. */
+    static double
+    max_off_wall(const std::vector<double>        &values,
+                 const std::vector<unsigned char> &on_wall);
   };
 } // namespace Capsule
 
