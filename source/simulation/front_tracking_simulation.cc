@@ -49,7 +49,7 @@ namespace Capsule
 
 
 
-  void
+  ProjectionStepper::StepReport
   FrontTrackingSimulation::step()
   {
     Eigen::Matrix3Xd &x = mesh.current_positions;
@@ -60,13 +60,14 @@ namespace Capsule
                 stepper.force[d].end(),
                 parameters.fluid.body_force[d]);
     coupling.spread(forces, stepper.force);
-    stepper.step();
+    const auto report = stepper.step();
     coupling.interpolate(stepper.velocity, node_velocity);
     x += parameters.fluid.time_step * node_velocity;
     if (!x.allFinite())
       throw std::runtime_error("a membrane position is not finite (NaN or "
                                "Inf): the run is unstable; try a smaller "
                                "time step.");
+    return report;
   }
 
 
@@ -165,13 +166,14 @@ namespace Capsule
         0;
     record();
     write_membrane();
-    dealii::Timer clock;
-    int           status = 0;
+    dealii::Timer                 clock;
+    int                           status = 0;
+    ProjectionStepper::StepReport report{0, 0., 0.};
     for (unsigned int n = 1; n <= n_steps; ++n)
       {
         try
           {
-            step();
+            report = step();
           }
         catch (const std::runtime_error &e)
           {
@@ -198,16 +200,20 @@ namespace Capsule
                 break;
               }
             const double per_step = clock.wall_time() / n;
-            char         line[200];
+            char         line[256];
             std::snprintf(line,
                           sizeof(line),
                           "step %7u  t %8.3f  D_xy %.4f  theta/pi %.4f  "
-                          "V/V0 %.5f  %.4f s/step  %.0f s left\n",
+                          "V/V0 %.5f  CG %u (%.1e)  div %.1e  %.4f s/step  "
+                          "%.0f s left\n",
                           n,
                           s.time,
                           s.taylor_deformation,
                           s.theta / M_PI,
                           s.volume_ratio,
+                          report.pressure_iterations,
+                          report.pressure_residual,
+                          report.divergence,
                           per_step,
                           per_step * (n_steps - n));
             log << line << std::flush;

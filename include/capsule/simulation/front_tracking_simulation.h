@@ -49,9 +49,10 @@ namespace Capsule
     int
     run(std::ostream &log);
 
-    /** Advances one step; throws std::runtime_error if the membrane
-     * reaches a wall or a position is not finite. */
-    void
+    /** Advances one step and returns the fluid's report; throws
+     * std::runtime_error if the membrane reaches a wall or a position is
+     * not finite. */
+    ProjectionStepper::StepReport
     step();
 
     /** Diagnostics of the current state. */
