@@ -32,8 +32,11 @@ namespace Capsule
     prm.declare_entry("Write VTU",
                       "true",
                       Patterns::Bool(),
-                      "Write the membrane with per-element stretches and "
-                      "tensions for ParaView (membrane_*.vtu, membrane.pvd).");
+                      "Membrane demonstration only: write the membrane with "
+                      "per-element stretches and tensions for ParaView "
+                      "(membrane_*.vtu, membrane.pvd). A capsule run uses "
+                      "'Membrane output interval' in subsection 'Front "
+                      "tracking'.");
     prm.declare_entry("Log every",
                       "100",
                       Patterns::Integer(1),

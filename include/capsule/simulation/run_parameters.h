@@ -33,7 +33,7 @@ namespace Capsule
     std::string problem = "capsule in flow";
     /** Folder for every output file; created if missing. */
     std::string output_folder = "results";
-    /** Write ParaView files of the membrane. */
+    /** Write ParaView files of the membrane (membrane demonstration). */
     bool write_vtu = true;
     /** Steps between progress lines and CSV rows. */
     unsigned int log_every = 100;
