@@ -66,3 +66,33 @@ TEST(FrontTracking, UniformStreamCarriesTheCapsuleUndeformed)
   EXPECT_NEAR(end.centroid[0] - start.centroid[0], 5., 1e-6);
   EXPECT_NEAR(end.centroid[1], start.centroid[1], 1e-9);
 }
+
+TEST(FrontTracking, ViscousInteriorDeformsLess)
+{
+  // lambda = 5 against lambda = 1, same capsule and flow, t = 1: a more
+  // viscous interior resists the shear (paper Fig. 6a: smaller D_xy).
+  std::vector<double> deformation;
+  for (const double lambda : {1., 5.})
+    {
+      RunParameters p                  = small_case("simple shear");
+      p.fluid.extent                   = {{10., 10., 5.}};
+      p.fluid.n_cells                  = {{32, 32, 16}};
+      p.fluid.time_step                = 2e-3;
+      p.front_tracking.viscosity_ratio = lambda;
+      FrontTrackingSimulation simulation(p);
+      while (simulation.fluid().time() < 1. - 1e-9)
+        simulation.step();
+      deformation.push_back(simulation.sample().taylor_deformation);
+      if (lambda != 1.)
+        {
+          // The viscosity field: lambda mu_c at the centre, mu_c far away.
+          const auto &l  = simulation.fluid().layout();
+          const auto &mu = simulation.fluid().viscosity;
+          EXPECT_NEAR(mu[l.index(16, 16, 8)], lambda, 0.05 * lambda);
+          EXPECT_NEAR(mu[l.index(0, 16, 0)], 1., 1e-12);
+        }
+    }
+  std::cout << "D_xy at t = 1: " << deformation[0] << " (lambda 1), "
+            << deformation[1] << " (lambda 5)" << std::endl;
+  EXPECT_LT(deformation[1], 0.8 * deformation[0]);
+}

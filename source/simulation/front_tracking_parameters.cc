@@ -14,6 +14,18 @@ namespace Capsule
                       "Regularized delta function for spreading and "
                       "interpolation: cosine (paper eq. 9, support 4h), "
                       "peskin 4-point (support 4h), linear (support 2h).");
+    prm.declare_entry("Viscosity ratio",
+                      "1",
+                      Patterns::Double(1e-3, 1e3),
+                      "lambda = mu_d / mu_c, inner over outer viscosity "
+                      "(dimensionless). Not 1: the viscosity field follows "
+                      "the capsule through the indicator function.");
+    prm.declare_entry("Indicator update interval",
+                      "1",
+                      Patterns::Integer(1),
+                      "Time steps between recomputations of the indicator "
+                      "function and the viscosity field (viscosity ratio not "
+                      "1).");
     prm.declare_entry("Membrane output interval",
                       "0.5",
                       Patterns::Double(0.),
@@ -33,9 +45,11 @@ namespace Capsule
   FrontTrackingParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Front tracking");
-    kernel           = prm.get("Kernel");
-    vtu_interval     = prm.get_double("Membrane output interval");
-    averaging_window = prm.get_double("Averaging window");
+    kernel             = prm.get("Kernel");
+    viscosity_ratio    = prm.get_double("Viscosity ratio");
+    indicator_interval = prm.get_integer("Indicator update interval");
+    vtu_interval       = prm.get_double("Membrane output interval");
+    averaging_window   = prm.get_double("Averaging window");
     prm.leave_subsection();
   }
 } // namespace Capsule

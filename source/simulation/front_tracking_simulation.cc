@@ -27,6 +27,9 @@ namespace Capsule
     , kernel(Kernel::create(parameters.front_tracking.kernel))
     , coupling(stepper.layout(), stepper.grid().lower_corner(), *kernel)
   {
+    if (parameters.front_tracking.viscosity_ratio != 1.)
+      indicator =
+        std::make_unique<IndicatorFunction>(stepper.grid(), stepper.layout());
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     reference_volume = shape.volume;
     reference_area   = shape.area;
@@ -60,6 +63,18 @@ namespace Capsule
                 stepper.force[d].end(),
                 parameters.fluid.body_force[d]);
     coupling.spread(forces, stepper.force);
+    if (indicator &&
+        n_steps_done % parameters.front_tracking.indicator_interval == 0)
+      {
+        indicator->compute(mesh, coupling, indicator_values);
+        const double mu_c   = parameters.fluid.viscosity;
+        const double lambda = parameters.front_tracking.viscosity_ratio;
+        for (std::size_t q = 0; q < indicator_values.size(); ++q)
+          stepper.viscosity[q] =
+            mu_c * (1. + (lambda - 1.) * indicator_values[q]);
+        stepper.update_material();
+      }
+    ++n_steps_done;
     const auto report = stepper.step();
     coupling.interpolate(stepper.velocity, node_velocity);
     x += parameters.fluid.time_step * node_velocity;
@@ -114,9 +129,10 @@ namespace Capsule
     const FluidParameters &f       = parameters.fluid;
     const double           epsilon = parameters.membrane.capillary_number;
     log << "Capsule: " << mesh.n_nodes() << " nodes, law " << law->name()
-        << ", capillary number " << epsilon << "; fluid " << f.n_cells[0]
-        << " x " << f.n_cells[1] << " x " << f.n_cells[2] << ", "
-        << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
+        << ", capillary number " << epsilon << ", viscosity ratio "
+        << parameters.front_tracking.viscosity_ratio << "; fluid "
+        << f.n_cells[0] << " x " << f.n_cells[1] << " x " << f.n_cells[2]
+        << ", " << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
         << f.time_step << " (convective limit "
         << stepper.convective_time_step_limit() << "), pressure "
         << f.pressure_solver << ", viscous " << f.viscous_solver << ", kernel "

@@ -19,6 +19,10 @@ namespace Capsule
 
     /** "cosine", "peskin 4-point" or "linear". */
     std::string kernel = "cosine";
+    /** lambda = mu_d / mu_c, the viscosity ratio of the inner fluid. */
+    double viscosity_ratio = 1.;
+    /** Steps between updates of the indicator function (lambda != 1). */
+    unsigned int indicator_interval = 1;
     /** Simulated time between ParaView outputs of the membrane (0: none). */
     double vtu_interval = 0.5;
     /** Fraction of the run at its end over which the steady D_xy and

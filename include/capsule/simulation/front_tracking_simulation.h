@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_front_tracking_simulation_h
 #define capsule_simulation_front_tracking_simulation_h
 
+#include <capsule/coupling/indicator_function.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
 #include <capsule/fluid/projection_stepper.h>
@@ -20,11 +21,12 @@ namespace Capsule
    * flow. One step, in the order of ARCHITECTURE.md:
    * 1. membrane: elastic nodal forces from the current positions;
    * 2. coupling: kernel weights once, spread the forces onto the grid;
+   *    material: with a viscosity ratio, the indicator function and
+   *    mu = mu_c (1 + (lambda - 1) I) on its cadence;
    * 3. fluid: one projection step with that body force;
    * 4. coupling: interpolate the new velocity with the same weights;
    * 5. membrane: advance the nodes (forward Euler, as the paper);
    * 6. diagnostics and output on their own cadence.
-   * The viscosity ratio is 1 (no indicator function yet).
    */
   class FrontTrackingSimulation
   {
@@ -67,13 +69,17 @@ namespace Capsule
     membrane() const;
 
   private:
-    const RunParameters                    &parameters;
-    ShellMesh                               mesh;
-    std::unique_ptr<ConstitutiveLaw>        law;
-    ElasticForce                            elastic;
-    ProjectionStepper                       stepper;
-    std::unique_ptr<Kernel>                 kernel;
-    MarkerCoupling                          coupling;
+    const RunParameters             &parameters;
+    ShellMesh                        mesh;
+    std::unique_ptr<ConstitutiveLaw> law;
+    ElasticForce                     elastic;
+    ProjectionStepper                stepper;
+    std::unique_ptr<Kernel>          kernel;
+    MarkerCoupling                   coupling;
+    /** Only with a viscosity ratio other than 1. */
+    std::unique_ptr<IndicatorFunction>      indicator;
+    std::vector<double>                     indicator_values;
+    unsigned int                            n_steps_done = 0;
     double                                  reference_volume, reference_area;
     unsigned int                            tracked_node;
     Eigen::Matrix3Xd                        forces, node_velocity;
