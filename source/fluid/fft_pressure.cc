@@ -51,7 +51,7 @@ namespace Capsule
                                           spec_embed,
                                           1,
                                           nz * nkx,
-                                          FFTW_MEASURE);
+                                          FFTW_ESTIMATE);
     backward_plan           = fftw_plan_many_dft_c2r(2,
                                            n,
                                            ny,
@@ -63,7 +63,7 @@ namespace Capsule
                                            real_embed,
                                            1,
                                            nx,
-                                           FFTW_MEASURE);
+                                           FFTW_ESTIMATE);
   }
 
 

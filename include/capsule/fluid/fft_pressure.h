@@ -24,8 +24,10 @@ namespace Capsule
   class FftPressure
   {
   public:
-    /** Plans the transforms once (FFTW_MEASURE). Throws InputError if x or
-     * z is not periodic. */
+    /** Plans the transforms once, with FFTW_ESTIMATE: FFTW_MEASURE picks
+     * plans by timing, so ranks could differ at round-off, and the
+     * replicated fields must stay identical on every rank. Throws
+     * InputError if x or z is not periodic. */
     explicit FftPressure(const LatticeLayout &layout);
 
     ~FftPressure();
