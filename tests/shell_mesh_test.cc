@@ -44,19 +44,25 @@ namespace
     return filename;
   }
 
-  /** The InputError message of building from the arrays, or "". */
+  /** The InputError message of reading the arrays written as a Gmsh file,
+   * or "". The file numbers nodes from 2 and elements from 2 (the stray
+   * point and its element come first), so messages name index + 2. */
   std::string
   error_of(const Eigen::Matrix3Xd &vertices, const Triangles &triangles)
   {
+    const std::string file =
+      write_msh("capsule_defect.msh", vertices, triangles);
+    std::string message;
     try
       {
-        ShellMeshFactory::from_triangles(vertices, triangles, "test");
+        ShellMeshFactory::read_gmsh(file);
       }
     catch (const InputError &e)
       {
-        return e.what();
+        message = e.what();
       }
-    return "";
+    std::filesystem::remove(file);
+    return message;
   }
 } // namespace
 
@@ -142,7 +148,7 @@ TEST(ShellMesh, ReaderRejectsDefectsWithTheirNames)
   const std::string message = error_of(X, inverted);
   EXPECT_NE(message.find("not consistently oriented"), std::string::npos)
     << message;
-  EXPECT_NE(message.find("triangle 17 "), std::string::npos) << message;
+  EXPECT_NE(message.find("triangle 19 "), std::string::npos) << message;
 
   Triangles all_inverted = sphere.triangles();
   for (auto &t : all_inverted)
@@ -163,17 +169,17 @@ TEST(ShellMesh, ReaderRejectsDefectsWithTheirNames)
                                     {{1, 5, 4}}};
   const std::string nm           = error_of(tets, non_manifold);
   EXPECT_NE(nm.find("is not a manifold"), std::string::npos) << nm;
-  EXPECT_NE(nm.find("nodes 0 and 1"), std::string::npos) << nm;
+  EXPECT_NE(nm.find("nodes 2 and 3"), std::string::npos) << nm;
 
   Triangles duplicate = sphere.triangles();
   duplicate.push_back({{duplicate[3][1], duplicate[3][2], duplicate[3][0]}});
-  EXPECT_NE(error_of(X, duplicate).find("duplicates triangle 3"),
+  EXPECT_NE(error_of(X, duplicate).find("duplicates triangle 5"),
             std::string::npos);
 
   Eigen::Matrix3Xd flat       = X;
   Triangles        degenerate = sphere.triangles();
   degenerate[5][2]            = degenerate[5][1];
-  EXPECT_NE(error_of(flat, degenerate).find("triangle 5 "), std::string::npos);
+  EXPECT_NE(error_of(flat, degenerate).find("triangle 7 "), std::string::npos);
   EXPECT_NE(error_of(flat, degenerate).find("degenerate"), std::string::npos);
 
   // Two separate spheres.

@@ -105,7 +105,9 @@ namespace Capsule
 
     std::unordered_map<long, unsigned int> node_index;
     std::vector<Eigen::Vector3d>           nodes;
+    std::vector<long>                      gmsh_node_ids;
     std::vector<std::array<long, 3>>       raw_triangles;
+    std::vector<long>                      triangle_ids;
     bool                                   have_format = false;
     std::string                            line;
     while (std::getline(input, line))
@@ -136,6 +138,7 @@ namespace Capsule
                                            "or malformed.");
                 node_index[id] = nodes.size();
                 nodes.push_back(x);
+                gmsh_node_ids.push_back(id);
               }
           }
         else if (line.rfind("$Elements", 0) == 0)
@@ -164,6 +167,7 @@ namespace Capsule
                       throw InputError(where + "element " + std::to_string(id) +
                                        " is a malformed triangle.");
                     raw_triangles.push_back(tri);
+                    triangle_ids.push_back(id);
                   }
               }
           }
@@ -197,10 +201,17 @@ namespace Capsule
           }
         triangles.push_back(tri);
       }
-    Eigen::Matrix3Xd vertices(3, kept.size());
+    Eigen::Matrix3Xd  vertices(3, kept.size());
+    std::vector<long> kept_ids(kept.size());
     for (unsigned int i = 0; i < kept.size(); ++i)
-      vertices.col(i) = nodes[kept[i]];
-    return from_triangles(vertices, triangles, filename);
+      {
+        vertices.col(i) = nodes[kept[i]];
+        kept_ids[i]     = gmsh_node_ids[kept[i]];
+      }
+    // Validate with the file's own node and element numbers in messages.
+    SurfaceValidator::check(
+      vertices, triangles, filename, kept_ids, triangle_ids);
+    return build(vertices, triangles);
   }
 
 
@@ -212,7 +223,16 @@ namespace Capsule
     const std::string                              &source)
   {
     SurfaceValidator::check(vertices, triangles, source);
+    return build(vertices, triangles);
+  }
 
+
+
+  ShellMesh
+  ShellMeshFactory::build(
+    const Eigen::Matrix3Xd                         &vertices,
+    const std::vector<std::array<unsigned int, 3>> &triangles)
+  {
     std::vector<dealii::Point<3>> points(vertices.cols());
     for (unsigned int i = 0; i < points.size(); ++i)
       points[i] =

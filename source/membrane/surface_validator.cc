@@ -11,18 +11,6 @@
 
 namespace Capsule
 {
-  namespace
-  {
-    std::string
-    triangle_name(const std::vector<std::array<unsigned int, 3>> &triangles,
-                  const unsigned int                              t)
-    {
-      const auto &tri = triangles[t];
-      return "triangle " + std::to_string(t) + " (nodes " +
-             std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
-             std::to_string(tri[2]) + ")";
-    }
-  } // namespace
 
 
 
@@ -30,8 +18,22 @@ namespace Capsule
   SurfaceValidator::check(
     const Eigen::Matrix3Xd                         &vertices,
     const std::vector<std::array<unsigned int, 3>> &triangles,
-    const std::string                              &source)
+    const std::string                              &source,
+    const std::vector<long>                        &node_ids,
+    const std::vector<long>                        &triangle_ids)
   {
+    // Name nodes and triangles as the user's file does, if we know how.
+    const auto node = [&node_ids](const unsigned int v) {
+      return std::to_string(node_ids.empty() ? long(v) : node_ids[v]);
+    };
+    const auto triangle_label = [&triangle_ids](const unsigned int t) {
+      return std::to_string(triangle_ids.empty() ? long(t) : triangle_ids[t]);
+    };
+    const auto triangle_name = [&](const unsigned int t) {
+      const auto &tri = triangles[t];
+      return "triangle " + triangle_label(t) + " (nodes " + node(tri[0]) +
+             ", " + node(tri[1]) + ", " + node(tri[2]) + ")";
+    };
     const std::string where = "membrane mesh <" + source + ">: ";
     if (triangles.size() < 4)
       throw InputError(where + "has " + std::to_string(triangles.size()) +
@@ -43,7 +45,7 @@ namespace Capsule
       {
         for (const unsigned int v : triangles[t])
           if (v >= n_vertices)
-            throw InputError(where + triangle_name(triangles, t) +
+            throw InputError(where + triangle_name(t) +
                              " refers to a node that does not exist.");
         mean_edge2 +=
           (vertices.col(triangles[t][1]) - vertices.col(triangles[t][0]))
@@ -61,7 +63,7 @@ namespace Capsule
         const double          twice_area =
           (vertices.col(tri[1]) - a).cross(vertices.col(tri[2]) - a).norm();
         if (repeated || twice_area <= 1e-10 * mean_edge2)
-          throw InputError(where + triangle_name(triangles, t) +
+          throw InputError(where + triangle_name(t) +
                            " is degenerate (zero area).");
       }
 
@@ -74,9 +76,9 @@ namespace Capsule
           std::sort(key.begin(), key.end());
           const auto [it, inserted] = seen.emplace(key, t);
           if (!inserted)
-            throw InputError(where + triangle_name(triangles, t) +
+            throw InputError(where + triangle_name(t) +
                              " duplicates triangle " +
-                             std::to_string(it->second) + ".");
+                             triangle_label(it->second) + ".");
         }
     }
 
@@ -95,24 +97,22 @@ namespace Capsule
           edges[{std::min(a, b), std::max(a, b)}].push_back({t, a < b});
         }
 
-    const auto edge_name = [](const std::pair<unsigned int, unsigned int> &e) {
-      return "the edge between nodes " + std::to_string(e.first) + " and " +
-             std::to_string(e.second);
+    const auto edge_name = [&](const std::pair<unsigned int, unsigned int> &e) {
+      return "the edge between nodes " + node(e.first) + " and " +
+             node(e.second);
     };
     for (const auto &[edge, uses] : edges)
       if (uses.size() > 2)
         throw InputError(where + "is not a manifold: " + edge_name(edge) +
                          " is shared by " + std::to_string(uses.size()) +
-                         " triangles (" +
-                         triangle_name(triangles, uses[0].triangle) + ", " +
-                         triangle_name(triangles, uses[1].triangle) + ", " +
-                         triangle_name(triangles, uses[2].triangle) +
+                         " triangles (" + triangle_name(uses[0].triangle) +
+                         ", " + triangle_name(uses[1].triangle) + ", " +
+                         triangle_name(uses[2].triangle) +
                          (uses.size() > 3 ? ", ...)." : ")."));
     for (const auto &[edge, uses] : edges)
       if (uses.size() == 1)
         throw InputError(where + "is not closed: " + edge_name(edge) +
-                         " belongs only to " +
-                         triangle_name(triangles, uses[0].triangle) +
+                         " belongs only to " + triangle_name(uses[0].triangle) +
                          ". The membrane must enclose a volume.");
 
     std::vector<unsigned int> inconsistent(triangles.size(), 0);
@@ -132,10 +132,10 @@ namespace Capsule
         const unsigned int worst =
           std::max_element(inconsistent.begin(), inconsistent.end()) -
           inconsistent.begin();
-        throw InputError(where + "is not consistently oriented: " +
-                         triangle_name(triangles, worst) +
-                         " is inverted with respect to its neighbours (swap "
-                         "two of its nodes).");
+        throw InputError(
+          where + "is not consistently oriented: " + triangle_name(worst) +
+          " is inverted with respect to its neighbours (swap "
+          "two of its nodes).");
       }
 
     // Connectivity: one surface, found by a flood fill over shared edges.

@@ -29,7 +29,8 @@ namespace Capsule
     static ShellMesh
     icosphere(unsigned int level, double radius);
 
-    /** Reads a Gmsh MSH 2.2 ASCII file; only its 3-node triangles count. */
+    /** Reads a Gmsh MSH 2.2 ASCII file; only its 3-node triangles count.
+     * Defects are reported with the file's node and element numbers. */
     static ShellMesh
     read_gmsh(const std::string &filename);
 
@@ -38,6 +39,12 @@ namespace Capsule
     from_triangles(const Eigen::Matrix3Xd                         &vertices,
                    const std::vector<std::array<unsigned int, 3>> &triangles,
                    const std::string                              &source);
+
+  private:
+    /** The triangulation and ShellMesh of arrays already validated. */
+    static ShellMesh
+    build(const Eigen::Matrix3Xd                         &vertices,
+          const std::vector<std::array<unsigned int, 3>> &triangles);
   };
 } // namespace Capsule
 
