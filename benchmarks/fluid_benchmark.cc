@@ -4,11 +4,12 @@
 // work to do. Prints one line per run: grid, solvers, ranks, set-up time,
 // wall time per step with its breakdown, mean pressure CG iterations.
 //
-//   fluid_benchmark NX NY NZ "finite difference|finite element" ADI|implicit STEPS
+//   fluid_benchmark NX NY NZ "finite difference|finite element" ADI|implicit
+//   STEPS
+#include <capsule/fluid/projection_stepper.h>
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
-
-#include <capsule/fluid/projection_stepper.h>
 
 #include <cmath>
 #include <iomanip>
@@ -24,25 +25,26 @@ main(int argc, char **argv)
       return 2;
     }
   Capsule::FluidParameters p;
-  p.n_cells         = {{unsigned(std::stoi(argv[1])),
-                        unsigned(std::stoi(argv[2])),
-                        unsigned(std::stoi(argv[3]))}};
-  p.pressure_solver = argv[4];
-  p.viscous_solver  = argv[5];
+  p.n_cells                = {{unsigned(std::stoi(argv[1])),
+                               unsigned(std::stoi(argv[2])),
+                               unsigned(std::stoi(argv[3]))}};
+  p.pressure_solver        = argv[4];
+  p.viscous_solver         = argv[5];
   const unsigned int steps = std::stoi(argv[6]);
   p.reynolds_number        = 0.1;
   p.time_step              = 5e-4;
 
-  dealii::Timer               setup;
+  dealii::Timer              setup;
   Capsule::ProjectionStepper fluid(MPI_COMM_WORLD, p);
-  const auto                 &l = fluid.layout();
+  const auto                &l = fluid.layout();
   for (unsigned int k = 0; k < l.n_points(2); ++k)
     for (unsigned int j = 0; j < l.n_points(1); ++j)
       for (unsigned int i = 0; i < l.n_points(0); ++i)
         {
           const auto   x = fluid.position(i, j, k);
           const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-          const double g = r > 0 ? 10. * std::exp(-std::pow((r - 1.) / 0.2, 2)) / r : 0.;
+          const double g =
+            r > 0 ? 10. * std::exp(-std::pow((r - 1.) / 0.2, 2)) / r : 0.;
           for (unsigned int c = 0; c < 3; ++c)
             fluid.force[c][l.index(i, j, k)] = -g * x[c];
         }
@@ -58,8 +60,10 @@ main(int argc, char **argv)
 
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     {
-      const auto   n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-      const auto   times   = fluid.timer().get_summary_data(dealii::TimerOutput::total_wall_time);
+      const auto n_ranks =
+        dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      const auto times =
+        fluid.timer().get_summary_data(dealii::TimerOutput::total_wall_time);
       std::cout << std::fixed << std::setprecision(4) << "| " << argv[1] << "x"
                 << argv[2] << "x" << argv[3] << " | " << argv[4] << " | "
                 << argv[5] << " | " << n_ranks << " | " << setup.wall_time()
@@ -68,8 +72,8 @@ main(int argc, char **argv)
                                   "viscous (implicit part)",
                                   "pressure and correction"})
         std::cout << " | " << times.at(section) / steps;
-      std::cout << " | " << std::setprecision(1)
-                << double(iterations) / steps << " |" << std::endl;
+      std::cout << " | " << std::setprecision(1) << double(iterations) / steps
+                << " |" << std::endl;
     }
   return 0;
 }

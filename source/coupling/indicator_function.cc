@@ -56,10 +56,7 @@ namespace Capsule
             double                            div = 0;
             for (unsigned int d = 0; d < 3; ++d)
               {
-                const bool edge =
-                  !layout.is_periodic(d) &&
-                  (ijk[d] == 0 || ijk[d] + 1 == layout.n_points(d));
-                if (!edge)
+                if (!layout.on_wall(d, ijk[d]))
                   div += (normals[d][layout.neighbour(ijk, d, 1)] -
                           normals[d][layout.neighbour(ijk, d, -1)]) /
                          (2. * layout.spacing(d));

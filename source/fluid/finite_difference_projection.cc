@@ -37,9 +37,9 @@ namespace Capsule
             for (unsigned int d = 0; d < 3; ++d)
               {
                 const double h     = layout.spacing(d);
-                const bool   first = !layout.is_periodic(d) && ijk[d] == 0;
-                const bool   last =
-                  !layout.is_periodic(d) && ijk[d] + 1 == layout.n_points(d);
+                const bool   wall  = layout.on_wall(d, ijk[d]);
+                const bool   first = wall && ijk[d] == 0;
+                const bool   last  = wall && ijk[d] != 0;
                 // Half dual cells on the walls: one-sided differences.
                 if (first)
                   sum += (u[d][layout.neighbour(ijk, d, 1)] - u[d][p]) / h;

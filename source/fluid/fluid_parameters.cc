@@ -99,16 +99,13 @@ namespace Capsule
   FluidParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Fluid");
-    const auto e = Utilities::string_to_double(
-      Utilities::split_string_list(prm.get("Box extent")));
-    const auto n =
-      Utilities::string_to_int(Utilities::split_string_list(prm.get("Cells")));
-    const auto b = Utilities::string_to_double(
-      Utilities::split_string_list(prm.get("Body force")));
+    const auto e = ParameterReader::get_doubles(prm, "Box extent");
+    const auto n = ParameterReader::get_doubles(prm, "Cells");
+    const auto b = ParameterReader::get_doubles(prm, "Body force");
     for (unsigned int d = 0; d < 3; ++d)
       {
         extent[d]     = e[d];
-        n_cells[d]    = n[d];
+        n_cells[d]    = static_cast<unsigned int>(n[d]);
         body_force[d] = b[d];
       }
     imposed_flow       = prm.get("Imposed flow");

@@ -9,19 +9,6 @@ namespace Capsule
 {
   using namespace dealii;
 
-  namespace
-  {
-    bool
-    on_wall(const LatticeLayout &layout, const std::array<unsigned int, 3> &ijk)
-    {
-      for (unsigned int d = 0; d < 3; ++d)
-        if (!layout.is_periodic(d) &&
-            (ijk[d] == 0 || ijk[d] + 1 == layout.n_points(d)))
-          return true;
-      return false;
-    }
-  } // namespace
-
 
 
   types::global_dof_index
@@ -47,20 +34,15 @@ namespace Capsule
     for (unsigned int k = 0; k < layout.n_points(2); ++k)
       for (unsigned int j = 0; j < layout.n_points(1); ++j)
         for (unsigned int i = 0; i < layout.n_points(0); ++i)
-          wall[layout.index(i, j, k)] = on_wall(layout, {{i, j, k}});
+          wall[layout.index(i, j, k)] = layout.on_wall({{i, j, k}});
     const IndexSet                   &owned = grid.locally_owned_dofs();
     TrilinosWrappers::SparsityPattern pattern(owned, grid.get_communicator());
     for (const auto dof : owned)
       {
         pattern.add(dof, dof);
-        auto ijk = grid.lattice_index(dof);
-        for (unsigned int d = 0; d < 3; ++d)
-          if (layout.is_periodic(d))
-            ijk[d] %= layout.n_points(d);
-        const std::array<unsigned int, 3> point = {
-          {unsigned(ijk[0]), unsigned(ijk[1]), unsigned(ijk[2])}};
+        const auto point = layout.point(grid.lattice_index(dof));
         row_ijk.push_back(point);
-        if (grid.constraints().is_constrained(dof) || on_wall(layout, point))
+        if (grid.constraints().is_constrained(dof) || layout.on_wall(point))
           {
             row_point.push_back(-1);
             continue;
@@ -71,7 +53,7 @@ namespace Capsule
             {
               auto q = point;
               q[d]   = (q[d] + step + layout.n_points(d)) % layout.n_points(d);
-              if (on_wall(layout, q))
+              if (layout.on_wall(q))
                 continue;
               pattern.add(dof, neighbour_dof(point, d, step));
             }

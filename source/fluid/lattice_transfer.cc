@@ -13,10 +13,7 @@ namespace Capsule
     std::vector<std::size_t> my_points;
     for (const auto dof : grid.locally_owned_dofs())
       {
-        auto ijk = grid.lattice_index(dof);
-        for (unsigned int d = 0; d < 3; ++d)
-          if (layout.is_periodic(d))
-            ijk[d] %= layout.n_points(d); // the copy at n is point 0
+        const auto ijk = layout.point(grid.lattice_index(dof));
         owned_point.push_back(layout.index(ijk[0], ijk[1], ijk[2]));
         if (!grid.constraints().is_constrained(dof))
           {

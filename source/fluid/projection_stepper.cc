@@ -22,6 +22,19 @@ namespace Capsule
                p.extent[2] / p.n_cells[2]}};
     }
 
+    /** The explicit-convection limit min(h / |u|, 2 mu / (rho |u|^2)) for a
+     * speed @p u_max; unlimited for fluid at rest. */
+    double
+    convective_limit(const double h_min,
+                     const double u_max,
+                     const double mu,
+                     const double rho)
+    {
+      if (u_max == 0)
+        return std::numeric_limits<double>::max();
+      return std::min(h_min / u_max, 2. * mu / (rho * u_max * u_max));
+    }
+
     /**
      * The parameters, after checking the time step against the explicit
      * convective limits of the imposed flow, before anything is built:
@@ -38,11 +51,8 @@ namespace Capsule
         u_max = p.shear_rate * hy;
       else if (p.imposed_flow == "planar extension")
         u_max = p.shear_rate * std::sqrt(hx * hx + hy * hy);
-      if (u_max == 0)
-        return p;
       const double limit =
-        std::min(h_min / u_max,
-                 2. * p.viscosity / (p.density() * u_max * u_max));
+        convective_limit(h_min, u_max, p.viscosity, p.density());
       if (p.time_step > limit)
         {
           std::ostringstream message;
@@ -108,13 +118,9 @@ namespace Capsule
       for (unsigned int j = 0; j < lattice.n_points(1); ++j)
         for (unsigned int i = 0; i < lattice.n_points(0); ++i)
           {
-            const std::array<unsigned int, 3> ijk = {{i, j, k}};
-            const std::size_t                 p   = lattice.index(i, j, k);
-            for (unsigned int d = 0; d < 3; ++d)
-              if (!lattice.is_periodic(d) &&
-                  (ijk[d] == 0 || ijk[d] + 1 == lattice.n_points(d)))
-                on_wall[p] = 1;
-            const auto u = imposed_velocity(position(i, j, k));
+            const std::size_t p = lattice.index(i, j, k);
+            on_wall[p]          = lattice.on_wall({{i, j, k}});
+            const auto u        = imposed_velocity(position(i, j, k));
             for (unsigned int c = 0; c < 3; ++c)
               velocity[c][p] = u[c];
           }
@@ -291,11 +297,10 @@ namespace Capsule
                        std::sqrt(velocity[0][p] * velocity[0][p] +
                                  velocity[1][p] * velocity[1][p] +
                                  velocity[2][p] * velocity[2][p]));
-    if (u_max == 0)
-      return std::numeric_limits<double>::max();
-    return std::min(h_min / u_max,
-                    2. * parameters.viscosity /
-                      (reference_density * u_max * u_max));
+    return convective_limit(h_min,
+                            u_max,
+                            parameters.viscosity,
+                            reference_density);
   }
 
 

@@ -83,8 +83,7 @@ namespace Capsule
     law              = prm.get("Constitutive law");
     capillary_number = prm.get_double("Capillary number");
     skalak_c         = prm.get_double("Skalak C");
-    const auto c     = dealii::Utilities::string_to_double(
-      dealii::Utilities::split_string_list(prm.get("Center")));
+    const auto c     = ParameterReader::get_doubles(prm, "Center");
     for (unsigned int d = 0; d < 3; ++d)
       center[d] = c[d];
     prm.leave_subsection();

@@ -82,8 +82,7 @@ namespace Capsule
 
     prm.enter_subsection("Prescribed deformation");
     deformation.map        = prm.get("Map");
-    deformation.amplitudes = Utilities::string_to_double(
-      Utilities::split_string_list(prm.get("Amplitudes")));
+    deformation.amplitudes = ParameterReader::get_doubles(prm, "Amplitudes");
     prm.leave_subsection();
   }
 } // namespace Capsule

@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <vector>
 
 namespace Capsule
 {
@@ -20,6 +21,11 @@ namespace Capsule
     /** Parses @p filename into @p prm; throws InputError on any problem. */
     static void
     read(dealii::ParameterHandler &prm, const std::string &filename);
+
+    /** The comma-separated numbers of entry @p entry in the current
+     * subsection (its pattern has already checked them). */
+    static std::vector<double>
+    get_doubles(const dealii::ParameterHandler &prm, const std::string &entry);
 
     /**
      * Builds the InputError text for an entry that passed its pattern but

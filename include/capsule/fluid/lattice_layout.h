@@ -42,6 +42,34 @@ namespace Capsule
       return i + std::size_t(points[0]) * (j + std::size_t(points[1]) * k);
     }
 
+    /** Whether coordinate @p i along @p d lies on a wall (a non-periodic
+     * end of the lattice). */
+    bool
+    on_wall(const unsigned int d, const unsigned int i) const
+    {
+      return !periodic[d] && (i == 0 || i + 1 == points[d]);
+    }
+
+    /** Whether point (i, j, k) lies on any wall (a Dirichlet point). */
+    bool
+    on_wall(const std::array<unsigned int, 3> &ijk) const
+    {
+      return on_wall(0, ijk[0]) || on_wall(1, ijk[1]) || on_wall(2, ijk[2]);
+    }
+
+    /** The stored point of a grid lattice index (CartesianGrid): the copy
+     * at i = n of a periodic direction is point 0. */
+    std::array<unsigned int, 3>
+    point(const std::array<int, 3> &lattice_index) const
+    {
+      std::array<unsigned int, 3> p;
+      for (unsigned int d = 0; d < 3; ++d)
+        p[d] = periodic[d] && unsigned(lattice_index[d]) == points[d] ?
+                 0 :
+                 unsigned(lattice_index[d]);
+      return p;
+    }
+
     /** Index of the point @p step points from (i, j, k) along direction
      * @p d, wrapped on periodic directions (the caller keeps wall
      * directions in range). */
