@@ -14,6 +14,13 @@ namespace Capsule
                       "Regularized delta function for spreading and "
                       "interpolation: cosine (paper eq. 9, support 4h), "
                       "peskin 4-point (support 4h), linear (support 2h).");
+    prm.declare_entry("Node advection",
+                      "forward Euler",
+                      Patterns::Selection("forward Euler|Adams-Bashforth 2"),
+                      "Time integration of the membrane nodes: forward Euler "
+                      "(first order, as the paper) or Adams-Bashforth 2 "
+                      "(second order, same cost: X += dt (3/2 U^n - 1/2 "
+                      "U^(n-1))).");
     prm.declare_entry("Viscosity ratio",
                       "1",
                       Patterns::Double(1e-3, 1e3),
@@ -46,6 +53,7 @@ namespace Capsule
   {
     prm.enter_subsection("Front tracking");
     kernel             = prm.get("Kernel");
+    node_advection     = prm.get("Node advection");
     viscosity_ratio    = prm.get_double("Viscosity ratio");
     indicator_interval = prm.get_integer("Indicator update interval");
     vtu_interval       = prm.get_double("Membrane output interval");

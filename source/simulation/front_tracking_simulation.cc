@@ -26,6 +26,7 @@ namespace Capsule
     , stepper(communicator, parameters.fluid)
     , kernel(Kernel::create(parameters.front_tracking.kernel))
     , coupling(stepper.layout(), stepper.grid().lower_corner(), *kernel)
+    , advection(parameters.front_tracking.node_advection)
   {
     if (parameters.front_tracking.viscosity_ratio != 1.)
       indicator =
@@ -35,6 +36,10 @@ namespace Capsule
     reference_area   = shape.area;
     // The node initially at the top of the capsule (largest y).
     mesh.current_positions.row(1).maxCoeff(&tracked_node);
+    const FluidParameters &f = parameters.fluid;
+    tank_treading.reserve(
+      static_cast<std::size_t>(std::ceil(f.end_time / f.time_step)) + 2);
+    record_tracked_node();
     try
       {
         coupling.update(mesh.current_positions);
@@ -77,11 +82,12 @@ namespace Capsule
     ++n_steps_done;
     const auto report = stepper.step();
     coupling.interpolate(stepper.velocity, node_velocity);
-    x += parameters.fluid.time_step * node_velocity;
+    advection.advance(x, node_velocity, parameters.fluid.time_step);
     if (!x.allFinite())
       throw std::runtime_error("a membrane position is not finite (NaN or "
                                "Inf): the run is unstable; try a smaller "
                                "time step.");
+    record_tracked_node();
     return report;
   }
 
@@ -264,7 +270,18 @@ namespace Capsule
             << "small-deformation D_xy " << small_deformation
             << "   (25 epsilon / 12, Barthes-Biesel; valid for small "
                "epsilon)\n"
-            << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
+            << "tank-treading period   ";
+    const TankTreadingTracker::Period tt = tank_treading.period();
+    if (tt.available)
+      summary << tt.period << "   ("
+              << (tt.full_turn ? "the last full turn" :
+                                 "twice the last half turn")
+              << " of the tracked node, t in [" << tt.from << ", " << tt.to
+              << "]; a rigid sphere: 4 pi = " << 4. * M_PI << ")\n";
+    else
+      summary << "not available (the tracked node has not made half a turn "
+                 "about the centre; run longer)\n";
+    summary << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
             << "\nsteps                  " << n_steps << "\ntime per step      "
             << "    " << clock.wall_time() / std::max(1u, n_steps) << " s\n";
     log << "\n" << summary.str();
@@ -275,6 +292,26 @@ namespace Capsule
         file.commit();
       }
     return status;
+  }
+
+
+
+  void
+  FrontTrackingSimulation::record_tracked_node()
+  {
+    // The node mean stands for the centroid: equal for the symmetric
+    // steady shape, and free of the surface integrals of a ShapeDiagnostics.
+    tank_treading.add(stepper.time(),
+                      mesh.current_positions.col(tracked_node),
+                      mesh.current_positions.rowwise().mean());
+  }
+
+
+
+  TankTreadingTracker::Period
+  FrontTrackingSimulation::tank_treading_period() const
+  {
+    return tank_treading.period();
   }
 
 

@@ -19,6 +19,8 @@ namespace Capsule
 
     /** "cosine", "peskin 4-point" or "linear". */
     std::string kernel = "cosine";
+    /** "forward Euler" (the paper) or "Adams-Bashforth 2". */
+    std::string node_advection = "forward Euler";
     /** lambda = mu_d / mu_c, the viscosity ratio of the inner fluid. */
     double viscosity_ratio = 1.;
     /** Steps between updates of the indicator function (lambda != 1). */

@@ -7,8 +7,10 @@
 #include <capsule/fluid/projection_stepper.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/elastic_force.h>
+#include <capsule/membrane/node_advection.h>
 #include <capsule/membrane/shell_mesh.h>
 #include <capsule/simulation/run_parameters.h>
+#include <capsule/simulation/tank_treading_tracker.h>
 
 #include <memory>
 #include <ostream>
@@ -25,7 +27,8 @@ namespace Capsule
    *    mu = mu_c (1 + (lambda - 1) I) on its cadence;
    * 3. fluid: one projection step with that body force;
    * 4. coupling: interpolate the new velocity with the same weights;
-   * 5. membrane: advance the nodes (forward Euler, as the paper);
+   * 5. membrane: advance the nodes (forward Euler, as the paper, or
+   *    Adams-Bashforth 2) and record the tracked node's turn;
    * 6. diagnostics and output on their own cadence.
    */
   class FrontTrackingSimulation
@@ -68,7 +71,15 @@ namespace Capsule
     const ShellMesh &
     membrane() const;
 
+    /** The tank-treading period from the tracked node so far. */
+    TankTreadingTracker::Period
+    tank_treading_period() const;
+
   private:
+    /** Feeds the tank-treading tracker with the current state. */
+    void
+    record_tracked_node();
+
     const RunParameters             &parameters;
     ShellMesh                        mesh;
     std::unique_ptr<ConstitutiveLaw> law;
@@ -76,6 +87,8 @@ namespace Capsule
     ProjectionStepper                stepper;
     std::unique_ptr<Kernel>          kernel;
     MarkerCoupling                   coupling;
+    NodeAdvection                    advection;
+    TankTreadingTracker              tank_treading;
     /** Only with a viscosity ratio other than 1. */
     std::unique_ptr<IndicatorFunction>      indicator;
     std::vector<double>                     indicator_values;

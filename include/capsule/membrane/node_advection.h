@@ -1,0 +1,36 @@
+#ifndef capsule_membrane_node_advection_h
+#define capsule_membrane_node_advection_h
+
+#include <Eigen/Dense>
+
+#include <string>
+
+namespace Capsule
+{
+  /**
+   * Moves the membrane nodes with the interpolated fluid velocity:
+   * forward Euler as in the paper, or the second-order Adams-Bashforth
+   * scheme X += dt (3/2 U^n - 1/2 U^(n-1)), which needs no second fluid
+   * solve per step (a midpoint or Heun step would). The first
+   * Adams-Bashforth step has no history and is a forward Euler step.
+   */
+  class NodeAdvection
+  {
+  public:
+    /** @p scheme: "forward Euler" or "Adams-Bashforth 2". */
+    explicit NodeAdvection(const std::string &scheme);
+
+    /** X += dt * (scheme's combination of @p velocity and the last one). */
+    void
+    advance(Eigen::Matrix3Xd       &positions,
+            const Eigen::Matrix3Xd &velocity,
+            double                  time_step);
+
+  private:
+    bool             second_order;
+    bool             has_history = false;
+    Eigen::Matrix3Xd previous_velocity;
+  };
+} // namespace Capsule
+
+#endif
