@@ -38,6 +38,13 @@ namespace Capsule
                       Patterns::Double(0.),
                       "Simulated time (units of 1/gamma_dot) between "
                       "ParaView files of the membrane; 0 writes none.");
+    prm.declare_entry("Fluid output interval",
+                      "1",
+                      Patterns::Double(0.),
+                      "Simulated time between outputs of the fluid velocity, "
+                      "pressure, viscosity and indicator function "
+                      "(fluid.xdmf + fluid_NNNN.h5, for ParaView); 0 writes "
+                      "none.");
     prm.declare_entry("Averaging window",
                       "0.25",
                       Patterns::Double(0.01, 1.),
@@ -52,12 +59,13 @@ namespace Capsule
   FrontTrackingParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Front tracking");
-    kernel             = prm.get("Kernel");
-    node_advection     = prm.get("Node advection");
-    viscosity_ratio    = prm.get_double("Viscosity ratio");
-    indicator_interval = prm.get_integer("Indicator update interval");
-    vtu_interval       = prm.get_double("Membrane output interval");
-    averaging_window   = prm.get_double("Averaging window");
+    kernel                = prm.get("Kernel");
+    node_advection        = prm.get("Node advection");
+    viscosity_ratio       = prm.get_double("Viscosity ratio");
+    indicator_interval    = prm.get_integer("Indicator update interval");
+    vtu_interval          = prm.get_double("Membrane output interval");
+    fluid_output_interval = prm.get_double("Fluid output interval");
+    averaging_window      = prm.get_double("Averaging window");
     prm.leave_subsection();
   }
 } // namespace Capsule

@@ -2,6 +2,7 @@
 #include <capsule/base/input_error.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
+#include <capsule/simulation/fluid_writer.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 #include <capsule/simulation/membrane_writer.h>
 
@@ -28,7 +29,9 @@ namespace Capsule
     , coupling(stepper.layout(), stepper.grid().lower_corner(), *kernel)
     , advection(parameters.front_tracking.node_advection)
   {
-    if (parameters.front_tracking.viscosity_ratio != 1.)
+    // The indicator serves the viscosity field and the fluid output.
+    if (parameters.front_tracking.viscosity_ratio != 1. ||
+        parameters.front_tracking.fluid_output_interval > 0.)
       indicator =
         std::make_unique<IndicatorFunction>(stepper.grid(), stepper.layout());
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
@@ -68,7 +71,7 @@ namespace Capsule
                 stepper.force[d].end(),
                 parameters.fluid.body_force[d]);
     coupling.spread(forces, stepper.force);
-    if (indicator &&
+    if (parameters.front_tracking.viscosity_ratio != 1. &&
         n_steps_done % parameters.front_tracking.indicator_interval == 0)
       {
         indicator->compute(mesh, coupling, indicator_values);
@@ -178,16 +181,40 @@ namespace Capsule
       writer.write(stepper.time(), mesh, states);
     };
 
+    FluidWriter fluid_writer(parameters.output_folder,
+                             "fluid",
+                             stepper.layout(),
+                             stepper.grid().lower_corner());
+    const auto  write_fluid = [&]() {
+      if (parameters.front_tracking.fluid_output_interval <= 0.)
+        return;
+      // Collective (the indicator's solve); only the root writes.
+      coupling.update(mesh.current_positions);
+      indicator->compute(mesh, coupling, indicator_values);
+      if (root)
+        fluid_writer.write(stepper.time(),
+                           stepper.velocity,
+                           stepper.pressure,
+                           stepper.viscosity,
+                           indicator_values);
+    };
+
     const unsigned int n_steps =
       static_cast<unsigned int>(std::ceil(f.end_time / f.time_step - 1e-9));
+    // Steps between outputs of simulated-time cadence @p interval (0: none).
+    const auto steps_between = [&](const double interval) -> unsigned int {
+      return interval > 0 ? std::max(1u,
+                                     static_cast<unsigned int>(
+                                       std::lround(interval / f.time_step))) :
+                            0;
+    };
     const unsigned int vtu_every =
-      parameters.front_tracking.vtu_interval > 0 ?
-        std::max(1u,
-                 static_cast<unsigned int>(std::lround(
-                   parameters.front_tracking.vtu_interval / f.time_step))) :
-        0;
+      steps_between(parameters.front_tracking.vtu_interval);
+    const unsigned int fluid_every =
+      steps_between(parameters.front_tracking.fluid_output_interval);
     record();
     write_membrane();
+    write_fluid();
     dealii::Timer                 clock;
     int                           status = 0;
     ProjectionStepper::StepReport report{0, 0., 0.};
@@ -243,6 +270,8 @@ namespace Capsule
           }
         if (vtu_every > 0 && n % vtu_every == 0)
           write_membrane();
+        if (fluid_every > 0 && n % fluid_every == 0)
+          write_fluid();
       }
     write_csv();
 

@@ -27,6 +27,8 @@ namespace Capsule
     unsigned int indicator_interval = 1;
     /** Simulated time between ParaView outputs of the membrane (0: none). */
     double vtu_interval = 0.5;
+    /** Simulated time between XDMF/HDF5 outputs of the fluid (0: none). */
+    double fluid_output_interval = 1.;
     /** Fraction of the run at its end over which the steady D_xy and
      * theta are averaged. */
     double averaging_window = 0.25;
