@@ -67,6 +67,16 @@ namespace Capsule
                       "Area-dilatation parameter C of the Skalak law "
                       "(dimensionless, >= 0); the small-strain area modulus "
                       "is (1 + 2C) G_s. Ignored by the other laws.");
+    prm.declare_entry("Prestretch",
+                      "1",
+                      Double(1., 2.),
+                      "Isotropic stretch lambda_0 of the initial shape "
+                      "against the stress-free reference, which is the "
+                      "initial mesh shrunk by 1/lambda_0 about its centre: "
+                      "1 is an unstressed capsule, > 1 an inflated one with "
+                      "the uniform tension tau(lambda_0, lambda_0) of its "
+                      "law (e.g. the Laplace-law check). 'Radius' and 'Mesh "
+                      "file' give the initial shape.");
     prm.leave_subsection();
   }
 
@@ -83,6 +93,7 @@ namespace Capsule
     law              = prm.get("Constitutive law");
     capillary_number = prm.get_double("Capillary number");
     skalak_c         = prm.get_double("Skalak C");
+    prestretch       = prm.get_double("Prestretch");
     const auto c     = ParameterReader::get_doubles(prm, "Center");
     for (unsigned int d = 0; d < 3; ++d)
       center[d] = c[d];

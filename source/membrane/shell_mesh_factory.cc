@@ -19,19 +19,24 @@ namespace Capsule
                        read_gmsh(parameters.mesh_file) :
                        icosphere(parameters.icosphere_level, parameters.radius);
 
-    // Move the node mean to the requested centre. The reference and the
-    // current configuration move together, so no stress arises.
-    const Eigen::Vector3d shift = Eigen::Vector3d(parameters.center[0],
-                                                  parameters.center[1],
-                                                  parameters.center[2]) -
-                                  mesh.reference_positions().rowwise().mean();
-    Eigen::Matrix3Xd vertices = mesh.reference_positions();
-    vertices.colwise() += shift;
-    return from_triangles(vertices,
-                          mesh.triangles(),
-                          parameters.mesh_source == "file" ?
-                            parameters.mesh_file :
-                            "icosphere");
+    // Move the node mean to the requested centre; the stress-free
+    // reference is the initial shape shrunk by the prestretch about it.
+    const Eigen::Vector3d center(parameters.center[0],
+                                 parameters.center[1],
+                                 parameters.center[2]);
+    Eigen::Matrix3Xd      initial = mesh.reference_positions();
+    initial.colwise() += center - initial.rowwise().mean();
+    Eigen::Matrix3Xd reference = initial;
+    reference.colwise() -= center;
+    reference /= parameters.prestretch;
+    reference.colwise() += center;
+    ShellMesh result = from_triangles(reference,
+                                      mesh.triangles(),
+                                      parameters.mesh_source == "file" ?
+                                        parameters.mesh_file :
+                                        "icosphere");
+    result.current_positions = initial;
+    return result;
   }
 
 

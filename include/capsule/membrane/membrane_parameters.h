@@ -43,6 +43,9 @@ namespace Capsule
     double capillary_number = 0.3;
     /** Skalak area-dilatation parameter C. */
     double skalak_c = 1.0;
+    /** Isotropic stretch of the initial shape against the stress-free
+     * reference (1: unstressed; > 1: an inflated, prestressed capsule). */
+    double prestretch = 1.0;
 
     /** The modulus G_s, or the surface tension sigma for the drop law. */
     double

@@ -18,7 +18,8 @@ namespace Capsule
   class ShellMeshFactory
   {
   public:
-    /** The mesh the parameters ask for, translated to their centre. */
+    /** The mesh the parameters ask for, translated to their centre; its
+     * stress-free reference is the initial shape shrunk by the prestretch. */
     static ShellMesh
     create(const MembraneParameters &parameters);
 
