@@ -70,3 +70,14 @@ foreach(_case ${_cases})
   set_tests_properties(case_${_name} PROPERTIES
     LABELS regression TIMEOUT 600 ENVIRONMENT "${_test_env}")
 endforeach()
+
+# The paper's cases (prm/paper) run at 96 x 96 x 48 for tens of minutes:
+# the tests check that each one parses, sets up and takes 10 steps.
+file(GLOB _paper_cases ${CMAKE_SOURCE_DIR}/prm/paper/*.prm)
+foreach(_case ${_paper_cases})
+  get_filename_component(_name ${_case} NAME_WLE)
+  add_test(NAME paper_${_name} COMMAND capsule-ft --steps 10 ${_case}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(paper_${_name} PROPERTIES
+    LABELS regression TIMEOUT 300 ENVIRONMENT "${_test_env}")
+endforeach()

@@ -20,6 +20,8 @@ namespace Capsule
     const char *usage =
       "Usage:\n"
       "  capsule-ft FILE.prm                run the case in FILE.prm\n"
+      "  capsule-ft --steps N FILE.prm      run only its first N time steps\n"
+      "                                     (a quick check of a case file)\n"
       "  capsule-ft --print-parameters [F]  write a complete, documented\n"
       "                                     default parameter file to F\n"
       "                                     (or to the screen)\n"
@@ -78,16 +80,34 @@ namespace Capsule
               print_defaults(out);
             return 0;
           }
-        if (first.rfind("-", 0) == 0 || argc > 2)
+        std::string  filename  = first;
+        unsigned int max_steps = 0;
+        if (first == "--steps")
+          {
+            const std::string n = argc > 2 ? argv[2] : "";
+            if (argc != 4 || n.empty() ||
+                n.find_first_not_of("0123456789") != std::string::npos ||
+                std::stoul(n) == 0)
+              throw InputError("--steps takes a positive number of steps and "
+                               "a parameter file.\n" +
+                               std::string(usage));
+            max_steps = std::stoul(n);
+            filename  = argv[3];
+          }
+        else if (first.rfind("-", 0) == 0 || argc > 2)
           throw InputError("unknown option or extra argument <" +
                            std::string(argc > 2 ? argv[2] : argv[1]) + ">.\n" +
                            usage);
 
         dealii::ParameterHandler prm;
         RunParameters::declare_parameters(prm);
-        ParameterReader::read(prm, first);
+        ParameterReader::read(prm, filename);
         RunParameters parameters;
         parameters.parse_parameters(prm);
+        if (max_steps > 0)
+          parameters.fluid.end_time =
+            std::min(parameters.fluid.end_time,
+                     max_steps * parameters.fluid.time_step);
 
         std::error_code ec;
         std::filesystem::create_directories(parameters.output_folder, ec);
@@ -101,16 +121,19 @@ namespace Capsule
         if (root)
           {
             AtomicOutputFile used(parameters.output_folder + "/parameters.prm");
-            used.stream() << "# Parameters of this run, as read from " << first
-                          << " (defaults filled in).\n";
+            used.stream() << "# Parameters of this run, as read from "
+                          << filename << " (defaults filled in).\n";
             prm.print_parameters(used.stream(),
                                  dealii::ParameterHandler::ShortPRM);
             used.commit();
           }
 
         std::ostringstream discard;
-        std::ostream      &log    = root ? out : discard;
-        int                status = 0;
+        std::ostream      &log = root ? out : discard;
+        if (max_steps > 0)
+          log << "--steps " << max_steps
+              << ": the run ends at t = " << parameters.fluid.end_time << "\n";
+        int status = 0;
         if (parameters.problem == "capsule in flow")
           status = FrontTrackingSimulation(parameters).run(log);
         else if (parameters.problem == "fluid only")
