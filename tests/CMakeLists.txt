@@ -81,3 +81,10 @@ foreach(_case ${_paper_cases})
   set_tests_properties(paper_${_name} PROPERTIES
     LABELS regression TIMEOUT 300 ENVIRONMENT "${_test_env}")
 endforeach()
+
+# The executable itself under mpirun -np 2 against its serial run.
+add_test(NAME executable_mpi_np2
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_test.sh $<TARGET_FILE:capsule-ft>
+          ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/executable_mpi)
+set_tests_properties(executable_mpi_np2 PROPERTIES
+  LABELS mpi PROCESSORS 2 TIMEOUT 300 ENVIRONMENT "${_test_env}")
