@@ -169,3 +169,28 @@ TEST(Parameters, UsedParametersAreWritten)
   EXPECT_TRUE(contains(text.str(), "set Skalak C")) << text.str();
   EXPECT_TRUE(contains(text.str(), "skalak")) << text.str();
 }
+
+TEST(Parameters, StepsOptionShortensTheRun)
+{
+  const std::string file = scratch("steps.prm").string();
+  std::ofstream(file) << "set Problem = capsule in flow\n"
+                      << "set Output folder = "
+                      << scratch("steps.prm.out").string() << "\n"
+                      << "subsection Membrane\n  set Icosphere level = 2\n"
+                      << "end\nsubsection Fluid\n  set Cells = 16, 16, 8\n"
+                      << "  set Time step = 2e-3\n"
+                      << "  set Pressure solver = finite difference FFT\n"
+                      << "end\n";
+  const Result result = run({"--steps", "3", file});
+  ASSERT_EQ(result.code, 0) << result.err;
+  EXPECT_TRUE(contains(result.out, "the run ends at t = 0.006")) << result.out;
+  EXPECT_TRUE(contains(result.out, "steps                  3")) << result.out;
+  for (const std::string bad : {"0", "-1", "two"})
+    {
+      const Result refused = run({"--steps", bad, file});
+      EXPECT_EQ(refused.code, 2) << bad;
+      EXPECT_TRUE(contains(refused.err, "--steps takes a positive number"))
+        << refused.err;
+    }
+  EXPECT_EQ(run({"--steps", "3"}).code, 2);
+}
