@@ -1,0 +1,127 @@
+"""Tables and plots of benchmarks/paper_cases.sh runs.
+
+Usage: plot_paper_cases.py STORE TABLE.md PLOT.png
+Reads STORE/CASE.summary (the run's settings and summary.txt) and
+STORE/CASE.csv (capsule.csv) for every case run so far.
+"""
+import csv
+import datetime
+import glob
+import math
+import os
+import re
+import sys
+
+
+def parse_summary(path):
+    values = {}
+    with open(path) as f:
+        for line in f:
+            m = re.match(r"set (.+?)\s*=\s*(.+)", line.strip())
+            if m:
+                values[m.group(1)] = m.group(2)
+                continue
+            for key, label in (("D", "steady D_xy"), ("theta", "steady theta/pi"),
+                               ("ttp", "tank-treading period"),
+                               ("drift", "volume drift V/V0 - 1"),
+                               ("per_step", "time per step"), ("steps", "steps")):
+                if line.startswith(label):
+                    rest = line[len(label):].split()
+                    values[key] = rest[0] if rest else ""
+                    if key == "D":
+                        values["window"] = line.split("(", 1)[1].rstrip(")\n")
+    return values
+
+
+def theory(v):
+    eps = float(v.get("Capillary number", "nan"))
+    law = v.get("Constitutive law", "")
+    lam = float(v.get("Viscosity ratio", "1"))
+    if v.get("Imposed flow") != "simple shear" or lam != 1.0:
+        return None
+    if law == "neo-hookean":
+        return 25.0 * eps / 12.0
+    if law == "skalak":
+        c = float(v.get("Skalak C", "1"))
+        return (2.0 + 3.0 * c) * eps / (1.0 + 2.0 * c)
+    return None
+
+
+def main(store, table, plot):
+    cases = sorted(os.path.basename(p)[:-8] for p in glob.glob(store + "/*.summary"))
+    rows = [(c, parse_summary(f"{store}/{c}.summary")) for c in cases]
+    out = [
+        "# The paper's cases",
+        "",
+        f"Written by `benchmarks/paper_cases.sh` (last on {datetime.date.today()}); "
+        "each row is one run under `mpirun -np 2`, its settings as listed "
+        "(96 x 96 x 48 and 2562 nodes unless the cells say otherwise). Steady "
+        "values are means over the last quarter of the run (window in the "
+        "run's summary). Small-deformation theory (Barthes-Biesel): NH D_xy = "
+        "25 eps/12, Skalak (2 + 3C) eps/(1 + 2C), theta/pi -> 0.25; valid "
+        "only for small eps. Tank-treading period: 4 pi = 12.57 for a rigid "
+        "sphere. Per-run data: `doc/benchmarks/paper_cases/`.",
+        "",
+        "| case | law | eps | lambda | dt | t_end | cells | D_xy | theory | theta/pi | TTP | V/V0 - 1 | s/step |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for c, v in rows:
+        t = theory(v)
+        law = v.get("Constitutive law", "")
+        if law == "skalak":
+            law += f" C={v.get('Skalak C', '')}"
+        out.append("| " + " | ".join([
+            c, law, v.get("Capillary number", ""), v.get("Viscosity ratio", "1"),
+            v.get("Time step", ""), v.get("End time", ""),
+            v.get("Cells", "").replace(",", " x").replace("  ", " "),
+            v.get("D", ""), f"{t:.4f}" if t else "-", v.get("theta", ""),
+            v.get("ttp", "") if v.get("ttp", "") != "not" else "n/a",
+            v.get("drift", ""), v.get("per_step", "")]) + " |")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        out += ["", "(matplotlib is missing: no plot.)"]
+        plt = None
+    if plt is not None and rows:
+        fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+        nh = [(float(v["Capillary number"]), float(v["D"]), float(v["theta"]))
+              for c, v in rows
+              if v.get("Constitutive law") == "neo-hookean"
+              and v.get("Viscosity ratio", "1") == "1"
+              and v.get("Imposed flow") == "simple shear" and v.get("D")]
+        nh.sort()
+        if nh:
+            e = [r[0] for r in nh]
+            ax[0].plot(e, [r[1] for r in nh], "o-", label="CapsuleFT, NH")
+            small = [x for x in e if x <= 0.3]
+            ax[0].plot(small, [25 * x / 12 for x in small], "k--",
+                       label="25 eps/12 (small deformation)")
+            ax[1].plot(e, [r[2] for r in nh], "o-", label="CapsuleFT, NH")
+            ax[1].axhline(0.25, color="k", ls="--", label="pi/4 (eps -> 0)")
+        ax[0].set_xlabel("eps")
+        ax[0].set_ylabel("steady D_xy")
+        ax[0].legend()
+        ax[1].set_xlabel("eps")
+        ax[1].set_ylabel("steady theta/pi")
+        ax[1].legend()
+        for c, v in rows:
+            with open(f"{store}/{c}.csv") as f:
+                data = list(csv.reader(f))[1:]
+            ax[2].plot([float(r[0]) for r in data], [float(r[1]) for r in data],
+                       label=c)
+        ax[2].set_xlabel("gamma_dot t")
+        ax[2].set_ylabel("D_xy")
+        ax[2].legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(plot + ".partial.png", dpi=110)
+        os.replace(plot + ".partial.png", plot)
+        out += ["", f"![D_xy and theta against eps, D_xy(t)]({os.path.basename(plot)})"]
+    with open(table + ".partial", "w") as f:
+        f.write("\n".join(out) + "\n")
+    os.replace(table + ".partial", table)
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:4])
