@@ -2,22 +2,23 @@
 // periodic box of fluid at rest. Its uniform tension tau = tau(lambda_0,
 // lambda_0) must be held by a pressure jump p_in - p_out = 2 tau / R
 // (Laplace's law). Moderate grid: 32^3 cells over 6R (h = 0.19R), 642
-// membrane nodes, Re = 0.1.
-// - At the paper's dt = 5e-4 the jump between the mean pressure at |x - c|
-//   < R/2 and at |x - c| > 2R is within 3% of 2 tau / R (tau and R = 3V/A
-//   of the current shape); measured 0.7%.
-// - At dt = 2e-3 the jump is about 6% low: the non-incremental projection's
-//   pressure is the physical one smoothed by (1 - nu dt Lap)^-1 (the force
-//   enters before the implicit viscous sweeps), over sqrt(nu dt) = 0.14R
-//   here; the error falls with dt (doc/front_tracking.md).
-// - No checkerboard: the share of the odd-even mode (-1)^(i+j+k) in the
-//   pressure (LatticeLayout::checkerboard) stays below 1e-3, where a
-//   decoupled collocated pressure gives a share of order 1.
-// - The spurious velocity stays below 1% of tau / mu and does not grow. It
-//   does not decay either: the approximate projection leaks volume out of
-//   the capsule at a steady rate (its radius shrinks by 0.1-0.2% per unit
-//   time here), and that
-//   leak is the flow that remains.
+// membrane nodes, Re = 0.1, 400 steps. The jump is the mean pressure at
+// |x - c| < R/2 minus that at |x - c| > 2R, against 2 tau / R with tau and
+// R = 3V/A of the current shape.
+// - Incremental pressure form (the default): within 3% at dt = 5e-4 and
+//   2e-3 (measured 0.85% and 0.89%: independent of dt); the spurious
+//   velocity decays (by 28% over the 400 steps at dt = 2e-3) and stays
+//   below 1% of tau / mu.
+// - Non-incremental form: within 3% at the paper's dt = 5e-4 (0.7%), but 6%
+//   low at dt = 2e-3: its pressure is the physical one smoothed by
+//   (1 - nu dt Lap)^-1 (the force enters before the implicit viscous
+//   sweeps), over sqrt(nu dt) = 0.14R here. Its spurious velocity does not
+//   decay: the approximate projection of the whole pressure each step
+//   leaks volume out of the capsule at a steady rate (radius -0.2% per
+//   unit time), and that leak is the flow that remains.
+// - No checkerboard in either: the share of the odd-even mode
+//   (-1)^(i+j+k) in the pressure (LatticeLayout::checkerboard) stays below
+//   1e-3, where a decoupled collocated pressure gives a share of order 1.
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -49,7 +50,7 @@ namespace
 
   /** 400 steps of the inflated capsule at rest with time step @p dt. */
   Outcome
-  run(const double dt)
+  run(const double dt, const std::string &form)
   {
     RunParameters p;
     p.output_folder =
@@ -62,6 +63,7 @@ namespace
     p.fluid.n_cells                        = {{32, 32, 32}};
     p.fluid.time_step                      = dt;
     p.fluid.pressure_solver                = "finite difference FFT";
+    p.fluid.pressure_form                  = form;
     p.front_tracking.fluid_output_interval = 0.;
     FrontTrackingSimulation simulation(p);
     ProjectionStepper      &fluid = simulation.fluid();
@@ -101,7 +103,7 @@ namespace
           }
     o.jump         = inside / n_inside - outside / n_outside;
     o.checkerboard = layout.checkerboard(fluid.pressure.data());
-    std::cout << "dt " << dt << ": pressure jump " << o.jump
+    std::cout << form << ", dt " << dt << ": pressure jump " << o.jump
               << ", Laplace 2 tau / R " << o.laplace << " (tau " << o.tau
               << ", R " << radius << ", stretch " << stretch << "); max |u| "
               << o.early_speed << " at step 10, " << o.late_speed
@@ -113,14 +115,23 @@ namespace
 
 TEST(LaplaceLaw, InflatedCapsuleAtRest)
 {
-  const Outcome paper = run(5e-4);
+  for (const double dt : {5e-4, 2e-3})
+    {
+      const Outcome o = run(dt, "incremental");
+      EXPECT_NEAR(o.jump / o.laplace, 1., 0.03) << dt;
+      EXPECT_LT(o.checkerboard, 1e-3) << dt;
+      EXPECT_LT(o.late_speed, 1e-2 * o.tau) << dt;
+      if (dt == 2e-3)
+        EXPECT_LT(o.late_speed, 0.85 * o.early_speed);
+    }
+}
+
+TEST(LaplaceLaw, NonIncrementalPressureIsSmoothedOverSqrtNuDt)
+{
+  const Outcome paper = run(5e-4, "non-incremental");
   EXPECT_NEAR(paper.jump / paper.laplace, 1., 0.03);
   EXPECT_LT(paper.checkerboard, 1e-3);
-  EXPECT_LT(paper.late_speed, 1e-2 * paper.tau);
-  EXPECT_LT(paper.late_speed, 1.1 * paper.early_speed);
-
-  // The pressure error of the non-incremental projection grows with dt.
-  const Outcome coarse = run(2e-3);
+  const Outcome coarse = run(2e-3, "non-incremental");
   EXPECT_GT(std::abs(coarse.jump / coarse.laplace - 1.),
             2. * std::abs(paper.jump / paper.laplace - 1.));
   EXPECT_LT(coarse.checkerboard, 1e-3);

@@ -210,59 +210,69 @@ TEST(ProjectionStepper, TaylorGreenVortexDecay)
 {
   // u = sin x cos y, v = -cos x sin y in a periodic box of side 2 pi: an
   // exact Navier-Stokes solution decaying as exp(-2 nu t); the pressure
-  // balances the convection.
-  for (const auto &solver : pressure_solvers)
-    {
-      std::vector<double> errors, divergences;
-      for (const unsigned int n : {8u, 16u, 32u})
-        {
-          FluidParameters p;
-          p.pressure_solver    = solver;
-          p.extent             = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
-          p.n_cells            = {{n, n, 8}};
-          p.imposed_flow       = "periodic box";
-          p.reynolds_number    = 1.;
-          p.time_step          = 1e-3;
-          p.pressure_tolerance = 1e-12;
-          ProjectionStepper fluid(MPI_COMM_WORLD, p);
-          const auto       &l = fluid.layout();
-          for (unsigned int k = 0; k < l.n_points(2); ++k)
-            for (unsigned int j = 0; j < l.n_points(1); ++j)
-              for (unsigned int i = 0; i < l.n_points(0); ++i)
-                {
-                  const auto x = fluid.position(i, j, k);
-                  fluid.velocity[0][l.index(i, j, k)] =
-                    std::sin(x[0]) * std::cos(x[1]);
-                  fluid.velocity[1][l.index(i, j, k)] =
-                    -std::cos(x[0]) * std::sin(x[1]);
-                }
-          double max_divergence = 0;
-          for (unsigned int step = 0; step < 100; ++step)
-            max_divergence = std::max(max_divergence, fluid.step().divergence);
-          divergences.push_back(max_divergence);
-          const double decay =
-            std::exp(-2. * p.viscosity / p.density() * fluid.time());
-          errors.push_back(
-            max_error(fluid, [&](const std::array<double, 3> &x) {
-              return std::array<double, 3>{
-                {decay * std::sin(x[0]) * std::cos(x[1]),
-                 -decay * std::cos(x[0]) * std::sin(x[1]),
-                 0.}};
-            }));
-          std::cout << "Taylor-Green, " << solver << ", n = " << n
-                    << ": max error " << errors.back() << ", max divergence "
-                    << max_divergence << std::endl;
-        }
-      for (unsigned int k = 0; k + 1 < errors.size(); ++k)
-        EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
-          << solver << ": " << errors[k] << " -> " << errors[k + 1];
-      // What the approximate projection leaves: measured 9.4e-4, 2.8e-4,
-      // 7.5e-5 (order 1.7, 1.9) for both discretizations.
-      EXPECT_LT(divergences.back(), 1e-4) << solver;
-      for (unsigned int k = 0; k + 1 < divergences.size(); ++k)
-        EXPECT_GT(std::log2(divergences[k] / divergences[k + 1]), 1.6)
-          << solver;
-    }
+  // balances the convection. Both pressure forms.
+  for (const std::string form : {"incremental", "non-incremental"})
+    for (const auto &solver : pressure_solvers)
+      {
+        std::vector<double> errors, divergences;
+        for (const unsigned int n : {8u, 16u, 32u})
+          {
+            FluidParameters p;
+            p.pressure_solver    = solver;
+            p.pressure_form      = form;
+            p.extent             = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
+            p.n_cells            = {{n, n, 8}};
+            p.imposed_flow       = "periodic box";
+            p.reynolds_number    = 1.;
+            p.time_step          = 1e-3;
+            p.pressure_tolerance = 1e-12;
+            ProjectionStepper fluid(MPI_COMM_WORLD, p);
+            const auto       &l = fluid.layout();
+            for (unsigned int k = 0; k < l.n_points(2); ++k)
+              for (unsigned int j = 0; j < l.n_points(1); ++j)
+                for (unsigned int i = 0; i < l.n_points(0); ++i)
+                  {
+                    const auto x = fluid.position(i, j, k);
+                    fluid.velocity[0][l.index(i, j, k)] =
+                      std::sin(x[0]) * std::cos(x[1]);
+                    fluid.velocity[1][l.index(i, j, k)] =
+                      -std::cos(x[0]) * std::sin(x[1]);
+                  }
+            double max_divergence = 0;
+            for (unsigned int step = 0; step < 100; ++step)
+              {
+                const double d = fluid.step().divergence;
+                if (step >= 50)
+                  max_divergence = std::max(max_divergence, d);
+              }
+            divergences.push_back(max_divergence);
+            const double decay =
+              std::exp(-2. * p.viscosity / p.density() * fluid.time());
+            errors.push_back(
+              max_error(fluid, [&](const std::array<double, 3> &x) {
+                return std::array<double, 3>{
+                  {decay * std::sin(x[0]) * std::cos(x[1]),
+                   -decay * std::cos(x[0]) * std::sin(x[1]),
+                   0.}};
+              }));
+            std::cout << "Taylor-Green, " << form << ", " << solver
+                      << ", n = " << n << ": max error " << errors.back()
+                      << ", max divergence " << max_divergence << std::endl;
+          }
+        for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+          EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+            << solver << ": " << errors[k] << " -> " << errors[k + 1];
+        // What the approximate projection leaves after the start-up (steps
+        // 50-100; the first steps build the pressure up from zero), for both
+        // discretizations: incremental 3.3e-6, 9.5e-7, 2.5e-7 (order 1.8,
+        // 1.9); non-incremental, which projects the whole pressure gradient
+        // each step, 100 times more.
+        EXPECT_LT(divergences.back(), form == "incremental" ? 1e-6 : 1e-4)
+          << form << ", " << solver;
+        for (unsigned int k = 0; k + 1 < divergences.size(); ++k)
+          EXPECT_GT(std::log2(divergences[k] / divergences[k + 1]), 1.6)
+            << form << ", " << solver;
+      }
 }
 
 TEST(ProjectionStepper, TwoLayerCouetteWithViscosityJump)

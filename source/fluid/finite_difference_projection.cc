@@ -76,7 +76,20 @@ namespace Capsule
         transfer.to_lattice(phi, pressure.data());
       }
 
-    const double factor = dt / density;
+    subtract_gradient(pressure, dt / density, nullptr, on_wall, u);
+    return report;
+  }
+
+
+
+  void
+  FiniteDifferenceProjection::subtract_gradient(
+    const std::vector<double>          &pressure,
+    const double                        factor,
+    const double                       *weight,
+    const std::vector<unsigned char>   &on_wall,
+    std::array<std::vector<double>, 3> &u)
+  {
     for (unsigned int k = 0; k < layout.n_points(2); ++k)
       for (unsigned int j = 0; j < layout.n_points(1); ++j)
         for (unsigned int i = 0; i < layout.n_points(0); ++i)
@@ -84,14 +97,14 @@ namespace Capsule
             const std::size_t p = layout.index(i, j, k);
             if (on_wall[p])
               continue;
+            const double f = weight ? factor * weight[p] : factor;
             const std::array<unsigned int, 3> ijk = {{i, j, k}};
             for (unsigned int c = 0; c < 3; ++c)
-              u[c][p] -= factor *
+              u[c][p] -= f *
                          (pressure[layout.neighbour(ijk, c, 1)] -
                           pressure[layout.neighbour(ijk, c, -1)]) /
                          (2. * layout.spacing(c));
           }
-    return report;
   }
 
 

@@ -119,6 +119,7 @@ namespace Capsule
     component.reinit(owned, comm);
     weak.reinit(owned, comm);
     phi.reinit(owned, comm);
+    old_pressure.reinit(owned, comm);
   }
 
 
@@ -160,17 +161,43 @@ namespace Capsule
     phi.add(-(phi * lumped_mass) / lumped_mass.l1_norm());
     transfer.to_lattice(phi, pressure.data());
 
-    const double factor = dt / density;
+    subtract_dof_gradient(phi, dt / density, nullptr, on_wall, u);
+    return {control.last_step(), control.last_value()};
+  }
+
+
+
+  void
+  FiniteElementProjection::subtract_gradient(
+    const std::vector<double>          &pressure,
+    const double                        factor,
+    const double                       *weight,
+    const std::vector<unsigned char>   &on_wall,
+    std::array<std::vector<double>, 3> &u)
+  {
+    transfer.to_dofs(pressure.data(), old_pressure);
+    subtract_dof_gradient(old_pressure, factor, weight, on_wall, u);
+  }
+
+
+
+  void
+  FiniteElementProjection::subtract_dof_gradient(
+    const TrilinosWrappers::MPI::Vector &p,
+    const double                         factor,
+    const double                        *weight,
+    const std::vector<unsigned char>    &on_wall,
+    std::array<std::vector<double>, 3>  &u)
+  {
     for (unsigned int d = 0; d < 3; ++d)
       {
-        weak_derivative[d].vmult(component, phi);
+        weak_derivative[d].vmult(component, p);
         component.scale(inverse_mass);
         transfer.to_lattice(component, point_values.data());
-        for (std::size_t p = 0; p < point_values.size(); ++p)
-          if (!on_wall[p])
-            u[d][p] -= factor * point_values[p];
+        for (std::size_t q = 0; q < point_values.size(); ++q)
+          if (!on_wall[q])
+            u[d][q] -= (weight ? factor * weight[q] : factor) * point_values[q];
       }
-    return {control.last_step(), control.last_value()};
   }
 
 

@@ -85,6 +85,17 @@ namespace Capsule
                       "periodic; the fast path), or finite element (Q1 "
                       "stiffness, weak divergence, lumped-mass gradient; CG "
                       "with ML AMG; works with hanging nodes).");
+    prm.declare_entry("Pressure form",
+                      "incremental",
+                      Patterns::Selection("non-incremental|incremental"),
+                      "non-incremental: the projection solves for the whole "
+                      "pressure each step (Chorin, as the paper's eqs. 16-17); "
+                      "its pressure is the physical one smoothed over "
+                      "sqrt(nu dt). incremental: the predictor carries -grad "
+                      "p^n / rho(x) and the projection solves for the "
+                      "increment (van Kan), so the steady state has the exact "
+                      "pressure and is discretely divergence-free, and the "
+                      "density field enters the pressure term.");
     prm.declare_entry("Pressure tolerance",
                       "1e-8",
                       Patterns::Double(1e-14, 1e-2),
@@ -116,6 +127,7 @@ namespace Capsule
     end_time           = prm.get_double("End time");
     viscous_solver     = prm.get("Viscous solver");
     pressure_solver    = prm.get("Pressure solver");
+    pressure_form      = prm.get("Pressure form");
     pressure_tolerance = prm.get_double("Pressure tolerance");
     prm.leave_subsection();
 

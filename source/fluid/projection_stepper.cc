@@ -99,6 +99,8 @@ namespace Capsule
         force[c].assign(n, parameters.body_force[c]);
       }
     pressure.assign(n, 0.);
+    if (parameters.pressure_form == "incremental")
+      pressure_increment.assign(n, 0.);
     density.assign(n, reference_density);
     viscosity.assign(n, parameters.viscosity);
     on_wall.assign(n, 0);
@@ -139,6 +141,12 @@ namespace Capsule
       implicit_viscous->assemble(parameters.time_step,
                                  density.data(),
                                  viscosity.data());
+    if (parameters.pressure_form == "incremental")
+      {
+        inverse_density.resize(density.size());
+        for (std::size_t p = 0; p < density.size(); ++p)
+          inverse_density[p] = 1. / density[p];
+      }
   }
 
 
@@ -242,6 +250,11 @@ namespace Capsule
       predictor(dt);
       for (auto &component : u_star)
         slabs.share_k_slab(component.data());
+      // Before the implicit sweeps, so that the steady state balances the
+      // old pressure exactly: (1 - dt nu Lap) u = u + dt (f - grad p)/rho.
+      if (!pressure_increment.empty())
+        projection->subtract_gradient(
+          pressure, dt, inverse_density.data(), on_wall, u_star);
     }
     {
       TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
@@ -264,8 +277,16 @@ namespace Capsule
     }
     {
       TimerOutput::Scope scope(timer_output, "pressure and correction");
+      const bool         incremental = !pressure_increment.empty();
       const SolveReport  solve =
-        projection->project(dt, reference_density, on_wall, u_star, pressure);
+        projection->project(dt,
+                            reference_density,
+                            on_wall,
+                            u_star,
+                            incremental ? pressure_increment : pressure);
+      if (incremental)
+        for (std::size_t p = 0; p < pressure.size(); ++p)
+          pressure[p] += pressure_increment[p];
       report.pressure_iterations = solve.iterations;
       report.pressure_residual   = solve.residual;
       for (unsigned int c = 0; c < 3; ++c)

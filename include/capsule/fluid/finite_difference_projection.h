@@ -33,6 +33,13 @@ namespace Capsule
             std::array<std::vector<double>, 3> &u,
             std::vector<double>                &pressure) override;
 
+    void
+    subtract_gradient(const std::vector<double>          &pressure,
+                      double                              factor,
+                      const double                       *weight,
+                      const std::vector<unsigned char>   &on_wall,
+                      std::array<std::vector<double>, 3> &u) override;
+
     double
     max_divergence(const std::array<std::vector<double>, 3> &u,
                    const std::vector<unsigned char>         &on_wall) override;

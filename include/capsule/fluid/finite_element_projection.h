@@ -35,6 +35,14 @@ namespace Capsule
             std::array<std::vector<double>, 3> &u,
             std::vector<double>                &pressure) override;
 
+    /** The lumped-mass gradient M^-1 B_d p of the lattice field p. */
+    void
+    subtract_gradient(const std::vector<double>          &pressure,
+                      double                              factor,
+                      const double                       *weight,
+                      const std::vector<unsigned char>   &on_wall,
+                      std::array<std::vector<double>, 3> &u) override;
+
     /** The weak divergence per lumped mass, M^-1 sum_d B_d u_d. */
     double
     max_divergence(const std::array<std::vector<double>, 3> &u,
@@ -45,6 +53,14 @@ namespace Capsule
     void
     weak_divergence(const std::array<std::vector<double>, 3> &u);
 
+    /** u -= factor * weight * M^-1 B_d p for the DoF vector @p p. */
+    void
+    subtract_dof_gradient(const dealii::TrilinosWrappers::MPI::Vector &p,
+                          double                                       factor,
+                          const double                                *weight,
+                          const std::vector<unsigned char>            &on_wall,
+                          std::array<std::vector<double>, 3>          &u);
+
     const CartesianGrid                                  &grid;
     const LatticeLayout                                  &layout;
     LatticeTransfer                                       transfer;
@@ -54,7 +70,7 @@ namespace Capsule
     std::array<dealii::TrilinosWrappers::SparseMatrix, 3> weak_derivative;
     dealii::TrilinosWrappers::PreconditionAMG             amg;
     dealii::TrilinosWrappers::MPI::Vector lumped_mass, inverse_mass;
-    dealii::TrilinosWrappers::MPI::Vector component, weak, phi;
+    dealii::TrilinosWrappers::MPI::Vector component, weak, phi, old_pressure;
     std::vector<double>                   point_values;
   };
 } // namespace Capsule

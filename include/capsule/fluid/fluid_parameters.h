@@ -42,6 +42,8 @@ namespace Capsule
     std::string viscous_solver = "ADI";
     /** "finite difference", "finite difference FFT" or "finite element". */
     std::string pressure_solver = "finite difference";
+    /** "non-incremental" or "incremental" (doc/fluid.md). */
+    std::string pressure_form = "incremental";
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;
 

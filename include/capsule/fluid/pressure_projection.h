@@ -44,6 +44,19 @@ namespace Capsule
             std::array<std::vector<double>, 3> &u,
             std::vector<double>                &pressure) = 0;
 
+    /**
+     * u -= factor * weight * grad p at the points off the walls, with this
+     * discretization's gradient (the one the projection corrects with);
+     * @p weight per lattice point, or nullptr for 1. The incremental
+     * pressure form uses it for the old pressure in the predictor.
+     */
+    virtual void
+    subtract_gradient(const std::vector<double>          &pressure,
+                      double                              factor,
+                      const double                       *weight,
+                      const std::vector<unsigned char>   &on_wall,
+                      std::array<std::vector<double>, 3> &u) = 0;
+
     /** Max |div u| over the points off the walls. */
     virtual double
     max_divergence(const std::array<std::vector<double>, 3> &u,

@@ -121,7 +121,9 @@ namespace Capsule
     double                               current_time = 0;
 
     /** 1 on the wall (Dirichlet) points. */
-    std::vector<unsigned char>         on_wall;
+    std::vector<unsigned char> on_wall;
+    /** Incremental form: 1 / rho per point, and the pressure increment. */
+    std::vector<double>                inverse_density, pressure_increment;
     std::array<std::vector<double>, 3> u_star;
     /** Layout-index offsets to the neighbour at +1 / -1 along d, by the
      * coordinate along d. */
