@@ -8,11 +8,17 @@
 # Usage: benchmarks/paper_cases.sh [CASE ...]   (names of prm/paper/*.prm
 #        without .prm; default: the Neo-Hookean eps series)
 # Environment: TIME_STEP, END_TIME override the files' values (e.g. a
-# shorter sweep: TIME_STEP=1e-3 END_TIME=10); NP ranks (default 2).
+# shorter sweep: TIME_STEP=1e-3 END_TIME=10); NP ranks (default 2);
+# CAPSULE_FT an executable to use instead of building build/capsule-ft
+# (e.g. a copy, so that rebuilding during a long sweep does not change it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh > /dev/null
-exe="$PWD/${CAPSULE_BUILD_DIR:-build}/capsule-ft"
+if [ -n "${CAPSULE_FT:-}" ]; then
+  exe=$CAPSULE_FT
+else
+  bash scripts/build.sh > /dev/null
+  exe="$PWD/${CAPSULE_BUILD_DIR:-build}/capsule-ft"
+fi
 np="${NP:-2}"
 cases=("$@")
 [ ${#cases[@]} -gt 0 ] || cases=(nh_shear_eps0.0375 nh_shear_eps0.075 \
