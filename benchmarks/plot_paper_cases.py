@@ -95,8 +95,8 @@ def main(store, table, plot):
         if nh:
             e = [r[0] for r in nh]
             ax[0].plot(e, [r[1] for r in nh], "o-", label="CapsuleFT, NH")
-            small = [x for x in e if x <= 0.3]
-            ax[0].plot(small, [25 * x / 12 for x in small], "k--",
+            top = min(max(e), 0.3)
+            ax[0].plot([0, top], [0, 25 * top / 12], "k--",
                        label="25 eps/12 (small deformation)")
             ax[1].plot(e, [r[2] for r in nh], "o-", label="CapsuleFT, NH")
             ax[1].axhline(0.25, color="k", ls="--", label="pi/4 (eps -> 0)")

@@ -382,6 +382,63 @@ TEST(ProjectionStepper, NoCheckerboardAtThePapersTimeStep)
     }
 }
 
+TEST(ProjectionStepper, VariableDensityHydrostaticBalance)
+{
+  // A body force f = grad phi on a fluid of density rho(x) = rho_c (1 +
+  // 0.5 sin x sin y) in a periodic box of side 2 pi: the exact solution is
+  // rest, u = 0, p = phi, for any density. With the incremental form the
+  // pressure term sees rho(x) (the old pressure's gradient is divided by it
+  // in the predictor): the flow left is the discretization error of f
+  // against the discrete gradient, second order. The non-incremental form
+  // projects with the constant rho_c only, and the non-gradient part of
+  // f / rho drives a flow that does not shrink under refinement. Measured
+  // max |u| at 16 and 32 cells: 0.0127, 0.0031 (incremental, order 2.0);
+  // 0.158, 0.151 (non-incremental).
+  const auto run = [](const std::string &form, const unsigned int n) {
+    FluidParameters p;
+    p.pressure_solver = "finite difference FFT";
+    p.pressure_form   = form;
+    p.extent          = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
+    p.n_cells         = {{n, n, 8}};
+    p.imposed_flow    = "periodic box";
+    p.reynolds_number = 1.;
+    p.time_step       = 1e-2;
+    ProjectionStepper fluid(MPI_COMM_WORLD, p);
+    const auto       &l = fluid.layout();
+    for (unsigned int k = 0; k < l.n_points(2); ++k)
+      for (unsigned int j = 0; j < l.n_points(1); ++j)
+        for (unsigned int i = 0; i < l.n_points(0); ++i)
+          {
+            const auto        x = fluid.position(i, j, k);
+            const std::size_t q = l.index(i, j, k);
+            // phi = cos x cos 2y
+            fluid.force[0][q] = -std::sin(x[0]) * std::cos(2 * x[1]);
+            fluid.force[1][q] = -2 * std::cos(x[0]) * std::sin(2 * x[1]);
+            fluid.force[2][q] = 0;
+            fluid.density[q] =
+              p.density() * (1. + 0.5 * std::sin(x[0]) * std::sin(x[1]));
+          }
+    fluid.update_material();
+    for (unsigned int step = 0; step < 300; ++step)
+      fluid.step();
+    return max_error(fluid, [](const std::array<double, 3> &) {
+      return std::array<double, 3>{{0., 0., 0.}};
+    });
+  };
+  std::vector<double> incremental;
+  for (const unsigned int n : {16u, 32u})
+    incremental.push_back(run("incremental", n));
+  std::vector<double> non_incremental;
+  for (const unsigned int n : {16u, 32u})
+    non_incremental.push_back(run("non-incremental", n));
+  std::cout << "hydrostatic balance, max |u| at 16, 32 cells: incremental "
+            << incremental[0] << ", " << incremental[1] << "; non-incremental "
+            << non_incremental[0] << ", " << non_incremental[1] << std::endl;
+  EXPECT_GT(std::log2(incremental[0] / incremental[1]), 1.8);
+  EXPECT_LT(incremental[1], 0.05 * non_incremental[1]);
+  EXPECT_GT(non_incremental[1], 0.5 * non_incremental[0]);
+}
+
 TEST(ProjectionStepper, TooLargeTimeStepIsRefused)
 {
   FluidParameters p = shear_box(16);
