@@ -96,3 +96,35 @@ TEST(FrontTracking, ViscousInteriorDeformsLess)
             << deformation[1] << " (lambda 5)" << std::endl;
   EXPECT_LT(deformation[1], 0.8 * deformation[0]);
 }
+
+TEST(FrontTracking, DenseInteriorIsCarriedWithTheCapsule)
+{
+  // Density ratio 3 in a uniform stream: the density field follows the
+  // capsule (3 rho_c at its centre after it moved, rho_c far away) and the
+  // capsule still travels undeformed.
+  RunParameters p                = small_case("periodic box");
+  p.front_tracking.density_ratio = 3.;
+  FrontTrackingSimulation simulation(p);
+  auto                   &fluid = simulation.fluid();
+  for (auto &u : fluid.velocity[0])
+    u = 1.;
+  while (fluid.time() < 1. - 1e-9)
+    simulation.step();
+  const auto  end = simulation.sample();
+  const auto &l   = fluid.layout();
+  // The centre moved from x = 0 to x = 1.
+  const auto centre = [&](const double x) {
+    const double h = l.spacing(0);
+    return l.index(static_cast<unsigned int>(
+                     std::lround((x - fluid.grid().lower_corner()[0]) / h)),
+                   l.n_points(1) / 2,
+                   l.n_points(2) / 2);
+  };
+  EXPECT_NEAR(end.centroid[0], 1., 1e-6);
+  EXPECT_NEAR(fluid.density[centre(1.)],
+              3. * p.fluid.density(),
+              0.05 * p.fluid.density());
+  EXPECT_NEAR(fluid.density[l.index(0, 0, 0)], p.fluid.density(), 1e-12);
+  EXPECT_LT(end.taylor_deformation, 1e-3);
+  EXPECT_NEAR(end.volume_ratio, 1., 1e-3);
+}

@@ -393,7 +393,7 @@ TEST(ProjectionStepper, VariableDensityHydrostaticBalance)
   // projects with the constant rho_c only, and the non-gradient part of
   // f / rho drives a flow that does not shrink under refinement. Measured
   // max |u| at 16 and 32 cells: 0.0127, 0.0031 (incremental, order 2.0);
-  // 0.158, 0.151 (non-incremental).
+  // 0.156, 0.150 (non-incremental).
   const auto run = [](const std::string &form, const unsigned int n) {
     FluidParameters p;
     p.pressure_solver = "finite difference FFT";

@@ -221,7 +221,19 @@ namespace Capsule
                     const double flux_minus = (rho[b] + rho[p]) *
                                               (u[d][b] + u[d][p]) *
                                               (u[c][b] + u[c][p]);
-                    rate -= 0.125 * (flux_plus - flux_minus) * inv_h[d];
+                    // Minus u_c times the same discrete mass-flux
+                    // divergence: the momentum flux then stays consistent
+                    // with the mass balance when rho varies (a uniform
+                    // stream carries a dense capsule without spurious
+                    // acceleration); for constant rho it removes u_c rho
+                    // div u, which the projection keeps small anyway.
+                    const double mass_plus =
+                      (rho[p] + rho[a]) * (u[d][p] + u[d][a]);
+                    const double mass_minus =
+                      (rho[b] + rho[p]) * (u[d][b] + u[d][p]);
+                    rate -= 0.125 * inv_h[d] *
+                            ((flux_plus - flux_minus) -
+                             2. * u[c][p] * (mass_plus - mass_minus));
                     if (d == c)
                       continue;
                     // Mixed viscous term d/dx_d (mu du_d/dx_c), central.

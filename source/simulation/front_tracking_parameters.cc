@@ -27,12 +27,20 @@ namespace Capsule
                       "lambda = mu_d / mu_c, inner over outer viscosity "
                       "(dimensionless). Not 1: the viscosity field follows "
                       "the capsule through the indicator function.");
+    prm.declare_entry("Density ratio",
+                      "1",
+                      Patterns::Double(1e-3, 1e3),
+                      "rho_d / rho_c, inner over outer density "
+                      "(dimensionless; the paper's capsules: 1). Not 1: the "
+                      "density field follows the capsule through the "
+                      "indicator function; the incremental pressure form "
+                      "carries it into the pressure term.");
     prm.declare_entry("Indicator update interval",
                       "1",
                       Patterns::Integer(1),
                       "Time steps between recomputations of the indicator "
-                      "function and the viscosity field (viscosity ratio not "
-                      "1).");
+                      "function and the viscosity and density fields "
+                      "(viscosity or density ratio not 1).");
     prm.declare_entry("Membrane output interval",
                       "0.5",
                       Patterns::Double(0.),

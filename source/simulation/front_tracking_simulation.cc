@@ -30,7 +30,7 @@ namespace Capsule
     , advection(parameters.front_tracking.node_advection)
   {
     // The indicator serves the viscosity field and the fluid output.
-    if (parameters.front_tracking.viscosity_ratio != 1. ||
+    if (parameters.front_tracking.has_material_contrast() ||
         parameters.front_tracking.fluid_output_interval > 0.)
       indicator =
         std::make_unique<IndicatorFunction>(stepper.grid(), stepper.layout());
@@ -71,15 +71,21 @@ namespace Capsule
                 stepper.force[d].end(),
                 parameters.fluid.body_force[d]);
     coupling.spread(forces, stepper.force);
-    if (parameters.front_tracking.viscosity_ratio != 1. &&
+    if (parameters.front_tracking.has_material_contrast() &&
         n_steps_done % parameters.front_tracking.indicator_interval == 0)
       {
         indicator->compute(mesh, coupling, indicator_values);
         const double mu_c   = parameters.fluid.viscosity;
+        const double rho_c  = parameters.fluid.density();
         const double lambda = parameters.front_tracking.viscosity_ratio;
+        const double ratio  = parameters.front_tracking.density_ratio;
         for (std::size_t q = 0; q < indicator_values.size(); ++q)
-          stepper.viscosity[q] =
-            mu_c * (1. + (lambda - 1.) * indicator_values[q]);
+          {
+            stepper.viscosity[q] =
+              mu_c * (1. + (lambda - 1.) * indicator_values[q]);
+            stepper.density[q] =
+              rho_c * (1. + (ratio - 1.) * indicator_values[q]);
+          }
         stepper.update_material();
       }
     ++n_steps_done;
@@ -139,9 +145,10 @@ namespace Capsule
     const double           epsilon = parameters.membrane.capillary_number;
     log << "Capsule: " << mesh.n_nodes() << " nodes, law " << law->name()
         << ", capillary number " << epsilon << ", viscosity ratio "
-        << parameters.front_tracking.viscosity_ratio << "; fluid "
-        << f.n_cells[0] << " x " << f.n_cells[1] << " x " << f.n_cells[2]
-        << ", " << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
+        << parameters.front_tracking.viscosity_ratio << ", density ratio "
+        << parameters.front_tracking.density_ratio << "; fluid " << f.n_cells[0]
+        << " x " << f.n_cells[1] << " x " << f.n_cells[2] << ", "
+        << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
         << f.time_step << " (convective limit "
         << stepper.convective_time_step_limit() << "), pressure "
         << f.pressure_solver << ", viscous " << f.viscous_solver << ", kernel "

@@ -23,8 +23,18 @@ namespace Capsule
     std::string node_advection = "forward Euler";
     /** lambda = mu_d / mu_c, the viscosity ratio of the inner fluid. */
     double viscosity_ratio = 1.;
-    /** Steps between updates of the indicator function (lambda != 1). */
+    /** rho_d / rho_c, the density ratio of the inner fluid. */
+    double density_ratio = 1.;
+    /** Steps between updates of the indicator function and the material
+     * fields (viscosity or density ratio not 1). */
     unsigned int indicator_interval = 1;
+
+    /** Whether the inner fluid differs from the outer one. */
+    bool
+    has_material_contrast() const
+    {
+      return viscosity_ratio != 1. || density_ratio != 1.;
+    }
     /** Simulated time between ParaView outputs of the membrane (0: none). */
     double vtu_interval = 0.5;
     /** Simulated time between XDMF/HDF5 outputs of the fluid (0: none). */

@@ -23,8 +23,9 @@ namespace Capsule
    * flow. One step, in the order of ARCHITECTURE.md:
    * 1. membrane: elastic nodal forces from the current positions;
    * 2. coupling: kernel weights once, spread the forces onto the grid;
-   *    material: with a viscosity ratio, the indicator function and
-   *    mu = mu_c (1 + (lambda - 1) I) on its cadence;
+   *    material: with a viscosity or density ratio, the indicator
+   *    function I and mu = mu_c (1 + (lambda - 1) I), rho = rho_c (1 +
+   *    (rho_d / rho_c - 1) I) on its cadence;
    * 3. fluid: one projection step with that body force;
    * 4. coupling: interpolate the new velocity with the same weights;
    * 5. membrane: advance the nodes (forward Euler, as the paper, or
@@ -89,7 +90,7 @@ namespace Capsule
     MarkerCoupling                   coupling;
     NodeAdvection                    advection;
     TankTreadingTracker              tank_treading;
-    /** Only with a viscosity ratio other than 1. */
+    /** With a material contrast or fluid output. */
     std::unique_ptr<IndicatorFunction>      indicator;
     std::vector<double>                     indicator_values;
     unsigned int                            n_steps_done = 0;
