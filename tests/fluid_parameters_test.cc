@@ -74,3 +74,30 @@ TEST(FluidParameters, PeriodicityFollowsTheFlow)
   p.shear_rate      = 4.;
   EXPECT_DOUBLE_EQ(p.density(), 0.05);
 }
+
+TEST(FluidParameters, PeriodicDirectionsFromTheFile)
+{
+  FluidParameters p;
+  p.periodic_directions = "x";
+  EXPECT_EQ(p.periodic(), (std::array<bool, 3>{{true, false, false}}));
+  p.periodic_directions = "z, x";
+  EXPECT_EQ(p.periodic(), (std::array<bool, 3>{{true, false, true}}));
+  p.periodic_directions = "none";
+  EXPECT_EQ(p.periodic(), (std::array<bool, 3>{{false, false, false}}));
+
+  // y periodic contradicts the shear walls; a wrong name; FFT with walls
+  // in z.
+  std::string message = error_of("set Periodic directions = x, y, z");
+  EXPECT_NE(message.find("Periodic directions"), std::string::npos) << message;
+  EXPECT_NE(message.find("cannot make y periodic"), std::string::npos)
+    << message;
+  message = error_of("set Periodic directions = x, w");
+  EXPECT_NE(message.find("allowed: auto, none, or a list of x, y, z"),
+            std::string::npos)
+    << message;
+  message = error_of("set Periodic directions = x\n"
+                     "set Pressure solver = finite difference FFT");
+  EXPECT_NE(message.find("Pressure solver"), std::string::npos) << message;
+  EXPECT_NE(message.find("needs x and z periodic"), std::string::npos)
+    << message;
+}

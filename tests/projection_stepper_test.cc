@@ -75,6 +75,28 @@ TEST(ProjectionStepper, SteadyCouetteIsKeptToRoundOff)
     }
 }
 
+TEST(ProjectionStepper, CouetteBetweenWallsInYAndZ)
+{
+  // 'Periodic directions = x': the z faces become walls carrying the
+  // imposed shear u = y; the linear profile stays steady to round-off.
+  for (const std::string viscous : {"ADI", "implicit"})
+    {
+      FluidParameters p     = shear_box(16);
+      p.periodic_directions = "x";
+      p.viscous_solver      = viscous;
+      ProjectionStepper fluid(MPI_COMM_WORLD, p);
+      ASSERT_FALSE(fluid.layout().is_periodic(2));
+      for (unsigned int n = 0; n < 50; ++n)
+        fluid.step();
+      EXPECT_LT(max_error(fluid,
+                          [](const std::array<double, 3> &x) {
+                            return std::array<double, 3>{{x[1], 0., 0.}};
+                          }),
+                1e-12)
+        << viscous;
+    }
+}
+
 TEST(ProjectionStepper, AdiAndImplicitAgreeToFirstOrderInTime)
 {
   // A 3D flow (Taylor-Green modes in x-y plus a z shear wave) where the ADI

@@ -2,6 +2,8 @@
 #include <capsule/base/parameter_reader.h>
 #include <capsule/fluid/fluid_parameters.h>
 
+#include <deal.II/base/utilities.h>
+
 namespace Capsule
 {
   using namespace dealii;
@@ -33,6 +35,16 @@ namespace Capsule
                       "direction, no walls, fluid at rest unless driven. The "
                       "initial velocity is the imposed flow (zero for the "
                       "channel and the periodic box).");
+    prm.declare_entry("Periodic directions",
+                      "auto",
+                      Patterns::Anything(),
+                      "auto: as the imposed flow implies (simple shear and "
+                      "channel: x, z; planar extension: z; periodic box: x, "
+                      "y, z). Otherwise a list of the periodic directions "
+                      "(e.g. 'x' or 'x, z' or 'none'); the others are walls "
+                      "carrying the imposed flow. y must be a wall for "
+                      "simple shear and the channel, x and y for planar "
+                      "extension.");
     prm.declare_entry("Shear rate",
                       "1",
                       Patterns::Double(0.),
@@ -119,16 +131,17 @@ namespace Capsule
         n_cells[d]    = static_cast<unsigned int>(n[d]);
         body_force[d] = b[d];
       }
-    imposed_flow       = prm.get("Imposed flow");
-    shear_rate         = prm.get_double("Shear rate");
-    reynolds_number    = prm.get_double("Reynolds number");
-    viscosity          = prm.get_double("Viscosity");
-    time_step          = prm.get_double("Time step");
-    end_time           = prm.get_double("End time");
-    viscous_solver     = prm.get("Viscous solver");
-    pressure_solver    = prm.get("Pressure solver");
-    pressure_form      = prm.get("Pressure form");
-    pressure_tolerance = prm.get_double("Pressure tolerance");
+    imposed_flow        = prm.get("Imposed flow");
+    shear_rate          = prm.get_double("Shear rate");
+    reynolds_number     = prm.get_double("Reynolds number");
+    viscosity           = prm.get_double("Viscosity");
+    time_step           = prm.get_double("Time step");
+    end_time            = prm.get_double("End time");
+    viscous_solver      = prm.get("Viscous solver");
+    pressure_solver     = prm.get("Pressure solver");
+    periodic_directions = prm.get("Periodic directions");
+    pressure_form       = prm.get("Pressure form");
+    pressure_tolerance  = prm.get_double("Pressure tolerance");
     prm.leave_subsection();
 
     const auto positive = [](const char *entry, const double value) {
@@ -146,6 +159,31 @@ namespace Capsule
     positive("Time step", time_step);
     positive("End time", end_time);
     positive("Shear rate", shear_rate);
+
+    const std::array<bool, 3> p = periodic(); // throws on a bad list
+    const auto wall_needed      = [&](const unsigned int d, const char *why) {
+      if (p[d])
+        throw InputError(
+          ParameterReader::entry_error("Fluid",
+                                       "Periodic directions",
+                                       std::string("cannot make ") + "xyz"[d] +
+                                         " periodic: " + why + "."));
+    };
+    if (imposed_flow == "simple shear" || imposed_flow == "channel")
+      wall_needed(1,
+                  "the walls of the shear flow and the channel are at "
+                  "y = +-L_y/2");
+    if (imposed_flow == "planar extension")
+      {
+        wall_needed(0, "planar extension prescribes u on the x faces");
+        wall_needed(1, "planar extension prescribes u on the y faces");
+      }
+    if (pressure_solver == "finite difference FFT" && !(p[0] && p[2]))
+      throw InputError(ParameterReader::entry_error(
+        "Fluid",
+        "Pressure solver",
+        "'finite difference FFT' needs x and z periodic ('Periodic "
+        "directions'); use 'finite difference' or 'finite element'."));
   }
 
 
@@ -153,6 +191,24 @@ namespace Capsule
   std::array<bool, 3>
   FluidParameters::periodic() const
   {
+    if (periodic_directions != "auto")
+      {
+        std::array<bool, 3> p = {{false, false, false}};
+        if (periodic_directions == "none")
+          return p;
+        for (const std::string &entry :
+             dealii::Utilities::split_string_list(periodic_directions))
+          {
+            if (entry.size() != 1 || entry.find_first_of("xyz") != 0)
+              throw InputError(ParameterReader::entry_error(
+                "Fluid",
+                "Periodic directions",
+                "has <" + entry +
+                  ">; allowed: auto, none, or a list of x, y, z."));
+            p[entry[0] - 'x'] = true;
+          }
+        return p;
+      }
     if (imposed_flow == "planar extension")
       return {{false, false, true}};
     if (imposed_flow == "periodic box")

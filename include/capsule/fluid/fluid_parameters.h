@@ -47,7 +47,11 @@ namespace Capsule
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;
 
-    /** Periodic directions of the imposed flow. */
+    /** "auto" (from the imposed flow) or a list of x, y, z. */
+    std::string periodic_directions = "auto";
+
+    /** Periodic directions: from 'Periodic directions', or by default
+     * those of the imposed flow. */
     std::array<bool, 3>
     periodic() const;
 
