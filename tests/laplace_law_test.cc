@@ -122,7 +122,9 @@ TEST(LaplaceLaw, InflatedCapsuleAtRest)
       EXPECT_LT(o.checkerboard, 1e-3) << dt;
       EXPECT_LT(o.late_speed, 1e-2 * o.tau) << dt;
       if (dt == 2e-3)
-        EXPECT_LT(o.late_speed, 0.85 * o.early_speed);
+        {
+          EXPECT_LT(o.late_speed, 0.85 * o.early_speed);
+        }
     }
 }
 
