@@ -3,9 +3,10 @@
 // grids. Small-deformation theory: D_xy -> 25 epsilon / 12 = 0.078 and
 // theta -> pi/4. Front tracking converges to it at first order in h (the
 // kernel smears the membrane over 4h, which acts like a larger capsule):
-// measured steady D_xy 0.0999, 0.0946, 0.0902 at 32x32x16, 48x48x24,
-// 64x64x32, extrapolating to about 0.078. The test asserts that trend on
-// the two cheapest grids, and theta/pi between 0.18 and 0.25.
+// measured steady D_xy 0.0997, 0.0952 at 32x32x16, 48x48x24 (0.0902 at
+// 64x64x32 with the non-incremental pressure), and 0.0857 (+9.7%) at the
+// paper's 96x96x48 (benchmarks/paper_cases.sh). The test asserts the
+// trend on the two cheapest grids, and theta/pi between 0.18 and 0.25.
 #include <capsule/simulation/front_tracking_simulation.h>
 
 #include <gtest/gtest.h>
