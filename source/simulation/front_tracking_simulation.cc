@@ -230,6 +230,9 @@ namespace Capsule
         try
           {
             report = step();
+            // Inside: its kernel update refuses a membrane at a wall.
+            if (fluid_every > 0 && n % fluid_every == 0)
+              write_fluid();
           }
         catch (const std::runtime_error &e)
           {
@@ -277,8 +280,6 @@ namespace Capsule
           }
         if (vtu_every > 0 && n % vtu_every == 0)
           write_membrane();
-        if (fluid_every > 0 && n % fluid_every == 0)
-          write_fluid();
       }
     write_csv();
 
@@ -318,8 +319,9 @@ namespace Capsule
       summary << "not available (the tracked node has not made half a turn "
                  "about the centre; run longer)\n";
     summary << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
-            << "\nsteps                  " << n_steps << "\ntime per step      "
-            << "    " << clock.wall_time() / std::max(1u, n_steps) << " s\n";
+            << "\nsteps                  " << n_steps_done
+            << "\ntime per step          "
+            << clock.wall_time() / std::max(1u, n_steps_done) << " s\n";
     log << "\n" << summary.str();
     if (root)
       {
