@@ -63,8 +63,8 @@ TEST(ProjectionStepper, SteadyCouetteIsKeptToRoundOff)
       ProjectionStepper fluid(MPI_COMM_WORLD, p);
       for (unsigned int n = 0; n < 100; ++n)
         {
-          const auto report = fluid.step();
-          EXPECT_LT(report.divergence, 1e-12) << solver << ", " << viscous;
+          fluid.step();
+          EXPECT_LT(fluid.max_divergence(), 1e-12) << solver << ", " << viscous;
         }
       EXPECT_LT(max_error(fluid,
                           [](const std::array<double, 3> &x) {
@@ -263,7 +263,8 @@ TEST(ProjectionStepper, TaylorGreenVortexDecay)
             double max_divergence = 0;
             for (unsigned int step = 0; step < 100; ++step)
               {
-                const double d = fluid.step().divergence;
+                fluid.step();
+                const double d = fluid.max_divergence();
                 if (step >= 50)
                   max_divergence = std::max(max_divergence, d);
               }

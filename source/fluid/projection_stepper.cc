@@ -305,7 +305,6 @@ namespace Capsule
         velocity[c].swap(u_star[c]);
     }
     current_time += dt;
-    report.divergence = max_divergence();
     return report;
   }
 

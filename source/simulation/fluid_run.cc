@@ -73,10 +73,10 @@ namespace Capsule
                               speed > 1e3 * (1. + p.shear_rate * p.extent[1]);
         if (step % parameters.log_every == 0 || step == n_steps || blown_up)
           {
+            const double divergence = fluid.max_divergence();
             csv << step << ',' << fluid.time() << ','
                 << report.pressure_iterations << ',' << report.pressure_residual
-                << ',' << report.divergence << ',' << energy << ',' << speed
-                << '\n';
+                << ',' << divergence << ',' << energy << ',' << speed << '\n';
             const double per_step = clock.wall_time() / step;
             char         line[200];
             std::snprintf(line,
@@ -87,7 +87,7 @@ namespace Capsule
                           fluid.time(),
                           report.pressure_iterations,
                           report.pressure_residual,
-                          report.divergence,
+                          divergence,
                           speed,
                           per_step,
                           per_step * (n_steps - step));

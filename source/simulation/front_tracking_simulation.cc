@@ -224,7 +224,7 @@ namespace Capsule
     write_fluid();
     dealii::Timer                 clock;
     int                           status = 0;
-    ProjectionStepper::StepReport report{0, 0., 0.};
+    ProjectionStepper::StepReport report{0, 0.};
     for (unsigned int n = 1; n <= n_steps; ++n)
       {
         try
@@ -272,7 +272,7 @@ namespace Capsule
                           s.volume_ratio,
                           report.pressure_iterations,
                           report.pressure_residual,
-                          report.divergence,
+                          stepper.max_divergence(),
                           per_step,
                           per_step * (n_steps - n));
             log << line << std::flush;

@@ -48,8 +48,6 @@ namespace Capsule
       unsigned int pressure_iterations;
       /** Final residual norm of the pressure CG (0 for the FFT solve). */
       double pressure_residual;
-      /** Max over the points off the walls of |div u^{n+1}|. */
-      double divergence;
     };
 
     /** Builds grid and operators and sets the imposed flow as initial
@@ -83,7 +81,9 @@ namespace Capsule
     std::array<double, 3>
     imposed_velocity(const std::array<double, 3> &x) const;
 
-    /** Max |div u| over the points off the walls, dual-cell divergence. */
+    /** Max |div u| over the points off the walls, in the pressure
+     * discretization's divergence. A pass over the whole grid: call it
+     * when the value is logged, not every step. */
     double
     max_divergence();
 
