@@ -22,6 +22,7 @@ def parse_summary(path):
                 values[m.group(1)] = m.group(2)
                 continue
             for key, label in (("D", "steady D_xy"), ("theta", "steady theta/pi"),
+                               ("peak", "peak D_xy"),
                                ("ttp", "tank-treading period"),
                                ("drift", "volume drift V/V0 - 1"),
                                ("per_step", "time per step"), ("steps", "steps")):
@@ -62,8 +63,8 @@ def main(store, table, plot):
         "only for small eps. Tank-treading period: 4 pi = 12.57 for a rigid "
         "sphere. Per-run data: `doc/benchmarks/paper_cases/`.",
         "",
-        "| case | law | eps | lambda | dt | t_end | cells | D_xy | theory | theta/pi | TTP | V/V0 - 1 | s/step |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| case | law | eps | lambda | dt | t_end | cells | D_xy | peak D_xy | theory | theta/pi | TTP | V/V0 - 1 | s/step |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for c, v in rows:
         t = theory(v)
@@ -74,7 +75,8 @@ def main(store, table, plot):
             c, law, v.get("Capillary number", ""), v.get("Viscosity ratio", "1"),
             v.get("Time step", ""), v.get("End time", ""),
             v.get("Cells", "").replace(",", " x").replace("  ", " "),
-            v.get("D", ""), f"{t:.4f}" if t else "-", v.get("theta", ""),
+            v.get("D", ""), v.get("peak", "-"), f"{t:.4f}" if t else "-",
+            v.get("theta", ""),
             v.get("ttp", "") if v.get("ttp", "") != "not" else "n/a",
             v.get("drift", ""), v.get("per_step", "")]) + " |")
     try:

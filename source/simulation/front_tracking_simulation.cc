@@ -9,6 +9,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -298,12 +299,22 @@ namespace Capsule
         }
     d /= count;
     theta /= count;
+    const auto peak =
+      std::max_element(samples.begin(),
+                       samples.end(),
+                       [](const Sample &a, const Sample &b) {
+                         return a.taylor_deformation < b.taylor_deformation;
+                       });
     const double       small_deformation = 25. * epsilon / 12.;
     std::ostringstream summary;
     summary << std::setprecision(6) << "steady D_xy            " << d
             << "   (mean over t in [" << t_start << ", " << t_end << "], "
             << count << " samples)\n"
             << "steady theta/pi        " << theta / M_PI << "\n"
+            << "peak D_xy              " << peak->taylor_deformation
+            << "   (at t = " << peak->time
+            << "; the paper's 'stable deformation' at small epsilon is "
+               "the plateau before a slow decrease)\n"
             << "small-deformation D_xy " << small_deformation
             << "   (25 epsilon / 12, Barthes-Biesel; valid for small "
                "epsilon)\n"
