@@ -22,7 +22,6 @@ def parse_summary(path):
                 values[m.group(1)] = m.group(2)
                 continue
             for key, label in (("D", "steady D_xy"), ("theta", "steady theta/pi"),
-                               ("peak", "peak D_xy"),
                                ("ttp", "tank-treading period"),
                                ("drift", "volume drift V/V0 - 1"),
                                ("per_step", "time per step"), ("steps", "steps")):
@@ -51,6 +50,11 @@ def theory(v):
 def main(store, table, plot):
     cases = sorted(os.path.basename(p)[:-8] for p in glob.glob(store + "/*.summary"))
     rows = [(c, parse_summary(f"{store}/{c}.summary")) for c in cases]
+    for c, v in rows:
+        with open(f"{store}/{c}.csv") as f:
+            data = [(float(r[1]), float(r[0])) for r in list(csv.reader(f))[1:]]
+        d, t = max(data)
+        v["peak"] = f"{d:.4f} (t = {t:g})"
     out = [
         "# The paper's cases",
         "",
