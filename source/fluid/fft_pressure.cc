@@ -17,12 +17,10 @@ namespace Capsule
     , lambda_z(nz)
     , real_buffer(layout.size())
     , spectrum(std::size_t(ny) * nz * nkx)
-    , lower(ny)
-    , diag(ny)
-    , upper(ny)
-    , re(ny)
-    , im(ny)
-    , solver(ny)
+    , lower(spectrum.size() * 2)
+    , diag(spectrum.size() * 2)
+    , upper(spectrum.size() * 2)
+    , solver(spectrum.size() * 2)
   {
     if (!layout.is_periodic(0) || !layout.is_periodic(2))
       throw InputError("parameter <Pressure solver> in subsection <Fluid>: "
@@ -33,6 +31,40 @@ namespace Capsule
       lambda_x[k] = 2. / (hx * hx) * (1. - std::cos(2. * M_PI * k / nx));
     for (unsigned int k = 0; k < nz; ++k)
       lambda_z[k] = 2. / (hz * hz) * (1. - std::cos(2. * M_PI * k / nz));
+
+    // The y systems of every mode: -d^2/dy^2 + lambda_x + lambda_z, with
+    // the wall rows of the dual half cells divided by their volume,
+    // (2/h^2)(p_0 - p_1) + shift p_0 = f_0, or cyclic when y is periodic.
+    // The singular mode holds point 0 at zero (its row and column dropped).
+    const double       inv_hy2 = 1. / (layout.spacing(1) * layout.spacing(1));
+    const bool         y_periodic = layout.is_periodic(1);
+    const unsigned int batch      = 2 * nz * nkx;
+    for (unsigned int j = 0; j < ny; ++j)
+      for (unsigned int kz = 0; kz < nz; ++kz)
+        for (unsigned int kx = 0; kx < nkx; ++kx)
+          for (unsigned int part = 0; part < 2; ++part)
+            {
+              const std::size_t e =
+                std::size_t(j) * batch + 2 * (kz * nkx + kx) + part;
+              lower[e] = upper[e] = -inv_hy2;
+              diag[e]             = 2. * inv_hy2 + lambda_x[kx] + lambda_z[kz];
+              if (!y_periodic && j == 0)
+                upper[e] = -2. * inv_hy2;
+              if (!y_periodic && j + 1 == ny)
+                lower[e] = -2. * inv_hy2;
+              if (kx == 0 && kz == 0)
+                {
+                  if (j == 0)
+                    {
+                      diag[e]  = 1.;
+                      upper[e] = lower[e] = 0.;
+                    }
+                  if (j == 1)
+                    lower[e] = 0.;
+                  if (y_periodic && j + 1 == ny)
+                    upper[e] = 0.;
+                }
+            }
 
     // For every j-plane: a 2D transform over (z, x); x is contiguous, z has
     // stride nx * ny in the lattice. Spectra are stored per plane, (kz, kx).
@@ -82,75 +114,27 @@ namespace Capsule
     std::copy(f, f + layout.size(), real_buffer.begin());
     fftw_execute(static_cast<fftw_plan>(forward_plan));
 
-    const double      hy       = layout.spacing(1);
-    const double      inv_hy2  = 1. / (hy * hy);
-    const bool        periodic = layout.is_periodic(1);
-    const std::size_t plane    = std::size_t(nz) * nkx;
-    for (unsigned int kz = 0; kz < nz; ++kz)
-      for (unsigned int kx = 0; kx < nkx; ++kx)
-        {
-          const double shift = lambda_x[kx] + lambda_z[kz];
-          for (unsigned int j = 0; j < ny; ++j)
-            {
-              lower[j] = upper[j] = -inv_hy2;
-              diag[j]             = 2. * inv_hy2 + shift;
-              const auto &s       = spectrum[j * plane + kz * nkx + kx];
-              re[j]               = s.real();
-              im[j]               = s.imag();
-            }
-          const bool singular = kx == 0 && kz == 0;
-          if (singular)
-            {
-              // Consistency with the constant null space: zero mean of f,
-              // weighted by the (half on walls) dual volumes.
-              double sum = 0, weight = 0;
-              for (unsigned int j = 0; j < ny; ++j)
-                {
-                  const double w =
-                    (!periodic && (j == 0 || j + 1 == ny)) ? 0.5 : 1.;
-                  sum += w * re[j];
-                  weight += w;
-                }
-              for (unsigned int j = 0; j < ny; ++j)
-                re[j] -= sum / weight;
-            }
-          if (periodic)
-            {
-              if (singular)
-                {
-                  // Hold point 0 at zero: drop its row and column.
-                  lower[1]      = 0.;
-                  upper[ny - 1] = 0.;
-                  diag[0]       = 1.;
-                  upper[0] = lower[0] = 0.;
-                  re[0] = im[0] = 0.;
-                }
-              solver.solve_periodic(
-                lower.data(), diag.data(), upper.data(), re.data(), ny);
-              solver.solve_periodic(
-                lower.data(), diag.data(), upper.data(), im.data(), ny);
-            }
-          else
-            {
-              // Wall rows of the dual half cells, divided by their volume:
-              // (2/h^2)(p_0 - p_1) + shift p_0 = f_0.
-              upper[0]      = -2. * inv_hy2;
-              lower[ny - 1] = -2. * inv_hy2;
-              if (singular)
-                {
-                  diag[0]  = 1.;
-                  upper[0] = 0.;
-                  lower[1] = 0.;
-                  re[0] = im[0] = 0.;
-                }
-              solver.solve(
-                lower.data(), diag.data(), upper.data(), re.data(), ny);
-              solver.solve(
-                lower.data(), diag.data(), upper.data(), im.data(), ny);
-            }
-          for (unsigned int j = 0; j < ny; ++j)
-            spectrum[j * plane + kz * nkx + kx] = {re[j], im[j]};
-        }
+    const bool         periodic = layout.is_periodic(1);
+    const unsigned int batch    = 2 * nz * nkx;
+    double *const      x        = reinterpret_cast<double *>(spectrum.data());
+    // The singular mode (entries 0 and 1 of each row): consistency with
+    // the constant null space, zero mean of f weighted by the (half on
+    // walls) dual volumes; then the point held at zero.
+    double f_sum = 0, weight = 0;
+    for (unsigned int j = 0; j < ny; ++j)
+      {
+        const double w = (!periodic && (j == 0 || j + 1 == ny)) ? 0.5 : 1.;
+        f_sum += w * x[std::size_t(j) * batch];
+        weight += w;
+      }
+    for (unsigned int j = 0; j < ny; ++j)
+      x[std::size_t(j) * batch] -= f_sum / weight;
+    x[0] = x[1] = 0.;
+    if (periodic)
+      solver.solve_periodic_batch(
+        lower.data(), diag.data(), upper.data(), x, ny, batch);
+    else
+      solver.solve_batch(lower.data(), diag.data(), upper.data(), x, ny, batch);
 
     fftw_execute(static_cast<fftw_plan>(backward_plan));
     // Normalize the transform and remove the volume-weighted mean (wall

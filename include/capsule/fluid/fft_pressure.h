@@ -44,13 +44,18 @@ namespace Capsule
     const LatticeLayout &layout;
     const unsigned int   nx, ny, nz, nkx;
     /** Eigenvalues of the x and z second differences, per wave number. */
-    std::vector<double>               lambda_x, lambda_z;
-    std::vector<double>               real_buffer;
+    std::vector<double> lambda_x, lambda_z;
+    std::vector<double> real_buffer;
+    /** Per j-plane, (kz, kx): read as doubles, entry j of the real or
+     * imaginary part of mode m sits at j * 2 n_modes + 2 m (+ 1). */
     std::vector<std::complex<double>> spectrum;
-    std::vector<double>               lower, diag, upper, re, im;
-    TridiagonalSolver                 solver;
-    void                             *forward_plan  = nullptr;
-    void                             *backward_plan = nullptr;
+    /** The y systems of all modes, real and imaginary parts as separate
+     * systems with the same matrix, interleaved as the spectrum: one
+     * batched solve with contiguous inner loops. Built once. */
+    std::vector<double> lower, diag, upper;
+    TridiagonalSolver   solver;
+    void               *forward_plan  = nullptr;
+    void               *backward_plan = nullptr;
   };
 } // namespace Capsule
 
