@@ -41,14 +41,14 @@ namespace Capsule
                 const bool   first = wall && ijk[d] == 0;
                 const bool   last  = wall && ijk[d] != 0;
                 // Half dual cells on the walls: one-sided differences.
+                const std::size_t up   = p + layout.plus_offset(d, ijk[d]);
+                const std::size_t down = p + layout.minus_offset(d, ijk[d]);
                 if (first)
-                  sum += (u[d][layout.neighbour(ijk, d, 1)] - u[d][p]) / h;
+                  sum += (u[d][up] - u[d][p]) / h;
                 else if (last)
-                  sum += (u[d][p] - u[d][layout.neighbour(ijk, d, -1)]) / h;
+                  sum += (u[d][p] - u[d][down]) / h;
                 else
-                  sum += (u[d][layout.neighbour(ijk, d, 1)] -
-                          u[d][layout.neighbour(ijk, d, -1)]) /
-                         (2. * h);
+                  sum += (u[d][up] - u[d][down]) / (2. * h);
               }
             div[p] = sum;
           }
@@ -101,8 +101,8 @@ namespace Capsule
             const std::array<unsigned int, 3> ijk = {{i, j, k}};
             for (unsigned int c = 0; c < 3; ++c)
               u[c][p] -= f *
-                         (pressure[layout.neighbour(ijk, c, 1)] -
-                          pressure[layout.neighbour(ijk, c, -1)]) /
+                         (pressure[p + layout.plus_offset(c, ijk[c])] -
+                          pressure[p + layout.minus_offset(c, ijk[c])]) /
                          (2. * layout.spacing(c));
           }
   }

@@ -12,6 +12,15 @@ namespace Capsule
   {
     for (unsigned int d = 0; d < 3; ++d)
       points[d] = periodic[d] ? n_cells[d] : n_cells[d] + 1;
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        const long         s  = stride(d);
+        const unsigned int nd = points[d];
+        plus[d].assign(nd, s);
+        minus[d].assign(nd, -s);
+        plus[d][nd - 1] = periodic[d] ? -long(nd - 1) * s : 0;
+        minus[d][0]     = periodic[d] ? long(nd - 1) * s : 0;
+      }
   }
 
 

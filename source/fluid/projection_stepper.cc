@@ -104,18 +104,6 @@ namespace Capsule
     density.assign(n, reference_density);
     viscosity.assign(n, parameters.viscosity);
     on_wall.assign(n, 0);
-    for (unsigned int d = 0; d < 3; ++d)
-      {
-        // Offsets to the neighbours along d, wrapped on periodic
-        // directions; the wall ends are never used.
-        const long         stride = lattice.stride(d);
-        const unsigned int nd     = lattice.n_points(d);
-        plus_offset[d].assign(nd, stride);
-        minus_offset[d].assign(nd, -stride);
-        plus_offset[d][nd - 1] =
-          lattice.is_periodic(d) ? -long(nd - 1) * stride : 0;
-        minus_offset[d][0] = lattice.is_periodic(d) ? long(nd - 1) * stride : 0;
-      }
     for (unsigned int k = 0; k < lattice.n_points(2); ++k)
       for (unsigned int j = 0; j < lattice.n_points(1); ++j)
         for (unsigned int i = 0; i < lattice.n_points(0); ++i)
@@ -186,8 +174,6 @@ namespace Capsule
     std::array<double, 3> inv_h;
     for (unsigned int d = 0; d < 3; ++d)
       inv_h[d] = 1. / lattice.spacing(d);
-    const auto &up = plus_offset;
-    const auto &dn = minus_offset;
 
     for (unsigned int k = slabs.k_begin; k < slabs.k_end; ++k)
       for (unsigned int j = 0; j < lattice.n_points(1); ++j)
@@ -204,8 +190,8 @@ namespace Capsule
             std::array<long, 3>               plus, minus;
             for (unsigned int d = 0; d < 3; ++d)
               {
-                plus[d]  = up[d][ijk[d]];
-                minus[d] = dn[d][ijk[d]];
+                plus[d]  = lattice.plus_offset(d, ijk[d]);
+                minus[d] = lattice.minus_offset(d, ijk[d]);
               }
             for (unsigned int c = 0; c < 3; ++c)
               {

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 namespace Capsule
 {
@@ -92,6 +93,23 @@ namespace Capsule
     double
     checkerboard(const double *field) const;
 
+    /** Index offset from a point with coordinate @p i along @p d to its
+     * neighbour at +1, wrapped on periodic directions; 0 past a wall (the
+     * callers never step through a wall). A table: no modulo in the loops.
+     */
+    long
+    plus_offset(const unsigned int d, const unsigned int i) const
+    {
+      return plus[d][i];
+    }
+
+    /** The same towards -1. */
+    long
+    minus_offset(const unsigned int d, const unsigned int i) const
+    {
+      return minus[d][i];
+    }
+
     /** Distance between neighbouring entries along direction @p d. */
     std::size_t
     stride(const unsigned int d) const
@@ -114,9 +132,10 @@ namespace Capsule
     }
 
   private:
-    std::array<unsigned int, 3> points;
-    std::array<bool, 3>         periodic;
-    std::array<double, 3>       h;
+    std::array<unsigned int, 3>      points;
+    std::array<bool, 3>              periodic;
+    std::array<double, 3>            h;
+    std::array<std::vector<long>, 3> plus, minus;
   };
 } // namespace Capsule
 

@@ -125,9 +125,6 @@ namespace Capsule
     /** Incremental form: 1 / rho per point, and the pressure increment. */
     std::vector<double>                inverse_density, pressure_increment;
     std::array<std::vector<double>, 3> u_star;
-    /** Layout-index offsets to the neighbour at +1 / -1 along d, by the
-     * coordinate along d. */
-    std::array<std::vector<long>, 3> plus_offset, minus_offset;
   };
 } // namespace Capsule
 
