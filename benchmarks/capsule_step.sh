@@ -45,6 +45,7 @@ subsection Fluid
 end
 subsection Front tracking
   set Membrane output interval = 0
+  set Fluid output interval    = 0
 end
 PRM
     if [ "$np" = 1 ]; then
