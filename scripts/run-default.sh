@@ -12,4 +12,4 @@ mpirun --allow-run-as-root --oversubscribe -np 2 \
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3
 "$python" scripts/plot_capsule.py results/quickstart || true
-echo "Open results/quickstart/membrane.pvd in ParaView for the membrane tensions."
+echo "Open results/quickstart/membrane.pvd (membrane tensions) and fluid.xdmf (velocity, pressure, indicator) in ParaView."
