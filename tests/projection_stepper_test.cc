@@ -45,6 +45,23 @@ namespace
   }
 } // namespace
 
+/** A fluid at rest in a periodic box of side 2 pi (n x n x 8 cells),
+ * Re = 1. */
+FluidParameters
+periodic_box(const unsigned int n,
+             const std::string &solver,
+             const std::string &form)
+{
+  FluidParameters p;
+  p.pressure_solver = solver;
+  p.pressure_form   = form;
+  p.extent          = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
+  p.n_cells         = {{n, n, 8}};
+  p.imposed_flow    = "periodic box";
+  p.reynolds_number = 1.;
+  return p;
+}
+
 const std::vector<std::string> pressure_solvers = {"finite difference",
                                                    "finite element"};
 
@@ -239,13 +256,7 @@ TEST(ProjectionStepper, TaylorGreenVortexDecay)
         std::vector<double> errors, divergences;
         for (const unsigned int n : {8u, 16u, 32u})
           {
-            FluidParameters p;
-            p.pressure_solver    = solver;
-            p.pressure_form      = form;
-            p.extent             = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
-            p.n_cells            = {{n, n, 8}};
-            p.imposed_flow       = "periodic box";
-            p.reynolds_number    = 1.;
+            FluidParameters p    = periodic_box(n, solver, form);
             p.time_step          = 1e-3;
             p.pressure_tolerance = 1e-12;
             ProjectionStepper fluid(MPI_COMM_WORLD, p);
@@ -418,13 +429,7 @@ TEST(ProjectionStepper, VariableDensityHydrostaticBalance)
   // max |u| at 16 and 32 cells: 0.0127, 0.0031 (incremental, order 2.0);
   // 0.156, 0.150 (non-incremental).
   const auto run = [](const std::string &form, const unsigned int n) {
-    FluidParameters p;
-    p.pressure_solver = "finite difference FFT";
-    p.pressure_form   = form;
-    p.extent          = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
-    p.n_cells         = {{n, n, 8}};
-    p.imposed_flow    = "periodic box";
-    p.reynolds_number = 1.;
+    FluidParameters p = periodic_box(n, "finite difference FFT", form);
     p.time_step       = 1e-2;
     ProjectionStepper fluid(MPI_COMM_WORLD, p);
     const auto       &l = fluid.layout();
