@@ -38,6 +38,15 @@ if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY)
   message(FATAL_ERROR "\n*** FFTW3 was not found (Debian: libfftw3-dev).\n")
 endif()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer over the whole build (the
+# library, the executable, the tests): scripts/sanitize.sh uses it.
+option(CAPSULE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(CAPSULE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 file(GLOB_RECURSE CAPSULE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*/*.cc)
 add_library(capsuleft ${CAPSULE_SOURCES})

@@ -63,6 +63,7 @@ capsule_add_test(front_tracking_mpi_test mpi NP 2)
 capsule_add_test(projection_stepper_test unit)
 capsule_add_test(projection_stepper_mpi_test mpi NP 2)
 capsule_add_test(parameter_test unit)
+capsule_add_test(checkpoint_test unit)
 capsule_add_test(membrane_demo_test regression)
 capsule_add_test(capsule_shear_test regression)
 capsule_add_test(membrane_replication_test mpi NP 2)
@@ -71,7 +72,7 @@ capsule_add_test(membrane_replication_test mpi NP 2)
 file(GLOB _cases ${CMAKE_SOURCE_DIR}/prm/*.prm)
 foreach(_case ${_cases})
   get_filename_component(_name ${_case} NAME_WE)
-  add_test(NAME case_${_name} COMMAND capsule-ft ${_case}
+  add_test(NAME case_${_name} COMMAND capsule-ft --overwrite ${_case}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(case_${_name} PROPERTIES
     LABELS regression TIMEOUT 600 ENVIRONMENT "${_test_env}")
@@ -82,7 +83,7 @@ endforeach()
 file(GLOB _paper_cases ${CMAKE_SOURCE_DIR}/prm/paper/*.prm)
 foreach(_case ${_paper_cases})
   get_filename_component(_name ${_case} NAME_WLE)
-  add_test(NAME paper_${_name} COMMAND capsule-ft --steps 10 ${_case}
+  add_test(NAME paper_${_name} COMMAND capsule-ft --overwrite --steps 10 ${_case}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(paper_${_name} PROPERTIES
     LABELS regression TIMEOUT 300 ENVIRONMENT "${_test_env}")
@@ -94,3 +95,28 @@ add_test(NAME executable_mpi_np2
           ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/executable_mpi)
 set_tests_properties(executable_mpi_np2 PROPERTIES
   LABELS mpi PROCESSORS 2 TIMEOUT 300 ENVIRONMENT "${_test_env}")
+
+# Kill and resume (issue 12): SIGKILL at a random step, --resume, the same
+# state to 1e-10 as the uninterrupted run; serially and on 2 ranks.
+add_executable(checkpoint_diff checkpoint_diff.cc)
+target_link_libraries(checkpoint_diff capsuleft)
+deal_ii_setup_target(checkpoint_diff)
+foreach(_np 1 2)
+  add_test(NAME resume_after_kill_np${_np}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh
+            $<TARGET_FILE:capsule-ft> $<TARGET_FILE:checkpoint_diff>
+            ${MPIEXEC_EXECUTABLE} ${_np}
+            ${CMAKE_CURRENT_BINARY_DIR}/resume_np${_np})
+  set_tests_properties(resume_after_kill_np${_np} PROPERTIES
+    LABELS regression PROCESSORS ${_np} TIMEOUT 300
+    ENVIRONMENT "${_test_env}")
+endforeach()
+
+# The malformed-input corpus (issue 12): exit 2, a message naming the
+# problem, no time step, no output folder left behind.
+add_test(NAME malformed_inputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_input_corpus.sh
+          $<TARGET_FILE:capsule-ft> ${CMAKE_CURRENT_SOURCE_DIR}/malformed_inputs
+          ${CMAKE_CURRENT_BINARY_DIR}/malformed_inputs)
+set_tests_properties(malformed_inputs PROPERTIES
+  LABELS regression TIMEOUT 300 ENVIRONMENT "${_test_env}")

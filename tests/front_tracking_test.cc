@@ -1,11 +1,15 @@
 // The coupled simulation: a capsule in fluid at rest stays at rest, and a
 // capsule carried by a uniform stream across the periodic box neither
 // deforms nor loses volume.
+#include <capsule/base/checkpoint.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 using namespace Capsule;
 
@@ -127,4 +131,34 @@ TEST(FrontTracking, DenseInteriorIsCarriedWithTheCapsule)
   EXPECT_NEAR(fluid.density[l.index(0, 0, 0)], p.fluid.density(), 1e-12);
   EXPECT_LT(end.taylor_deformation, 1e-3);
   EXPECT_NEAR(end.volume_ratio, 1., 1e-3);
+}
+
+TEST(FrontTracking, UnstableRunStopsAndCheckpointsTheLastGoodStep)
+{
+  // A membrane far too stiff for the time step (Ca 1e-5, dt 0.02) explodes
+  // within a few steps, out of the box. The run must stop with a message
+  // naming the step, report failure, and leave a readable checkpoint of the
+  // last completed step.
+  RunParameters p                        = small_case("simple shear");
+  p.output_folder                        = p.output_folder + "/unstable";
+  p.membrane.capillary_number            = 1e-5;
+  p.fluid.time_step                      = 2e-2;
+  p.fluid.end_time                       = 1.;
+  p.log_every                            = 1000;
+  p.front_tracking.vtu_interval          = 0;
+  p.front_tracking.fluid_output_interval = 0;
+  std::filesystem::remove_all(p.output_folder);
+  std::filesystem::create_directories(p.output_folder);
+  FrontTrackingSimulation simulation(p);
+  std::ostringstream      log;
+  ASSERT_EQ(simulation.run(log), FrontTrackingSimulation::Outcome::failed)
+    << log.str();
+  EXPECT_NE(log.str().find("The run stopped at step"), std::string::npos)
+    << log.str();
+  const Checkpoint saved = Checkpoint::read(p.output_folder + "/checkpoint.h5");
+  EXPECT_EQ(saved.get_scalar("run.steps"), simulation.n_steps());
+  EXPECT_LT(simulation.n_steps(), 20u);
+  const auto &x = saved.get("membrane.positions");
+  EXPECT_TRUE(
+    std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); }));
 }

@@ -37,8 +37,14 @@ namespace
   std::filesystem::path
   scratch(const std::string &name)
   {
-    const auto dir = std::filesystem::temp_directory_path() / "capsule_prm";
-    std::filesystem::create_directories(dir);
+    // Emptied once per run of the tests: the executable refuses an output
+    // folder that holds an earlier run's results.
+    static const auto dir = [] {
+      const auto d = std::filesystem::temp_directory_path() / "capsule_prm";
+      std::filesystem::remove_all(d);
+      std::filesystem::create_directories(d);
+      return d;
+    }();
     return dir / name;
   }
 

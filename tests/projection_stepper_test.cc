@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace Capsule;
 
@@ -561,5 +563,41 @@ TEST(ProjectionStepper, TooLargeTimeStepIsRefused)
     {
       EXPECT_NE(std::string(e.what()).find("Time step"), std::string::npos);
       EXPECT_NE(std::string(e.what()).find("limit"), std::string::npos);
+    }
+}
+
+TEST(ProjectionStepper, NonFiniteForceStopsTheStepWithTheStateKept)
+{
+  // A NaN in the force (a membrane gone unstable) must not reach the saved
+  // state: the step throws naming the quantity, and the velocity and time
+  // are those of the last good step, for every pressure solver.
+  for (const auto &solver : {"finite difference", "finite element"})
+    {
+      FluidParameters p = shear_box(16);
+      p.pressure_solver = solver;
+      ProjectionStepper fluid(MPI_COMM_SELF, p);
+      for (unsigned int n = 0; n < 3; ++n)
+        fluid.step();
+      const auto   before = fluid.velocity;
+      const double t      = fluid.time();
+      fluid.force[1][fluid.layout().index(8, 8, 4)] =
+        std::numeric_limits<double>::quiet_NaN();
+      try
+        {
+          fluid.step();
+          ADD_FAILURE() << solver << ": the step did not throw";
+        }
+      catch (const std::runtime_error &e)
+        {
+          EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos)
+            << e.what();
+        }
+      EXPECT_EQ(fluid.time(), t) << solver;
+      for (unsigned int c = 0; c < 3; ++c)
+        EXPECT_EQ(fluid.velocity[c], before[c]) << solver;
+      // The kept state steps on once the force is sound again.
+      std::fill(fluid.force[1].begin(), fluid.force[1].end(), 0.);
+      fluid.step();
+      EXPECT_LT(fluid.max_divergence(), 1e-6) << solver;
     }
 }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -49,15 +50,20 @@ namespace Capsule
 
 
   void
-  ParameterReader::refuse_repeated_entries(std::istream      &input,
-                                           const std::string &filename)
+  ParameterReader::scan(std::istream                                 &input,
+                        const std::function<void(const std::string &path,
+                                                 const std::string &key,
+                                                 const std::string &value,
+                                                 unsigned int line)> &visit)
   {
-    // deal.II lets the later of two 'set' lines win silently; a repeated
-    // key is almost always an edit that forgot the first one.
-    std::vector<std::string>            sections;
-    std::map<std::string, unsigned int> first_line;
-    std::string                         line, joined;
-    unsigned int                        number = 0, start = 0;
+    const auto trim = [](const std::string &s) {
+      const auto a = s.find_first_not_of(" \t");
+      const auto b = s.find_last_not_of(" \t");
+      return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+    };
+    std::vector<std::string> sections;
+    std::string              line, joined;
+    unsigned int             number = 0, start = 0;
     while (std::getline(input, line))
       {
         ++number;
@@ -71,20 +77,13 @@ namespace Capsule
             continue;
           }
         joined += line;
-        std::string text = joined.substr(0, joined.find('#'));
+        const std::string text = joined.substr(0, joined.find('#'));
         joined.clear();
         std::istringstream words(text);
-        std::string        keyword;
+        std::string        keyword, rest;
         if (!(words >> keyword))
           continue;
-        std::string rest;
         std::getline(words, rest);
-        const auto trim = [](std::string s) {
-          const auto a = s.find_first_not_of(" \t");
-          const auto b = s.find_last_not_of(" \t");
-          return a == std::string::npos ? std::string() :
-                                          s.substr(a, b - a + 1);
-        };
         if (keyword == "subsection")
           sections.push_back(trim(rest));
         else if (keyword == "end" && !sections.empty())
@@ -92,21 +91,58 @@ namespace Capsule
         else if (keyword == "set" && rest.find('=') != std::string::npos)
           {
             std::string path;
-            for (const auto &s : sections)
-              path += s + "/";
-            const std::string key     = trim(rest.substr(0, rest.find('=')));
-            const auto [it, inserted] = first_line.emplace(path + key, start);
-            if (!inserted)
-              throw InputError(
-                "Lines <" + std::to_string(it->second) + "> and <" +
-                std::to_string(start) + "> of file <" + filename +
-                "> both set <" + key + ">" +
-                (sections.empty() ?
-                   std::string(" at the top level") :
-                   " in subsection <" + path.substr(0, path.size() - 1) + ">") +
-                "; keep one of them.");
+            for (const auto &section : sections)
+              path += (path.empty() ? "" : "/") + section;
+            visit(path,
+                  trim(rest.substr(0, rest.find('='))),
+                  trim(rest.substr(rest.find('=') + 1)),
+                  start);
           }
       }
+  }
+
+
+
+  void
+  ParameterReader::refuse_repeated_entries(std::istream      &input,
+                                           const std::string &filename)
+  {
+    // deal.II lets the later of two 'set' lines win silently; a repeated
+    // key is almost always an edit that forgot the first one.
+    std::map<std::string, unsigned int> first_line;
+    scan(input,
+         [&](const std::string &path,
+             const std::string &key,
+             const std::string &,
+             const unsigned int line) {
+           const auto [it, inserted] =
+             first_line.emplace(path + "/" + key, line);
+           if (!inserted)
+             throw InputError("Lines <" + std::to_string(it->second) +
+                              "> and <" + std::to_string(line) + "> of file <" +
+                              filename + "> both set <" + key + ">" +
+                              (path.empty() ? std::string(" at the top level") :
+                                              " in subsection <" + path + ">") +
+                              "; keep one of them.");
+         });
+  }
+
+
+
+  std::map<std::string, std::string>
+  ParameterReader::entries(const dealii::ParameterHandler &prm)
+  {
+    std::stringstream text;
+    prm.print_parameters(text, dealii::ParameterHandler::ShortPRM);
+    std::map<std::string, std::string> values;
+    scan(text,
+         [&](const std::string &path,
+             const std::string &key,
+             const std::string &value,
+             unsigned int) {
+           values[path.empty() ? key : path + "/" + key] = value;
+         });
+    return values;
   }
 
 

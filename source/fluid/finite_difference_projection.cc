@@ -72,6 +72,9 @@ namespace Capsule
     else
       {
         transfer.to_dofs(point_values.data(), rhs);
+        // Warm start from the caller's last solution, so that the whole
+        // state lives in the lattice arrays (and a checkpoint).
+        transfer.to_dofs(pressure.data(), phi);
         report = cg_solver->solve(rhs, phi, tolerance);
         transfer.to_lattice(phi, pressure.data());
       }

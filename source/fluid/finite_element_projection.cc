@@ -14,26 +14,27 @@ namespace Capsule
     const bool           fft_preconditioner)
     : transfer(grid, layout)
     , tolerance(relative_tolerance)
-    , fft(fft_preconditioner ?
-            std::make_unique<FftPressure>(layout,
-                                          FftPressure::Operator::finite_element) :
-            nullptr)
+    , fft(
+        fft_preconditioner ?
+          std::make_unique<FftPressure>(layout,
+                                        FftPressure::Operator::finite_element) :
+          nullptr)
     , fft_buffer(fft ? layout.size() : 0)
     , operators(grid.dof_handler(),
                 grid.constraints(),
                 grid.get_communicator(),
-                fft ? FiniteElementPressure::Preconditioner(
-                        [this, &grid](TrilinosWrappers::MPI::Vector       &dst,
-                                      const TrilinosWrappers::MPI::Vector &src) {
-                          // Constrained rows (periodic copies) stay zero, so
-                          // the preconditioner is symmetric.
-                          transfer.to_lattice(src, fft_buffer.data());
-                          fft->apply_inverse(fft_buffer.data(),
-                                             fft_buffer.data());
-                          transfer.to_dofs(fft_buffer.data(), dst);
-                          grid.constraints().set_zero(dst);
-                        }) :
-                      FiniteElementPressure::Preconditioner(),
+                fft ?
+                  FiniteElementPressure::Preconditioner(
+                    [this, &grid](TrilinosWrappers::MPI::Vector       &dst,
+                                  const TrilinosWrappers::MPI::Vector &src) {
+                      // Constrained rows (periodic copies) stay zero, so
+                      // the preconditioner is symmetric.
+                      transfer.to_lattice(src, fft_buffer.data());
+                      fft->apply_inverse(fft_buffer.data(), fft_buffer.data());
+                      transfer.to_dofs(fft_buffer.data(), dst);
+                      grid.constraints().set_zero(dst);
+                    }) :
+                  FiniteElementPressure::Preconditioner(),
                 /*weak_derivatives=*/false)
     , q1(layout)
     , point_values(layout.size())
@@ -56,6 +57,9 @@ namespace Capsule
     for (auto &v : point_values)
       v *= -density / dt;
     transfer.to_dofs(point_values.data(), weak);
+    // Warm start from the caller's last solution, so that the whole state
+    // lives in the lattice arrays (and a checkpoint).
+    transfer.to_dofs(pressure.data(), phi);
     const SolveReport report = operators.solve(weak, phi, tolerance);
     transfer.to_lattice(phi, pressure.data());
     subtract_gradient(pressure, dt / density, nullptr, on_wall, u);

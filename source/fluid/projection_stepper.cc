@@ -2,11 +2,15 @@
 #include <capsule/base/parameter_reader.h>
 #include <capsule/fluid/projection_stepper.h>
 
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/lac/affine_constraints.h>
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 namespace Capsule
 {
@@ -73,7 +77,8 @@ namespace Capsule
 
   ProjectionStepper::ProjectionStepper(MPI_Comm               communicator,
                                        const FluidParameters &parameters)
-    : parameters(checked(parameters))
+    : communicator(communicator)
+    , parameters(checked(parameters))
     , reference_density(parameters.density())
     , explicit_double_derivatives(parameters.viscous_solver == "ADI" &&
                                   parameters.adi_form == "increment")
@@ -276,6 +281,19 @@ namespace Capsule
   {
     const double dt = parameters.time_step;
     StepReport   report;
+    // A failed solve leaves velocity and pressure as they were: the caller
+    // can still save the last good state.
+    const auto failed = [&](const std::string &what, const std::string &why) {
+      // The pressure is only the solver's start in the non-incremental
+      // form, and the increment only in the incremental one: a failed
+      // solve may have overwritten it, so it restarts from zero.
+      std::fill(pressure_increment.begin(), pressure_increment.end(), 0.);
+      if (pressure_increment.empty())
+        std::fill(pressure.begin(), pressure.end(), 0.);
+      return std::runtime_error("the " + what + " " + why +
+                                " (t = " + std::to_string(current_time + dt) +
+                                "); try a smaller time step.");
+    };
     {
       TimerOutput::Scope scope(timer_output, "predictor (explicit terms)");
       predictor(dt);
@@ -287,47 +305,66 @@ namespace Capsule
         projection->subtract_gradient(
           pressure, dt, inverse_density.data(), on_wall, u_star);
     }
-    {
-      TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
-      for (unsigned int c = 0; c < 3; ++c)
-        if (implicit_viscous)
-          implicit_viscous->apply(c, u_star[c].data());
-        else if (fe_viscous)
-          {
-            transfer->to_dofs(u_star[c].data(), dof_u);
-            fe_viscous->apply(c, dof_u);
-            transfer->to_lattice(dof_u, u_star[c].data());
-          }
-        else
-          {
-            // Delta form: sweep the increment u* - u^n, which vanishes on
-            // the walls (their values do not change), and add it back.
-            double *const u   = u_star[c].data();
-            const auto   &old = velocity[c];
-            if (explicit_double_derivatives)
-              for (std::size_t p = 0; p < old.size(); ++p)
-                u[p] -= old[p];
-            // z lines by j-slabs, then y and x lines by k-slabs: both of
-            // the latter lie in a k-plane, so one exchange serves them.
-            adi.sweep(2, c, u, 1, slabs.j_begin, slabs.j_end);
-            slabs.share_j_slab(u);
-            adi.sweep(1, c, u, 2, slabs.k_begin, slabs.k_end);
-            adi.sweep(0, c, u, 2, slabs.k_begin, slabs.k_end);
-            slabs.share_k_slab(u);
-            if (explicit_double_derivatives)
-              for (std::size_t p = 0; p < old.size(); ++p)
-                u[p] += old[p];
-          }
-    }
+    try
+      {
+        TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
+        for (unsigned int c = 0; c < 3; ++c)
+          if (implicit_viscous)
+            implicit_viscous->apply(c, u_star[c].data());
+          else if (fe_viscous)
+            {
+              transfer->to_dofs(u_star[c].data(), dof_u);
+              fe_viscous->apply(c, dof_u);
+              transfer->to_lattice(dof_u, u_star[c].data());
+            }
+          else
+            {
+              // Delta form: sweep the increment u* - u^n, which vanishes on
+              // the walls (their values do not change), and add it back.
+              double *const u   = u_star[c].data();
+              const auto   &old = velocity[c];
+              if (explicit_double_derivatives)
+                for (std::size_t p = 0; p < old.size(); ++p)
+                  u[p] -= old[p];
+              // z lines by j-slabs, then y and x lines by k-slabs: both of
+              // the latter lie in a k-plane, so one exchange serves them.
+              adi.sweep(2, c, u, 1, slabs.j_begin, slabs.j_end);
+              slabs.share_j_slab(u);
+              adi.sweep(1, c, u, 2, slabs.k_begin, slabs.k_end);
+              adi.sweep(0, c, u, 2, slabs.k_begin, slabs.k_end);
+              slabs.share_k_slab(u);
+              if (explicit_double_derivatives)
+                for (std::size_t p = 0; p < old.size(); ++p)
+                  u[p] += old[p];
+            }
+      }
+    catch (const dealii::ExceptionBase &)
+      {
+        throw failed("viscous solve", "did not converge");
+      }
     {
       TimerOutput::Scope scope(timer_output, "pressure and correction");
       const bool         incremental = !pressure_increment.empty();
-      const SolveReport  solve =
-        projection->project(dt,
-                            reference_density,
-                            on_wall,
-                            u_star,
-                            incremental ? pressure_increment : pressure);
+      auto              &solution = incremental ? pressure_increment : pressure;
+      SolveReport        solve;
+      try
+        {
+          solve = projection->project(
+            dt, reference_density, on_wall, u_star, solution);
+        }
+      catch (const dealii::ExceptionBase &)
+        {
+          throw failed("pressure solve", "did not converge");
+        }
+      // One sum over the corrected velocity and the pressure finds a NaN or
+      // Inf anywhere (a CG started from a NaN right-hand side may return
+      // a finite pressure); the reduction makes every rank stop together.
+      double sum = std::accumulate(solution.begin(), solution.end(), 0.);
+      for (const auto &component : u_star)
+        sum += std::accumulate(component.begin(), component.end(), 0.);
+      if (!std::isfinite(dealii::Utilities::MPI::sum(sum, communicator)))
+        throw failed("velocity or pressure",
+                     "is not finite (NaN or Inf): the run is unstable");
       if (incremental)
         for (std::size_t p = 0; p < pressure.size(); ++p)
           pressure[p] += pressure_increment[p];
@@ -338,6 +375,44 @@ namespace Capsule
     }
     current_time += dt;
     return report;
+  }
+
+
+
+  void
+  ProjectionStepper::save(Checkpoint &checkpoint) const
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      checkpoint.set("fluid.velocity_" + std::to_string(c), velocity[c]);
+    checkpoint.set("fluid.pressure", pressure);
+    checkpoint.set("fluid.pressure_increment", pressure_increment);
+    checkpoint.set("fluid.density", density);
+    checkpoint.set("fluid.viscosity", viscosity);
+    checkpoint.set_scalar("fluid.time", current_time);
+  }
+
+
+
+  void
+  ProjectionStepper::load(const Checkpoint &checkpoint)
+  {
+    const std::size_t n    = lattice.size();
+    const auto        take = [&](const std::string   &name,
+                          std::vector<double> &field,
+                          const std::size_t    size) {
+      const auto &v = checkpoint.get(name, size);
+      std::copy(v.begin(), v.end(), field.begin());
+    };
+    for (unsigned int c = 0; c < 3; ++c)
+      take("fluid.velocity_" + std::to_string(c), velocity[c], n);
+    take("fluid.pressure", pressure, n);
+    take("fluid.pressure_increment",
+         pressure_increment,
+         pressure_increment.size());
+    take("fluid.density", density, n);
+    take("fluid.viscosity", viscosity, n);
+    current_time = checkpoint.get_scalar("fluid.time");
+    update_material();
   }
 
 

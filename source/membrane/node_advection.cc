@@ -30,4 +30,26 @@ namespace Capsule
         has_history       = true;
       }
   }
+
+
+
+  void
+  NodeAdvection::save(Checkpoint &checkpoint) const
+  {
+    checkpoint.set_scalar("advection.has_history", has_history ? 1. : 0.);
+    checkpoint.set("advection.previous_velocity",
+                   previous_velocity.data(),
+                   has_history ? previous_velocity.size() : 0);
+  }
+
+
+
+  void
+  NodeAdvection::load(const Checkpoint &checkpoint)
+  {
+    has_history   = checkpoint.get_scalar("advection.has_history") != 0.;
+    const auto &v = checkpoint.get("advection.previous_velocity");
+    previous_velocity =
+      Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, v.size() / 3);
+  }
 } // namespace Capsule

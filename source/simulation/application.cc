@@ -1,4 +1,5 @@
 #include <capsule/base/atomic_output_file.h>
+#include <capsule/base/checkpoint.h>
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
 #include <capsule/simulation/application.h>
@@ -11,7 +12,9 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace Capsule
 {
@@ -19,18 +22,34 @@ namespace Capsule
   {
     const char *usage =
       "Usage:\n"
-      "  capsule-ft FILE.prm                run the case in FILE.prm\n"
-      "  capsule-ft --steps N FILE.prm      run only its first N time steps\n"
-      "                                     (a quick check of a case file)\n"
+      "  capsule-ft [OPTIONS] FILE.prm      run the case in FILE.prm\n"
       "  capsule-ft --print-parameters [F]  write a complete, documented\n"
       "                                     default parameter file to F\n"
       "                                     (or to the screen)\n"
       "  capsule-ft --help                  this text\n"
+      "Options:\n"
+      "  --steps N      run only N time steps (the first N, or N more with\n"
+      "                 --resume): a quick check of a case file\n"
+      "  --resume       continue the run of FILE.prm from the checkpoint in\n"
+      "                 its output folder (to a larger End time, too)\n"
+      "  --overwrite    replace the results of an earlier run in the output\n"
+      "                 folder (without it such a folder is refused)\n"
       "\n"
       "CapsuleFT simulates elastic capsules in viscous flow by front\n"
       "tracking (Li & Sarkar 2008). Examples are in prm/; every parameter\n"
       "is documented in the output of --print-parameters. Under MPI:\n"
-      "  mpirun -np 2 capsule-ft FILE.prm\n";
+      "  mpirun -np 2 capsule-ft FILE.prm\n"
+      "Exit codes: 0 done, 1 the run failed (unstable, a solve diverged),\n"
+      "2 bad input, 3 stopped by SIGINT/SIGTERM (resume with --resume).\n";
+
+    /** Files by which a folder holds an earlier run's results. */
+    const std::vector<std::string> result_files = {"parameters.prm",
+                                                   "summary.txt",
+                                                   "capsule.csv",
+                                                   "checkpoint.h5",
+                                                   "fluid.csv",
+                                                   "deformation.csv",
+                                                   "membrane.pvd"};
 
 
 
@@ -53,6 +72,9 @@ namespace Capsule
   {
     const bool root =
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    // Bad input found after the output folder was made: the folder goes
+    // again, so that a refused run leaves nothing behind.
+    std::filesystem::path created_folder;
     try
       {
         const std::string first = argc > 1 ? argv[1] : "";
@@ -81,44 +103,134 @@ namespace Capsule
               print_defaults(out);
             return 0;
           }
-        std::string  filename  = first;
+        std::string  filename;
         unsigned int max_steps = 0;
-        if (first == "--steps")
+        bool         resume = false, overwrite = false;
+        for (int a = 1; a < argc; ++a)
           {
-            const std::string n = argc > 2 ? argv[2] : "";
-            if (argc != 4 || n.empty() ||
-                n.find_first_not_of("0123456789") != std::string::npos ||
-                std::stoul(n) == 0)
-              throw InputError("--steps takes a positive number of steps and "
-                               "a parameter file.\n" +
-                               std::string(usage));
-            max_steps = std::stoul(n);
-            filename  = argv[3];
+            const std::string arg = argv[a];
+            if (arg == "--resume")
+              resume = true;
+            else if (arg == "--overwrite")
+              overwrite = true;
+            else if (arg == "--steps")
+              {
+                const std::string n = a + 1 < argc ? argv[++a] : "";
+                if (n.empty() ||
+                    n.find_first_not_of("0123456789") != std::string::npos ||
+                    n.size() > 9 || std::stoul(n) == 0)
+                  throw InputError("--steps takes a positive number of "
+                                   "steps and a parameter file.\n" +
+                                   std::string(usage));
+                max_steps = std::stoul(n);
+              }
+            else if (arg.rfind("-", 0) == 0 || !filename.empty())
+              throw InputError("unknown option or extra argument <" + arg +
+                               ">.\n" + usage);
+            else
+              filename = arg;
           }
-        else if (first.rfind("-", 0) == 0 || argc > 2)
-          throw InputError("unknown option or extra argument <" +
-                           std::string(argc > 2 ? argv[2] : argv[1]) + ">.\n" +
-                           usage);
+        if (filename.empty())
+          throw InputError("no parameter file given.\n" + std::string(usage));
+        if (resume && overwrite)
+          throw InputError("--resume continues the results in the output "
+                           "folder and --overwrite replaces them: give one.");
 
         dealii::ParameterHandler prm;
         RunParameters            parameters;
         parameters.add_parameters(prm);
         ParameterReader::read(prm, filename);
         parameters.check();
-        if (max_steps > 0)
-          parameters.fluid.end_time =
-            std::min(parameters.fluid.end_time,
-                     max_steps * parameters.fluid.time_step);
+        parameters.entries = ParameterReader::entries(prm);
+        if (resume && parameters.problem != "capsule in flow")
+          throw InputError("--resume continues a 'capsule in flow' run; <" +
+                           filename + "> has Problem = " + parameters.problem +
+                           ".");
 
+        const std::filesystem::path folder(parameters.output_folder);
+        if (!resume && !overwrite)
+          {
+            std::string found;
+            for (const auto &name : result_files)
+              if (std::filesystem::exists(folder / name))
+                found += (found.empty() ? "" : ", ") + name;
+            if (!found.empty())
+              throw InputError(ParameterReader::entry_error(
+                "(top level)",
+                "Output folder",
+                "the folder <" + parameters.output_folder +
+                  "> holds the results of an earlier run (" + found +
+                  "). Choose another folder, continue that run with "
+                  "'capsule-ft --resume " +
+                  filename + "', or replace it with --overwrite."));
+          }
         std::error_code ec;
-        std::filesystem::create_directories(parameters.output_folder, ec);
-        if (ec || !std::filesystem::is_directory(parameters.output_folder))
+        if (!std::filesystem::exists(folder))
+          created_folder = folder;
+        std::filesystem::create_directories(folder, ec);
+        if (ec || !std::filesystem::is_directory(folder))
           throw InputError(
             ParameterReader::entry_error("(top level)",
                                          "Output folder",
                                          "cannot create the folder <" +
                                            parameters.output_folder +
                                            ">: " + ec.message() + "."));
+
+        // Left by a write that was killed: never a complete file.
+        if (resume && root)
+          for (const auto &file : std::filesystem::directory_iterator(folder))
+            if (file.path().extension() == ".partial")
+              std::filesystem::remove(file.path(), ec);
+        // An earlier run's checkpoint must not be resumed into this one.
+        if (overwrite && root)
+          std::filesystem::remove(folder / "checkpoint.h5", ec);
+
+        // The checkpoint and the simulation are checked before anything in
+        // the folder is touched.
+        std::unique_ptr<FrontTrackingSimulation> simulation;
+        if (parameters.problem == "capsule in flow")
+          {
+            const Checkpoint checkpoint =
+              resume ? Checkpoint::read((folder / "checkpoint.h5").string()) :
+                       Checkpoint();
+            simulation = std::make_unique<FrontTrackingSimulation>(parameters);
+            if (resume)
+              {
+                // Refused here, the simulation is destroyed before the
+                // error propagates (its timers would complain otherwise).
+                std::string refused;
+                try
+                  {
+                    simulation->resume(checkpoint);
+                  }
+                catch (const std::exception &e)
+                  {
+                    refused = e.what();
+                  }
+                if (!refused.empty())
+                  {
+                    simulation.reset();
+                    throw InputError(refused);
+                  }
+                const double t  = simulation->fluid().time();
+                const double dt = parameters.fluid.time_step;
+                if (t >= parameters.fluid.end_time - 1e-9 * dt)
+                  {
+                    if (root)
+                      out << "The run in " << parameters.output_folder
+                          << " has reached its End time " << t
+                          << "; raise 'End time' to extend it.\n";
+                    return 0;
+                  }
+                if (max_steps > 0)
+                  parameters.fluid.end_time =
+                    std::min(parameters.fluid.end_time, t + max_steps * dt);
+              }
+          }
+        if (max_steps > 0 && !resume)
+          parameters.fluid.end_time =
+            std::min(parameters.fluid.end_time,
+                     max_steps * parameters.fluid.time_step);
         if (root)
           {
             AtomicOutputFile used(parameters.output_folder + "/parameters.prm");
@@ -135,8 +247,20 @@ namespace Capsule
           log << "--steps " << max_steps
               << ": the run ends at t = " << parameters.fluid.end_time << "\n";
         int status = 0;
-        if (parameters.problem == "capsule in flow")
-          status = FrontTrackingSimulation(parameters).run(log);
+        if (simulation)
+          switch (simulation->run(log))
+            {
+              case FrontTrackingSimulation::Outcome::finished:
+                break;
+              case FrontTrackingSimulation::Outcome::failed:
+                status = 1;
+                break;
+              case FrontTrackingSimulation::Outcome::interrupted:
+                log << "Continue with: capsule-ft --resume " << filename
+                    << "\n";
+                status = 3;
+                break;
+            }
         else if (parameters.problem == "fluid only")
           status = FluidRun(parameters).run(log);
         else
@@ -149,6 +273,11 @@ namespace Capsule
       {
         if (root)
           err << "capsule-ft: error: " << e.what() << "\n";
+        if (root && !created_folder.empty())
+          {
+            std::error_code ignored;
+            std::filesystem::remove_all(created_folder, ignored);
+          }
         return 2;
       }
     catch (const std::exception &e)

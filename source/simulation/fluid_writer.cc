@@ -91,9 +91,7 @@ namespace Capsule
                      const std::vector<double>                &viscosity,
                      const std::vector<double>                &indicator)
   {
-    char name[64];
-    std::snprintf(
-      name, sizeof(name), "%s_%04zu.h5", basename.c_str(), written.size());
+    const std::string name      = file_name(written.size());
     const std::string filename  = folder + "/" + name;
     const std::string temporary = filename + ".partial";
 
@@ -184,5 +182,45 @@ namespace Capsule
       }
     out << "  </Grid>\n </Domain>\n</Xdmf>\n";
     file.commit();
+  }
+
+
+
+  std::string
+  FluidWriter::file_name(const std::size_t n) const
+  {
+    char name[64];
+    std::snprintf(name, sizeof(name), "%s_%04zu.h5", basename.c_str(), n);
+    return name;
+  }
+
+
+
+  void
+  FluidWriter::save(Checkpoint &checkpoint) const
+  {
+    std::vector<double> times, indicator;
+    for (const auto &[time, name, has_indicator] : written)
+      {
+        times.push_back(time);
+        indicator.push_back(has_indicator ? 1. : 0.);
+      }
+    checkpoint.set("fluid_writer.times", times);
+    checkpoint.set("fluid_writer.indicator", indicator);
+  }
+
+
+
+  void
+  FluidWriter::load(const Checkpoint &checkpoint)
+  {
+    const auto &times = checkpoint.get("fluid_writer.times");
+    const auto &indicator =
+      checkpoint.get("fluid_writer.indicator", times.size());
+    written.clear();
+    for (std::size_t n = 0; n < times.size(); ++n)
+      written.emplace_back(times[n], file_name(n), indicator[n] != 0.);
+    if (!written.empty())
+      write_collection();
   }
 } // namespace Capsule

@@ -1,10 +1,9 @@
 #include <capsule/base/atomic_output_file.h>
 #include <capsule/base/input_error.h>
+#include <capsule/base/stop_request.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
-#include <capsule/simulation/fluid_writer.h>
 #include <capsule/simulation/front_tracking_simulation.h>
-#include <capsule/simulation/membrane_writer.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
@@ -14,6 +13,8 @@
 #include <cstdio>
 #include <iomanip>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -64,17 +65,77 @@ namespace Capsule
 
 
 
+  namespace
+  {
+    /**
+     * The membrane of @p p, refused with an InputError if the kernel
+     * support of a node reaches a wall or the capsule with its support
+     * spans a whole period (it would overlap its own image). Checked
+     * before the fluid is built, so that a refused case costs nothing.
+     */
+    ShellMesh
+    fitting_membrane(const RunParameters &p)
+    {
+      ShellMesh              mesh   = ShellMeshFactory::create(p.membrane);
+      const FluidParameters &f      = p.fluid;
+      const auto             kernel = Kernel::create(p.front_tracking.kernel);
+      std::array<double, 3>  h, lower;
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          h[d]     = f.extent[d] / f.n_cells[d];
+          lower[d] = -0.5 * f.extent[d];
+        }
+      const std::string advice =
+        " Enlarge 'Box extent' or refine 'Cells' (subsection Fluid), or "
+        "move 'Center' or reduce 'Radius' (subsection Membrane).";
+      try
+        {
+          MarkerCoupling(LatticeLayout(f.n_cells, f.periodic(), h),
+                         lower,
+                         *kernel)
+            .update(mesh.current_positions);
+        }
+      catch (const std::runtime_error &e)
+        {
+          throw InputError("the capsule does not fit in the fluid box with "
+                           "the kernel support: " +
+                           std::string(e.what()) + advice);
+        }
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          const double span = mesh.current_positions.row(d).maxCoeff() -
+                              mesh.current_positions.row(d).minCoeff() +
+                              2. * kernel->support() * h[d];
+          if (f.periodic()[d] && span >= f.extent[d])
+            throw InputError(
+              "the capsule with its kernel support spans " +
+              std::to_string(span) + " in the periodic direction " + "xyz"[d] +
+              ", not less than the period " + std::to_string(f.extent[d]) +
+              ": it would overlap its periodic image." + advice);
+        }
+      return mesh;
+    }
+  } // namespace
+
+
+
   FrontTrackingSimulation::FrontTrackingSimulation(
     const RunParameters &parameters,
     MPI_Comm             communicator)
     : parameters(parameters)
-    , mesh(ShellMeshFactory::create(parameters.membrane))
+    , root(dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+    , mesh(fitting_membrane(parameters))
     , law(ConstitutiveLaw::create(parameters.membrane))
     , elastic(mesh, *law)
     , stepper(communicator, parameters.fluid)
     , kernel(Kernel::create(parameters.front_tracking.kernel))
     , coupling(stepper.layout(), stepper.grid().lower_corner(), *kernel)
     , advection(parameters.front_tracking.node_advection)
+    , membrane_writer(parameters.output_folder, "membrane")
+    , fluid_writer(parameters.output_folder,
+                   "fluid",
+                   stepper.layout(),
+                   stepper.grid().lower_corner())
   {
     // The indicator serves the viscosity field and the fluid output.
     if (parameters.front_tracking.has_material_contrast() ||
@@ -87,23 +148,92 @@ namespace Capsule
     // The node initially at the top of the capsule (largest y).
     mesh.current_positions.row(1).maxCoeff(&tracked_node);
     const FluidParameters &f = parameters.fluid;
-    tank_treading.reserve(
-      static_cast<std::size_t>(std::ceil(f.end_time / f.time_step)) + 2);
+    const std::size_t      n_steps_planned =
+      static_cast<std::size_t>(std::ceil(f.end_time / f.time_step)) + 2;
+    tank_treading.reserve(n_steps_planned);
+    samples.reserve(n_steps_planned / parameters.log_every + 2);
     record_tracked_node();
-    try
-      {
-        coupling.update(mesh.current_positions);
-      }
-    catch (const std::runtime_error &e)
-      {
-        throw InputError(
-          "the capsule does not fit in the fluid box with the kernel "
-          "support: " +
-          std::string(e.what()) +
-          " Enlarge 'Box extent' or refine 'Cells' (subsection Fluid), or "
-          "move 'Center' (subsection Membrane).");
-      }
+    coupling.update(mesh.current_positions);
   }
+
+
+
+  namespace
+  {
+    /** A failure after which the state no longer is that of a whole step:
+     * no checkpoint may be written of it. */
+    struct StateLost : std::runtime_error
+    {
+      using std::runtime_error::runtime_error;
+    };
+
+    /** Entries that may change between a run and its resumption. */
+    const std::set<std::string> resumable_changes = {
+      "Fluid/End time",
+      "Log every",
+      "Output folder",
+      "Checkpoint interval",
+      "Checkpoint wall interval",
+      "Front tracking/Membrane output interval",
+      "Front tracking/Fluid output interval",
+      "Front tracking/Averaging window"};
+
+    constexpr unsigned int sample_size = 18;
+
+    void
+    to_array(const FrontTrackingSimulation::Sample &s, double *a)
+    {
+      const double values[sample_size] = {s.time,
+                                          s.taylor_deformation,
+                                          s.theta,
+                                          s.L,
+                                          s.B,
+                                          s.W,
+                                          s.volume_ratio,
+                                          s.area_ratio,
+                                          s.centroid[0],
+                                          s.centroid[1],
+                                          s.centroid[2],
+                                          s.tracked_node[0],
+                                          s.tracked_node[1],
+                                          s.tracked_node[2],
+                                          s.tau_min,
+                                          s.tau_max,
+                                          s.compressive_fraction,
+                                          s.profile_deformation};
+      std::copy(values, values + sample_size, a);
+    }
+
+    FrontTrackingSimulation::Sample
+    from_array(const double *a)
+    {
+      FrontTrackingSimulation::Sample s;
+      s.time                 = a[0];
+      s.taylor_deformation   = a[1];
+      s.theta                = a[2];
+      s.L                    = a[3];
+      s.B                    = a[4];
+      s.W                    = a[5];
+      s.volume_ratio         = a[6];
+      s.area_ratio           = a[7];
+      s.centroid             = Eigen::Vector3d(a[8], a[9], a[10]);
+      s.tracked_node         = Eigen::Vector3d(a[11], a[12], a[13]);
+      s.tau_min              = a[14];
+      s.tau_max              = a[15];
+      s.compressive_fraction = a[16];
+      s.profile_deformation  = a[17];
+      return s;
+    }
+
+    std::string
+    entries_text(const std::map<std::string, std::string> &entries)
+    {
+      std::string text;
+      for (const auto &[key, value] : entries)
+        text += key + " = " + value + "\n";
+      return text;
+    }
+  } // namespace
 
 
 
@@ -115,6 +245,10 @@ namespace Capsule
     {
       dealii::TimerOutput::Scope scope(timer, "membrane force");
       elastic.compute(x, forces);
+      if (!forces.allFinite())
+        throw std::runtime_error(
+          "the membrane force is not finite (NaN or Inf): the membrane "
+          "has become unstable; try a smaller time step.");
     }
     {
       dealii::TimerOutput::Scope scope(timer, "kernel weights, spreading");
@@ -143,15 +277,15 @@ namespace Capsule
           }
         stepper.update_material();
       }
+    // Throws with the fluid state of the previous step unchanged.
+    const auto report = stepper.step();
     ++n_steps_done;
-    const auto                 report = stepper.step();
     dealii::TimerOutput::Scope scope(timer, "interpolation, advance");
     coupling.interpolate(stepper.velocity, node_velocity);
+    if (!node_velocity.allFinite())
+      throw StateLost("the membrane velocity is not finite (NaN or Inf): "
+                      "the run is unstable; try a smaller time step.");
     advection.advance(x, node_velocity, parameters.fluid.time_step);
-    if (!x.allFinite())
-      throw std::runtime_error("a membrane position is not finite (NaN or "
-                               "Inf): the run is unstable; try a smaller "
-                               "time step.");
     record_tracked_node();
     return report;
   }
@@ -193,35 +327,28 @@ namespace Capsule
 
 
 
-  int
-  FrontTrackingSimulation::run(std::ostream &log)
+  void
+  FrontTrackingSimulation::record_sample()
   {
-    const bool root = dealii::Utilities::MPI::this_mpi_process(
-                        stepper.grid().get_communicator()) == 0;
-    const FluidParameters &f       = parameters.fluid;
-    const double           epsilon = parameters.membrane.capillary_number;
-    log << "Capsule: " << mesh.n_nodes() << " nodes, law " << law->name()
-        << ", capillary number " << epsilon << ", viscosity ratio "
-        << parameters.front_tracking.viscosity_ratio << ", density ratio "
-        << parameters.front_tracking.density_ratio << "; fluid " << f.n_cells[0]
-        << " x " << f.n_cells[1] << " x " << f.n_cells[2] << ", "
-        << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
-        << f.time_step << " (convective limit "
-        << stepper.convective_time_step_limit() << "), pressure "
-        << f.pressure_solver << ", viscous " << f.viscous_solver << ", kernel "
-        << parameters.front_tracking.kernel << "\n";
+    samples.push_back(sample());
+  }
 
-    std::ostringstream csv;
+
+
+  void
+  FrontTrackingSimulation::write_csv() const
+  {
+    if (!root)
+      return;
+    AtomicOutputFile file(parameters.output_folder + "/capsule.csv");
+    std::ostream    &csv = file.stream();
     csv << "t [1/gamma_dot],D_xy [-],theta/pi [-],L [R],B [R],W [R],V/V0 "
            "[-],A/A0 [-],centroid_x [R],centroid_y [R],centroid_z [R],"
            "tau_min [mu gamma_dot R],tau_max [mu gamma_dot R],"
            "compressive_area_fraction [-],tracked_x [R],tracked_y [R],"
            "tracked_z [R],D_profile [-]\n"
         << std::setprecision(10);
-    std::vector<Sample> samples;
-    const auto          record = [&]() {
-      const Sample s = sample();
-      samples.push_back(s);
+    for (const Sample &s : samples)
       csv << s.time << ',' << s.taylor_deformation << ',' << s.theta / M_PI
           << ',' << s.L << ',' << s.B << ',' << s.W << ',' << s.volume_ratio
           << ',' << s.area_ratio << ',' << s.centroid[0] << ',' << s.centroid[1]
@@ -229,44 +356,181 @@ namespace Capsule
           << s.compressive_fraction << ',' << s.tracked_node[0] << ','
           << s.tracked_node[1] << ',' << s.tracked_node[2] << ','
           << s.profile_deformation << '\n';
-    };
-    const auto write_csv = [&]() {
-      if (!root)
-        return;
-      AtomicOutputFile file(parameters.output_folder + "/capsule.csv");
-      file.stream() << csv.str();
-      file.commit();
-    };
+    file.commit();
+  }
 
-    MembraneWriter writer(parameters.output_folder, "membrane");
-    const auto     write_membrane = [&]() {
-      if (!root || parameters.front_tracking.vtu_interval <= 0)
-        return;
-      elastic.element_states(mesh.current_positions, states);
-      writer.write(stepper.time(), mesh, states);
-    };
 
-    FluidWriter fluid_writer(parameters.output_folder,
-                             "fluid",
-                             stepper.layout(),
-                             stepper.grid().lower_corner());
-    const auto  write_fluid = [&]() {
-      if (parameters.front_tracking.fluid_output_interval <= 0.)
-        return;
-      // Collective (the indicator's solve); only the root writes.
-      coupling.update(mesh.current_positions);
-      indicator->compute(mesh, coupling, indicator_values);
-      if (root)
-        fluid_writer.write(stepper.time(),
-                           stepper.velocity,
-                           stepper.pressure,
-                           stepper.viscosity,
-                           indicator_values);
-    };
+
+  void
+  FrontTrackingSimulation::write_membrane()
+  {
+    if (!root || parameters.front_tracking.vtu_interval <= 0)
+      return;
+    elastic.element_states(mesh.current_positions, states);
+    membrane_writer.write(stepper.time(), mesh, states);
+  }
+
+
+
+  void
+  FrontTrackingSimulation::write_fluid()
+  {
+    if (parameters.front_tracking.fluid_output_interval <= 0.)
+      return;
+    // Collective (the indicator's solve); only the root writes.
+    coupling.update(mesh.current_positions);
+    indicator->compute(mesh, coupling, indicator_values);
+    if (root)
+      fluid_writer.write(stepper.time(),
+                         stepper.velocity,
+                         stepper.pressure,
+                         stepper.viscosity,
+                         indicator_values);
+  }
+
+
+
+  void
+  FrontTrackingSimulation::save(Checkpoint &checkpoint) const
+  {
+    checkpoint.set_text("run.parameters", entries_text(parameters.entries));
+    checkpoint.set_scalar("run.steps", n_steps_done);
+    checkpoint.set_scalar("run.wall_time",
+                          earlier_wall_time + clock.wall_time());
+    checkpoint.set_scalar("run.segment_steps", n_steps_done - earlier_steps);
+    std::vector<double> series(samples.size() * sample_size);
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      to_array(samples[i], &series[i * sample_size]);
+    checkpoint.set("run.samples", series);
+    const Eigen::Matrix3Xd &reference = mesh.reference_positions();
+    checkpoint.set("membrane.reference", reference.data(), reference.size());
+    checkpoint.set("membrane.positions",
+                   mesh.current_positions.data(),
+                   mesh.current_positions.size());
+    stepper.save(checkpoint);
+    advection.save(checkpoint);
+    tank_treading.save(checkpoint);
+    membrane_writer.save(checkpoint);
+    fluid_writer.save(checkpoint);
+  }
+
+
+
+  void
+  FrontTrackingSimulation::write_checkpoint() const
+  {
+    if (!root)
+      return;
+    Checkpoint checkpoint;
+    save(checkpoint);
+    checkpoint.write(parameters.output_folder + "/checkpoint.h5");
+  }
+
+
+
+  void
+  FrontTrackingSimulation::resume(const Checkpoint &checkpoint)
+  {
+    // Settings first: a checkpoint of another case must not be half-loaded.
+    if (!parameters.entries.empty())
+      {
+        std::map<std::string, std::string> saved;
+        std::istringstream lines(checkpoint.get_text("run.parameters"));
+        std::string        line;
+        while (std::getline(lines, line))
+          {
+            const auto eq = line.find(" = ");
+            if (eq != std::string::npos)
+              saved[line.substr(0, eq)] = line.substr(eq + 3);
+          }
+        std::string differences;
+        for (const auto &[key, value] : parameters.entries)
+          {
+            if (resumable_changes.count(key) > 0)
+              continue;
+            const auto        it = saved.find(key);
+            const std::string old =
+              it == saved.end() ? "(not set)" : it->second;
+            if (old != value)
+              differences += "\n  " + key + ": the checkpoint has <" + old +
+                             ">, this file <" + value + ">";
+          }
+        if (!differences.empty())
+          throw InputError("the checkpoint in <" + parameters.output_folder +
+                           "> was written with other settings; only the end "
+                           "time, the output and checkpoint cadences and the "
+                           "averaging window may change on --resume:" +
+                           differences);
+      }
+    const Eigen::Matrix3Xd &reference = mesh.reference_positions();
+    const auto             &saved_reference =
+      checkpoint.get("membrane.reference", reference.size());
+    if (!Eigen::Map<const Eigen::Matrix3Xd>(saved_reference.data(),
+                                            3,
+                                            reference.cols())
+           .isApprox(reference, 1e-12))
+      throw InputError("the checkpoint's membrane reference shape differs "
+                       "from the one this parameter file builds.");
+    const auto &positions =
+      checkpoint.get("membrane.positions", reference.size());
+    mesh.current_positions =
+      Eigen::Map<const Eigen::Matrix3Xd>(positions.data(), 3, reference.cols());
+    n_steps_done =
+      static_cast<unsigned int>(checkpoint.get_scalar("run.steps"));
+    earlier_steps      = n_steps_done;
+    earlier_wall_time  = checkpoint.get_scalar("run.wall_time");
+    const auto &series = checkpoint.get("run.samples");
+    samples.clear();
+    for (std::size_t i = 0; i + sample_size <= series.size(); i += sample_size)
+      samples.push_back(from_array(&series[i]));
+    // A segment that ended off the 'Log every' cadence (--steps, the end
+    // time of the first segment) sampled its last step; the whole run
+    // would not have: drop that row, so that the series has no extra row.
+    const double dt = parameters.fluid.time_step;
+    while (samples.size() > 1 &&
+           std::lround(samples.back().time / dt) % parameters.log_every != 0)
+      samples.pop_back();
+    stepper.load(checkpoint);
+    advection.load(checkpoint);
+    tank_treading.load(checkpoint);
+    if (root)
+      {
+        membrane_writer.load(checkpoint);
+        fluid_writer.load(checkpoint);
+      }
+    const std::size_t n_steps_planned =
+      static_cast<std::size_t>(std::ceil(parameters.fluid.end_time / dt)) + 2;
+    tank_treading.reserve(n_steps_planned);
+    samples.reserve(n_steps_planned / parameters.log_every + 2);
+  }
+
+
+
+  FrontTrackingSimulation::Outcome
+  FrontTrackingSimulation::run(std::ostream &log)
+  {
+    const FluidParameters &f        = parameters.fluid;
+    const MPI_Comm         comm     = stepper.grid().get_communicator();
+    const bool             resuming = !samples.empty();
+    StopRequest            stop;
+    log << (resuming ? "Resuming at step " + std::to_string(n_steps_done) +
+                         " (t = " + std::to_string(stepper.time()) + "). " :
+                       std::string())
+        << "Capsule: " << mesh.n_nodes() << " nodes, law " << law->name()
+        << ", capillary number " << parameters.membrane.capillary_number
+        << ", viscosity ratio " << parameters.front_tracking.viscosity_ratio
+        << ", density ratio " << parameters.front_tracking.density_ratio
+        << "; fluid " << f.n_cells[0] << " x " << f.n_cells[1] << " x "
+        << f.n_cells[2] << ", " << f.imposed_flow << ", Re "
+        << f.reynolds_number << ", dt " << f.time_step << " (convective limit "
+        << stepper.convective_time_step_limit() << "), pressure "
+        << f.pressure_solver << ", viscous " << f.viscous_solver
+        << (f.viscous_solver == "ADI" ? " (" + f.adi_form + " form)" : "")
+        << ", kernel " << parameters.front_tracking.kernel << "\n";
 
     const unsigned int n_steps =
       static_cast<unsigned int>(std::ceil(f.end_time / f.time_step - 1e-9));
-    // Steps between outputs of simulated-time cadence @p interval (0: none).
+    // Steps between events of simulated-time cadence @p interval (0: none).
     const auto steps_between = [&](const double interval) -> unsigned int {
       return interval > 0 ? std::max(1u,
                                      static_cast<unsigned int>(
@@ -277,13 +541,20 @@ namespace Capsule
       steps_between(parameters.front_tracking.vtu_interval);
     const unsigned int fluid_every =
       steps_between(parameters.front_tracking.fluid_output_interval);
-    record();
-    write_membrane();
-    write_fluid();
-    dealii::Timer                 clock;
-    int                           status = 0;
+    const unsigned int checkpoint_every =
+      steps_between(parameters.checkpoint_interval);
+    const double checkpoint_wall = 60. * parameters.checkpoint_wall_interval;
+    if (!resuming)
+      {
+        record_sample();
+        write_membrane();
+        write_fluid();
+      }
+    clock.restart();
+    double                        last_checkpoint = 0;
+    Outcome                       outcome         = Outcome::finished;
     ProjectionStepper::StepReport report{0, 0.};
-    for (unsigned int n = 1; n <= n_steps; ++n)
+    for (unsigned int n = n_steps_done + 1; n <= n_steps; ++n)
       {
         try
           {
@@ -292,16 +563,23 @@ namespace Capsule
             if (fluid_every > 0 && n % fluid_every == 0)
               write_fluid();
           }
-        catch (const std::runtime_error &e)
+        catch (const std::exception &e)
           {
             log << "The run stopped at step " << n << " (t = " << stepper.time()
-                << "): " << e.what() << "\nThe output up to here is kept.\n";
-            status = 1;
+                << "): " << e.what() << "\n";
+            if (dynamic_cast<const StateLost *>(&e) == nullptr)
+              {
+                write_checkpoint();
+                log << "The state before this step (step " << n_steps_done
+                    << ") is in checkpoint.h5.";
+              }
+            log << " The output up to here is kept.\n";
+            outcome = Outcome::failed;
             break;
           }
         if (n % parameters.log_every == 0 || n == n_steps)
           {
-            record();
+            record_sample();
             const Sample &s = samples.back();
             if (samples.size() > 2 &&
                 std::abs(s.taylor_deformation -
@@ -313,11 +591,12 @@ namespace Capsule
                     << " within one log interval; the run is unstable "
                        "(try a smaller time step). The output up to here "
                        "is kept.\n";
-                status = 1;
+                outcome = Outcome::failed;
                 break;
               }
-            const double per_step = clock.wall_time() / n;
-            char         line[256];
+            const double per_step =
+              clock.wall_time() / (n_steps_done - earlier_steps);
+            char line[256];
             std::snprintf(line,
                           sizeof(line),
                           "step %7u  t %8.3f  D_xy %.4f  theta/pi %.4f  "
@@ -338,9 +617,40 @@ namespace Capsule
           }
         if (vtu_every > 0 && n % vtu_every == 0)
           write_membrane();
+        // One reduction decides for every rank: a signal on any of them,
+        // or the root's clock.
+        int flags = (StopRequest::signal() != 0 ? 1 : 0) |
+                    (checkpoint_wall > 0 && root &&
+                         clock.wall_time() - last_checkpoint > checkpoint_wall ?
+                       2 :
+                       0);
+        MPI_Allreduce(MPI_IN_PLACE, &flags, 1, MPI_INT, MPI_BOR, comm);
+        if (flags != 0 || (checkpoint_every > 0 && n % checkpoint_every == 0))
+          {
+            write_checkpoint();
+            last_checkpoint = clock.wall_time();
+          }
+        if ((flags & 1) != 0)
+          {
+            log << "Stopped by " << StopRequest::name() << " after step " << n
+                << " (t = " << stepper.time()
+                << "); the state is in checkpoint.h5.\n";
+            outcome = Outcome::interrupted;
+            break;
+          }
       }
     write_csv();
+    if (outcome == Outcome::finished)
+      write_checkpoint();
+    write_summary(log);
+    return outcome;
+  }
 
+
+
+  void
+  FrontTrackingSimulation::write_summary(std::ostream &log)
+  {
     // Steady values: averages over the last part of the run.
     const double t_end = samples.back().time;
     const double t_start =
@@ -385,10 +695,17 @@ namespace Capsule
     else
       summary << "not available (the tracked node has not made half a turn "
                  "about the centre; run longer)\n";
+    const unsigned int segment_steps = n_steps_done - earlier_steps;
     summary << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
             << "\nsteps                  " << n_steps_done
             << "\ntime per step          "
-            << clock.wall_time() / std::max(1u, n_steps_done) << " s\n";
+            << (earlier_wall_time + clock.wall_time()) /
+                 std::max(1u, n_steps_done)
+            << " s\n";
+    if (earlier_steps > 0)
+      summary << "resumed                at step " << earlier_steps
+              << "; the breakdown covers the " << segment_steps
+              << " steps since\n";
     write_breakdown(summary);
     log << "\n" << summary.str();
     if (root)
@@ -397,7 +714,6 @@ namespace Capsule
         file.stream() << summary.str();
         file.commit();
       }
-    return status;
   }
 
 
@@ -410,7 +726,7 @@ namespace Capsule
     double total = 0;
     for (const auto &[section, seconds] : times)
       total += seconds;
-    const double       per_step = 1. / std::max(1u, n_steps_done);
+    const double per_step = 1. / std::max(1u, n_steps_done - earlier_steps);
     std::ostringstream table;
     table << std::fixed << "breakdown (wall time per step, rank 0):\n";
     for (const auto &[section, seconds] : times)
@@ -439,6 +755,14 @@ namespace Capsule
   FrontTrackingSimulation::tank_treading_period() const
   {
     return tank_treading.period();
+  }
+
+
+
+  unsigned int
+  FrontTrackingSimulation::n_steps() const
+  {
+    return n_steps_done;
   }
 
 

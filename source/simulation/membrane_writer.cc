@@ -19,12 +19,7 @@ namespace Capsule
                         const ShellMesh                               &mesh,
                         const std::vector<ElasticForce::ElementState> &states)
   {
-    char number[16];
-    std::snprintf(number,
-                  sizeof(number),
-                  "%04u",
-                  static_cast<unsigned int>(written.size()));
-    const std::string name = basename + "_" + number + ".vtu";
+    const std::string name = file_name(written.size());
     {
       AtomicOutputFile file(folder + "/" + name);
       std::ostream    &out = file.stream();
@@ -87,15 +82,55 @@ namespace Capsule
     }
     written.emplace_back(time, name);
 
+    write_collection();
+  }
+
+
+
+  void
+  MembraneWriter::write_collection() const
+  {
     AtomicOutputFile collection(folder + "/" + basename + ".pvd");
     std::ostream    &out = collection.stream();
     out << std::setprecision(12)
         << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
            "version=\"0.1\">\n<Collection>\n";
-    for (const auto &[t, file_name] : written)
-      out << "  <DataSet timestep=\"" << t << "\" file=\"" << file_name
-          << "\"/>\n";
+    for (const auto &[t, name] : written)
+      out << "  <DataSet timestep=\"" << t << "\" file=\"" << name << "\"/>\n";
     out << "</Collection>\n</VTKFile>\n";
     collection.commit();
+  }
+
+
+
+  std::string
+  MembraneWriter::file_name(const std::size_t n) const
+  {
+    char number[16];
+    std::snprintf(number, sizeof(number), "%04zu", n);
+    return basename + "_" + number + ".vtu";
+  }
+
+
+
+  void
+  MembraneWriter::save(Checkpoint &checkpoint) const
+  {
+    std::vector<double> times;
+    for (const auto &w : written)
+      times.push_back(w.first);
+    checkpoint.set("membrane_writer.times", times);
+  }
+
+
+
+  void
+  MembraneWriter::load(const Checkpoint &checkpoint)
+  {
+    written.clear();
+    for (const double t : checkpoint.get("membrane_writer.times"))
+      written.emplace_back(t, file_name(written.size()));
+    if (!written.empty())
+      write_collection();
   }
 } // namespace Capsule

@@ -42,6 +42,20 @@ namespace Capsule
                       "Time steps between progress lines (and rows of the "
                       "time-series CSV).",
                       Patterns::Integer(1));
+    prm.add_parameter("Checkpoint interval",
+                      checkpoint_interval,
+                      "Simulated time (units of 1/gamma_dot) between "
+                      "checkpoints of a capsule run (output folder, "
+                      "checkpoint.h5, replaced atomically); 0: only the "
+                      "wall-clock cadence, a stop by SIGINT/SIGTERM and the "
+                      "end of the run write one. Continue or extend a run "
+                      "with 'capsule-ft --resume FILE.prm'.",
+                      Patterns::Double(0.));
+    prm.add_parameter("Checkpoint wall interval",
+                      checkpoint_wall_interval,
+                      "Wall-clock minutes between checkpoints of a capsule "
+                      "run (0: none by the clock).",
+                      Patterns::Double(0.));
     membrane.add_parameters(prm);
     fluid.add_parameters(prm);
     front_tracking.add_parameters(prm);

@@ -62,4 +62,25 @@ namespace Capsule
       }
     return p;
   }
+
+
+
+  void
+  TankTreadingTracker::save(Checkpoint &checkpoint) const
+  {
+    checkpoint.set("tank_treading.times", times);
+    checkpoint.set("tank_treading.phases", phases);
+  }
+
+
+
+  void
+  TankTreadingTracker::load(const Checkpoint &checkpoint)
+  {
+    const auto &t = checkpoint.get("tank_treading.times");
+    const auto &p = checkpoint.get("tank_treading.phases", t.size());
+    // Within the reserved capacity: no allocation in the time loop later.
+    times.assign(t.begin(), t.end());
+    phases.assign(p.begin(), p.end());
+  }
 } // namespace Capsule

@@ -3,7 +3,9 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <functional>
 #include <istream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,7 +34,21 @@ namespace Capsule
                 const std::string &entry,
                 const std::string &problem);
 
+    /** Every entry of @p prm with its value, keyed "Subsection/Entry"
+     * ("Entry" at the top level). */
+    static std::map<std::string, std::string>
+    entries(const dealii::ParameterHandler &prm);
+
   private:
+    /** Calls @p visit for each 'set' line of a parameter file with the
+     * subsection path ("A/B"), key, value and line number. */
+    static void
+    scan(std::istream                            &input,
+         const std::function<void(const std::string &,
+                                  const std::string &,
+                                  const std::string &,
+                                  unsigned int)> &visit);
+
     /** Throws InputError naming both lines if one key is set twice in the
      * same subsection. */
     static void

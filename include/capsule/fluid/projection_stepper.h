@@ -1,6 +1,7 @@
 #ifndef capsule_fluid_projection_stepper_h
 #define capsule_fluid_projection_stepper_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/fluid/adi_viscous_step.h>
 #include <capsule/fluid/cartesian_grid.h>
 #include <capsule/fluid/finite_element_viscous_step.h>
@@ -98,6 +99,16 @@ namespace Capsule
     double
     convective_time_step_limit() const;
 
+    /** Puts the fluid state (velocity, pressure and its last increment,
+     * material fields, time) into @p checkpoint as "fluid.*". */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    /** Restores what save() stored and rebuilds the material-dependent
+     * operators; throws if the lattice sizes differ. */
+    void
+    load(const Checkpoint &checkpoint);
+
     /** Wall-time breakdown of the steps so far. */
     dealii::TimerOutput &
     timer();
@@ -114,6 +125,8 @@ namespace Capsule
     void
     predictor(double dt);
 
+    /** For the one reduction per step that detects a non-finite state. */
+    const MPI_Comm        communicator;
     const FluidParameters parameters;
     const double          reference_density;
     /** ADI in delta form: the predictor also evaluates the double

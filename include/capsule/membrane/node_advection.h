@@ -1,6 +1,8 @@
 #ifndef capsule_membrane_node_advection_h
 #define capsule_membrane_node_advection_h
 
+#include <capsule/base/checkpoint.h>
+
 #include <Eigen/Dense>
 
 #include <string>
@@ -25,6 +27,14 @@ namespace Capsule
     advance(Eigen::Matrix3Xd       &positions,
             const Eigen::Matrix3Xd &velocity,
             double                  time_step);
+
+    /** Puts the state into @p checkpoint (entries named "advection.*"). */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    /** Restores the state saved by save(); throws if it does not fit. */
+    void
+    load(const Checkpoint &checkpoint);
 
   private:
     bool             second_order;

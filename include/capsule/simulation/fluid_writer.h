@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_fluid_writer_h
 #define capsule_simulation_fluid_writer_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/fluid/lattice_layout.h>
 
 #include <array>
@@ -38,7 +39,19 @@ namespace Capsule
           const std::vector<double>                &viscosity,
           const std::vector<double>                &indicator);
 
+    /** Puts the state into @p checkpoint (entries named "fluid_writer.*"). */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    /** Restores the state saved by save(); throws if it does not fit. */
+    void
+    load(const Checkpoint &checkpoint);
+
   private:
+    /** The file name of output number @p n. */
+    std::string
+    file_name(std::size_t n) const;
+
     /** Lattice field -> all vertices, z slowest, x fastest, @p
      * components per vertex, starting at @p component. */
     void

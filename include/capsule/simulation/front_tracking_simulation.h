@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_front_tracking_simulation_h
 #define capsule_simulation_front_tracking_simulation_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/coupling/indicator_function.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
@@ -9,8 +10,12 @@
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/node_advection.h>
 #include <capsule/membrane/shell_mesh.h>
+#include <capsule/simulation/fluid_writer.h>
+#include <capsule/simulation/membrane_writer.h>
 #include <capsule/simulation/run_parameters.h>
 #include <capsule/simulation/tank_treading_tracker.h>
+
+#include <deal.II/base/timer.h>
 
 #include <memory>
 #include <ostream>
@@ -51,15 +56,52 @@ namespace Capsule
     FrontTrackingSimulation(const RunParameters &parameters,
                             MPI_Comm             communicator = MPI_COMM_WORLD);
 
-    /** Runs to the end time with progress lines on @p log; writes
-     * capsule.csv, summary.txt and membrane files. Returns 0, or 1 if the
-     * run blew up (the output so far is kept). */
-    int
+    /** How run() ended. */
+    enum class Outcome
+    {
+      /** The end time was reached. */
+      finished,
+      /** The run became unstable or a solve failed (see the log). */
+      failed,
+      /** SIGINT or SIGTERM: a checkpoint was written. */
+      interrupted
+    };
+
+    /**
+     * Runs from the current state to the end time with progress lines on
+     * @p log; writes capsule.csv, summary.txt, the membrane and fluid
+     * series, and checkpoints on the cadence of the parameters, at a
+     * SIGINT/SIGTERM (after the step in progress) and at the end. A failed
+     * solve or a NaN stops the run with a message naming the step and the
+     * quantity and checkpoints the last good state; the output so far is
+     * kept.
+     */
+    Outcome
     run(std::ostream &log);
 
+    /**
+     * Continues the run saved in @p checkpoint: restores the fluid, the
+     * membrane, the integrator's history, the tank-treading record, the
+     * time series and the output series. Throws InputError naming the
+     * entries if the checkpoint was written with other settings (grid,
+     * membrane, law, discretization, ...; the end time, output cadences
+     * and checkpoint cadences may change).
+     */
+    void
+    resume(const Checkpoint &checkpoint);
+
+    /** The whole state, as resume() needs it. */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    /** Writes the checkpoint file of the output folder (root rank). */
+    void
+    write_checkpoint() const;
+
     /** Advances one step and returns the fluid's report; throws
-     * std::runtime_error if the membrane reaches a wall or a position is
-     * not finite. */
+     * std::runtime_error if the membrane reaches a wall, a solve fails or
+     * the velocity is not finite, with the state of the previous step
+     * unchanged (so it can be checkpointed). */
     ProjectionStepper::StepReport
     step();
 
@@ -78,6 +120,10 @@ namespace Capsule
     TankTreadingTracker::Period
     tank_treading_period() const;
 
+    /** Time steps taken since the start (including before a resume). */
+    unsigned int
+    n_steps() const;
+
   private:
     /** The steps' wall time by section (TimerOutput), per step. */
     void
@@ -87,7 +133,28 @@ namespace Capsule
     void
     record_tracked_node();
 
+    /** Appends the current state to the time series. */
+    void
+    record_sample();
+
+    /** capsule.csv from the time series (root rank). */
+    void
+    write_csv() const;
+
+    /** The membrane VTU of the current state (root rank). */
+    void
+    write_membrane();
+
+    /** The fluid XDMF/HDF5 of the current state (collective). */
+    void
+    write_fluid();
+
+    /** summary.txt and its copy on @p log. */
+    void
+    write_summary(std::ostream &log);
+
     const RunParameters             &parameters;
+    const bool                       root;
     ShellMesh                        mesh;
     std::unique_ptr<ConstitutiveLaw> law;
     ElasticForce                     elastic;
@@ -96,6 +163,8 @@ namespace Capsule
     MarkerCoupling                   coupling;
     NodeAdvection                    advection;
     TankTreadingTracker              tank_treading;
+    MembraneWriter                   membrane_writer;
+    FluidWriter                      fluid_writer;
     /** With a material contrast or fluid output. */
     std::unique_ptr<IndicatorFunction>      indicator;
     std::vector<double>                     indicator_values;
@@ -104,6 +173,13 @@ namespace Capsule
     unsigned int                            tracked_node;
     Eigen::Matrix3Xd                        forces, node_velocity;
     std::vector<ElasticForce::ElementState> states;
+    /** The time series, one sample every 'Log every' steps. */
+    std::vector<Sample> samples;
+    /** Wall time and steps of the run's segments before a resume. */
+    double       earlier_wall_time = 0;
+    unsigned int earlier_steps     = 0;
+    /** Wall time of this segment of the run. */
+    dealii::Timer clock;
   };
 } // namespace Capsule
 

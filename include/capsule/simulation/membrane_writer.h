@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_membrane_writer_h
 #define capsule_simulation_membrane_writer_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/shell_mesh.h>
 
@@ -32,7 +33,24 @@ namespace Capsule
           const ShellMesh                               &mesh,
           const std::vector<ElasticForce::ElementState> &states);
 
+    /** Puts the state into @p checkpoint (entries named "membrane_writer.*").
+     */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    /** Restores the state saved by save(); throws if it does not fit. */
+    void
+    load(const Checkpoint &checkpoint);
+
   private:
+    /** The file name of output number @p n. */
+    std::string
+    file_name(std::size_t n) const;
+
+    /** Rewrites the PVD collection of the outputs written. */
+    void
+    write_collection() const;
+
     std::string                                 folder;
     std::string                                 basename;
     std::vector<std::pair<double, std::string>> written;

@@ -7,6 +7,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,13 @@ namespace Capsule
     bool write_vtu = true;
     /** Steps between progress lines and CSV rows. */
     unsigned int log_every = 100;
+    /** Simulated time between checkpoints (0: none by simulated time). */
+    double checkpoint_interval = 0.;
+    /** Wall-clock minutes between checkpoints (0: none by the clock). */
+    double checkpoint_wall_interval = 30.;
+    /** Every entry as read ("Subsection/Entry" -> value), not a parameter:
+     * a checkpoint keeps it to refuse a resume with different settings. */
+    std::map<std::string, std::string> entries;
 
     MembraneParameters      membrane;
     FluidParameters         fluid;

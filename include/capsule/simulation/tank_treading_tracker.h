@@ -1,6 +1,8 @@
 #ifndef capsule_simulation_tank_treading_tracker_h
 #define capsule_simulation_tank_treading_tracker_h
 
+#include <capsule/base/checkpoint.h>
+
 #include <Eigen/Dense>
 
 #include <cstddef>
@@ -46,6 +48,14 @@ namespace Capsule
     /** The estimate ending at the latest record. */
     Period
     period() const;
+
+    /** Puts the state into @p checkpoint (entries named "tank_treading.*"). */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    /** Restores the state saved by save(); throws if it does not fit. */
+    void
+    load(const Checkpoint &checkpoint);
 
   private:
     /** The time at which the recorded phase last was @p phi (phases

@@ -1,0 +1,99 @@
+#!/bin/bash
+# Kill and resume: a run killed with SIGKILL at a random step and resumed
+# with --resume reproduces the uninterrupted run; so does a run stopped by
+# SIGTERM, which must exit with code 3 after writing a checkpoint. The final checkpoints
+# (fluid fields, node positions, Adams-Bashforth history, tank-treading
+# tracker, every sample of D_xy and theta) agree to 1e-10 relative,
+# capsule.csv has the same rows, and every output file is complete.
+# Usage: run_resume_test.sh CAPSULE_FT CHECKPOINT_DIFF MPIEXEC NP WORK_DIR
+set -euo pipefail
+exe=$1 compare=$2 mpiexec=$3 np=$4 work=$5
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work"
+run() {
+  if [ "$np" -gt 1 ]; then
+    "$mpiexec" --allow-run-as-root --oversubscribe -np "$np" "$exe" "$@"
+  else
+    "$exe" "$@"
+  fi
+}
+for name in reference killed terminated; do
+  sed "s#OUTPUT#$work/$name#" "$here/data/resume.prm" > "$work/$name.prm"
+done
+run "$work/reference.prm" > "$work/reference.log"
+
+# The killed run, in its own process group so that SIGKILL reaches mpirun
+# and every rank at once. It dies at a random logged step between the
+# first checkpoint (step 20) and step 320 of 400.
+target=$(( 25 + 5 * (RANDOM % 60) ))
+setsid bash -c "$(declare -f run); exe='$exe' mpiexec='$mpiexec' np=$np; \
+  run '$work/killed.prm'" > "$work/killed.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 1200); do
+  if grep -qE "^step +$target " "$work/killed.log"; then break; fi
+  sleep 0.05
+done
+kill -KILL -- -"$pid" 2> /dev/null || true
+status=0; wait "$pid" || status=$?
+last=$(grep -E "^step" "$work/killed.log" | tail -1 | awk '{print $2}')
+echo "killed at logged step $last (target $target), exit status $status"
+if grep -q "^Results are in" "$work/killed.log"; then
+  echo "the run finished before it was killed"; exit 1
+fi
+
+run --resume "$work/killed.prm" > "$work/resumed.log"
+grep -m1 "^Resuming" "$work/resumed.log"
+
+"$compare" "$work/reference/checkpoint.h5" "$work/killed/checkpoint.h5" 1e-10
+
+# SIGTERM (to mpirun, which forwards it to the ranks): a clean stop.
+if [ "$np" -gt 1 ]; then
+  "$mpiexec" --allow-run-as-root --oversubscribe -np "$np" "$exe" \
+    "$work/terminated.prm" > "$work/terminated.log" 2>&1 &
+else
+  "$exe" "$work/terminated.prm" > "$work/terminated.log" 2>&1 &
+fi
+pid=$!
+target=$(( 25 + 5 * (RANDOM % 60) ))
+for _ in $(seq 1 1200); do
+  if grep -qE "^step +$target " "$work/terminated.log"; then break; fi
+  sleep 0.05
+done
+kill -TERM "$pid"
+status=0; wait "$pid" || status=$?
+echo "SIGTERM after logged step $target: exit status $status"
+# The program exits with 3; mpirun, itself signalled, reports its own code.
+if [ "$np" -eq 1 ] && [ "$status" -ne 3 ]; then
+  cat "$work/terminated.log"; exit 1
+fi
+grep -q "^Stopped by SIGTERM after step" "$work/terminated.log"
+grep -q "Continue with: capsule-ft --resume" "$work/terminated.log"
+run --resume "$work/terminated.prm" > "$work/terminated_resumed.log"
+"$compare" "$work/reference/checkpoint.h5" "$work/terminated/checkpoint.h5" \
+  1e-10 | tail -1
+
+# The same files, no leftovers of an interrupted write, complete XML, and
+# capsule.csv with the reference's rows (written with 10 digits).
+diff <(cd "$work/reference" && ls) <(cd "$work/killed" && ls)
+python3 - "$work/reference" "$work/killed" <<'PY'
+import csv, glob, os, sys
+import xml.etree.ElementTree as ET
+reference, killed = sys.argv[1:3]
+for path in glob.glob(os.path.join(killed, "*.pvd")) + \
+        glob.glob(os.path.join(killed, "*.vtu")) + \
+        glob.glob(os.path.join(killed, "*.xdmf")):
+    ET.parse(path)
+for pvd in glob.glob(os.path.join(killed, "*.pvd")):
+    for d in ET.parse(pvd).getroot().iter("DataSet"):
+        assert os.path.exists(os.path.join(killed, d.get("file"))), d.get("file")
+rows = [list(csv.reader(open(os.path.join(f, "capsule.csv"))))
+        for f in (reference, killed)]
+assert rows[0][0] == rows[1][0], "headers differ"
+assert len(rows[0]) == len(rows[1]), f"{len(rows[0])} against {len(rows[1])} rows"
+worst = 0
+for a, b in zip(rows[0][1:], rows[1][1:]):
+    for x, y in zip(a, b):
+        worst = max(worst, abs(float(x) - float(y)) / max(1, abs(float(x))))
+print(f"capsule.csv: {len(rows[0]) - 1} rows, largest relative difference {worst:.3g}")
+assert worst < 1e-9
+PY
