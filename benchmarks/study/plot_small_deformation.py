@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""D_xy / epsilon against time and against epsilon for the small-deformation
+runs of a study store (benchmarks/study/small_deformation.runs), with the
+first-order theory 25/12 (Neo-Hookean). The left panel shows why a late
+average misleads: after the relaxation (a time of order 10 epsilon) D_xy
+creeps up at a rate that does not depend on epsilon. The right panel plots
+the drift-free value (drift_fit.py: the intercept of a line fitted after the
+relaxation) and the value at the end. Usage: plot_small_deformation.py
+STORE OUT.png
+"""
+import csv
+import glob
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from drift_fit import fit
+
+
+def load(store):
+    runs = {}
+    for summary in glob.glob(os.path.join(store, "nh*.summary")):
+        name = os.path.basename(summary)[:-len(".summary")]
+        overrides = {}
+        for line in open(summary):
+            if line.startswith("override "):
+                key, _, value = line[len("override "):].partition(" = ")
+                overrides[key.strip()] = value.strip()
+        rows = list(csv.reader(open(os.path.join(store, name + ".csv"))))[1:]
+        t = [float(r[0]) for r in rows]
+        d = [float(r[1]) for r in rows]
+        runs[name] = (overrides, t, d)
+    return runs
+
+
+def main():
+    store, out = sys.argv[1:3]
+    runs = load(store)
+    fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(11, 4.2))
+    series = {}
+    for name, (o, t, d) in sorted(runs.items()):
+        if "Fluid/Box extent" in o or o.get("Fluid/Reynolds number") != "0.01":
+            continue
+        eps = float(o["Membrane/Capillary number"])
+        cells = o["Fluid/Cells"].split(",")[0]
+        ax0.plot(t, [y / eps for y in d], label=f"{cells}, eps {eps:g}")
+        intercept, _, end = fit(os.path.join(store, name + ".csv"), eps)
+        series.setdefault(cells, []).append((eps, intercept, end))
+    ax0.axhline(25 / 12, color="k", ls="--", label="25/12")
+    ax0.set_xlabel("gamma_dot t")
+    ax0.set_ylabel("D_xy / epsilon")
+    ax0.set_ylim(1.8, 2.7)
+    ax0.legend(fontsize=6, ncol=2)
+    for k, (cells, values) in enumerate(sorted(series.items(), key=lambda c: int(c[0]))):
+        values.sort()
+        ax1.plot([v[0] for v in values], [v[1] for v in values], "o-",
+                 color=f"C{k}", label=f"{cells} cells, drift-free")
+        ax1.plot([v[0] for v in values], [v[2] for v in values], "x:",
+                 color=f"C{k}", label=f"{cells} cells, at t = 1.5")
+    ax1.axhline(25 / 12, color="k", ls="--", label="25/12 (Barthes-Biesel)")
+    ax1.set_xscale("log")
+    ax1.set_xlabel("epsilon")
+    ax1.set_ylabel("D_xy / epsilon")
+    ax1.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+
+
+if __name__ == "__main__":
+    main()
