@@ -1,4 +1,5 @@
-// Regression: a Neo-Hookean capsule in shear at small capillary number
+// Regression: the small-deformation limit. First a Neo-Hookean capsule in
+// shear at small capillary number
 // (epsilon = 0.0375, lambda = 1, Re = 0.1, box 10 x 10 x 5) on three coarse
 // grids. Small-deformation theory: D_xy -> 25 epsilon / 12 = 0.0781 and
 // theta -> pi/4. Front tracking converges to it at first order in h: the
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 
 using namespace Capsule;
 
@@ -51,9 +53,9 @@ TEST(CapsuleShear, SmallDeformationLimitIsApproachedUnderRefinement)
   const double h_medium = 10. / 48, h_fine = 10. / 64;
   const double limit =
     fine.first - (medium.first - fine.first) / (h_medium - h_fine) * h_fine;
-  std::cout << "D_xy " << coarse.first << " (32), " << medium.first
-            << " (48), " << fine.first << " (64); first-order limit " << limit
-            << "; theory " << theory << std::endl;
+  std::cout << "D_xy " << coarse.first << " (32), " << medium.first << " (48), "
+            << fine.first << " (64); first-order limit " << limit << "; theory "
+            << theory << std::endl;
   EXPECT_GT(coarse.first, theory);
   EXPECT_LT(coarse.first, 1.35 * theory);
   EXPECT_LT(fine.first, medium.first);
@@ -64,4 +66,67 @@ TEST(CapsuleShear, SmallDeformationLimitIsApproachedUnderRefinement)
       EXPECT_GT(r.second / M_PI, 0.18);
       EXPECT_LT(r.second / M_PI, 0.25);
     }
+}
+
+namespace
+{
+  /** D_xy / epsilon of the Stokes-limit case (epsilon = 0.02, Re = 0.01,
+   * finite element pressure, delta-form ADI) on n x n x n/2 cells: the mean
+   * of the samples every 50 steps over t in [0.55, 0.8], after the
+   * membrane's relaxation (about 10 epsilon per e-fold). */
+  double
+  stokes_limit_run(const unsigned int n, const unsigned int level)
+  {
+    RunParameters p;
+    p.output_folder =
+      (std::filesystem::temp_directory_path() / "capsule_shear_stokes")
+        .string();
+    std::filesystem::create_directories(p.output_folder);
+    p.membrane.icosphere_level      = level;
+    p.membrane.capillary_number     = 0.02;
+    p.fluid.n_cells                 = {{n, n, n / 2}};
+    p.fluid.reynolds_number         = 0.01;
+    p.fluid.time_step               = 1e-3;
+    p.fluid.pressure_solver         = "finite element";
+    p.fluid.pressure_preconditioner = "FFT";
+    FrontTrackingSimulation simulation(p);
+    double                  sum     = 0;
+    unsigned int            samples = 0;
+    while (simulation.fluid().time() < 0.8 - 1e-9)
+      {
+        simulation.step();
+        if (simulation.n_steps() % 50 == 0 &&
+            simulation.fluid().time() > 0.55 - 1e-9)
+          {
+            sum += simulation.sample().taylor_deformation;
+            ++samples;
+          }
+      }
+    return sum / samples / 0.02;
+  }
+} // namespace
+
+TEST(CapsuleShear, StokesLimitExtrapolatesToTheFirstOrderTheory)
+{
+  // Barthes-Biesel: D_xy / epsilon -> 25/12 as epsilon -> 0. Two grids
+  // with the membrane edge at the same fraction of h (0.48: level 3 at 32
+  // cells, level 4 at 64) and the first-order extrapolation in h. The
+  // tolerance is the sum of what was measured to separate this number from
+  // the theory (doc/validation_small_deformation.md): the second-order
+  // term at epsilon = 0.02 (-1.7%), the 10 x 10 x 5 box (+0.7%), the
+  // window before full relaxation and the drift (+1%: 2.333 against the
+  // drift-free 2.308 at 64 cells), and the two-grid extrapolation (2%:
+  // 32/64 gives 2.126, 64/128 gives 2.086): 5.4%, rounded up to 6%.
+  // Measured: 2.536 (32), 2.331 (64), limit 2.126 (+2.0%). The paper's
+  // form of the ADI gives 2.537, 2.515 and a limit of 2.493 (+20%).
+  const double coarse = stokes_limit_run(32, 3);
+  const double fine   = stokes_limit_run(64, 4);
+  const double limit  = 2. * fine - coarse;
+  const double theory = 25. / 12.;
+  std::cout << "D_xy/eps " << coarse << " (32), " << fine
+            << " (64); first-order limit " << limit << "; theory " << theory
+            << std::endl;
+  EXPECT_GT(coarse, fine);
+  EXPECT_GT(fine, theory);
+  EXPECT_LT(std::abs(limit / theory - 1.), 0.06);
 }
