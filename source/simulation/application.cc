@@ -193,6 +193,13 @@ namespace Capsule
             const Checkpoint checkpoint =
               resume ? Checkpoint::read((folder / "checkpoint.h5").string()) :
                        Checkpoint();
+            // --steps shortens the run before the simulation is built from
+            // the parameters (from the checkpoint's time on a resume).
+            if (max_steps > 0)
+              parameters.fluid.end_time =
+                std::min(parameters.fluid.end_time,
+                         (resume ? checkpoint.get_scalar("fluid.time") : 0.) +
+                           max_steps * parameters.fluid.time_step);
             simulation = std::make_unique<FrontTrackingSimulation>(parameters);
             if (resume)
               {
@@ -222,12 +229,9 @@ namespace Capsule
                           << "; raise 'End time' to extend it.\n";
                     return 0;
                   }
-                if (max_steps > 0)
-                  parameters.fluid.end_time =
-                    std::min(parameters.fluid.end_time, t + max_steps * dt);
               }
           }
-        if (max_steps > 0 && !resume)
+        else if (max_steps > 0)
           parameters.fluid.end_time =
             std::min(parameters.fluid.end_time,
                      max_steps * parameters.fluid.time_step);
