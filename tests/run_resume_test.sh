@@ -46,7 +46,9 @@ grep -m1 "^Resuming" "$work/resumed.log"
 
 "$compare" "$work/reference/checkpoint.h5" "$work/killed/checkpoint.h5" 1e-10
 
-# SIGTERM (to mpirun, which forwards it to the ranks): a clean stop.
+# SIGTERM to every rank, as a batch scheduler sends it (mpirun, when it is
+# signalled itself, forwards the signal about a second later and reports
+# its own exit code 1): a clean stop with exit code 3.
 if [ "$np" -gt 1 ]; then
   "$mpiexec" --allow-run-as-root --oversubscribe -np "$np" "$exe" \
     "$work/terminated.prm" > "$work/terminated.log" 2>&1 &
@@ -54,16 +56,15 @@ else
   "$exe" "$work/terminated.prm" > "$work/terminated.log" 2>&1 &
 fi
 pid=$!
-target=$(( 25 + 5 * (RANDOM % 60) ))
+target=$(( 25 + 5 * (RANDOM % 40) ))
 for _ in $(seq 1 1200); do
   if grep -qE "^step +$target " "$work/terminated.log"; then break; fi
   sleep 0.05
 done
-kill -TERM "$pid"
+if [ "$np" -gt 1 ]; then pkill -TERM -P "$pid"; else kill -TERM "$pid"; fi
 status=0; wait "$pid" || status=$?
 echo "SIGTERM after logged step $target: exit status $status"
-# The program exits with 3; mpirun, itself signalled, reports its own code.
-if [ "$np" -eq 1 ] && [ "$status" -ne 3 ]; then
+if [ "$status" -ne 3 ]; then
   cat "$work/terminated.log"; exit 1
 fi
 grep -q "^Stopped by SIGTERM after step" "$work/terminated.log"

@@ -49,10 +49,10 @@ namespace Capsule
 
 
   const char *
-  StopRequest::name()
+  StopRequest::name(const int signal)
   {
-    return received == SIGINT  ? "SIGINT" :
-           received == SIGTERM ? "SIGTERM" :
-                                 "no signal";
+    return signal == SIGINT  ? "SIGINT" :
+           signal == SIGTERM ? "SIGTERM" :
+                               "no signal";
   }
 } // namespace Capsule

@@ -617,23 +617,25 @@ namespace Capsule
           }
         if (vtu_every > 0 && n % vtu_every == 0)
           write_membrane();
-        // One reduction decides for every rank: a signal on any of them,
-        // or the root's clock.
-        int flags = (StopRequest::signal() != 0 ? 1 : 0) |
-                    (checkpoint_wall > 0 && root &&
-                         clock.wall_time() - last_checkpoint > checkpoint_wall ?
-                       2 :
-                       0);
-        MPI_Allreduce(MPI_IN_PLACE, &flags, 1, MPI_INT, MPI_BOR, comm);
-        if (flags != 0 || (checkpoint_every > 0 && n % checkpoint_every == 0))
+        // One reduction decides for every rank: a signal on any of them
+        // (the largest number names it everywhere), or the root's clock.
+        int flags[2] = {StopRequest::signal(),
+                        checkpoint_wall > 0 && root &&
+                            clock.wall_time() - last_checkpoint >
+                              checkpoint_wall ?
+                          1 :
+                          0};
+        MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
+        if (flags[0] != 0 || flags[1] != 0 ||
+            (checkpoint_every > 0 && n % checkpoint_every == 0))
           {
             write_checkpoint();
             last_checkpoint = clock.wall_time();
           }
-        if ((flags & 1) != 0)
+        if (flags[0] != 0)
           {
-            log << "Stopped by " << StopRequest::name() << " after step " << n
-                << " (t = " << stepper.time()
+            log << "Stopped by " << StopRequest::name(flags[0])
+                << " after step " << n << " (t = " << stepper.time()
                 << "); the state is in checkpoint.h5.\n";
             outcome = Outcome::interrupted;
             break;

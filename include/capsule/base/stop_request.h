@@ -25,9 +25,10 @@ namespace Capsule
     static int
     signal();
 
-    /** "SIGINT", "SIGTERM" or "no signal". */
+    /** "SIGINT", "SIGTERM" or "no signal" for the number @p signal, which
+     * may have been received on another rank. */
     static const char *
-    name();
+    name(int signal);
   };
 } // namespace Capsule
 
