@@ -2,6 +2,7 @@
 // capsule carried by a uniform stream across the periodic box neither
 // deforms nor loses volume.
 #include <capsule/base/checkpoint.h>
+#include <capsule/fluid/projection_stepper.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 
 #include <gtest/gtest.h>
@@ -41,7 +42,7 @@ TEST(FrontTracking, CapsuleAtRestStaysAtRest)
   for (unsigned int n = 0; n < 50; ++n)
     simulation.step();
   double speed = 0;
-  for (const auto &component : simulation.fluid().velocity)
+  for (const auto &component : simulation.fluid().velocity_field())
     for (const double u : component)
       speed = std::max(speed, std::abs(u));
   EXPECT_LT(speed, 1e-10);
@@ -58,7 +59,9 @@ TEST(FrontTracking, UniformStreamCarriesTheCapsuleUndeformed)
   RunParameters p   = small_case("periodic box");
   p.fluid.time_step = 0.02;
   FrontTrackingSimulation simulation(p);
-  for (auto &u : simulation.fluid().velocity[0])
+  // These cases run on the collocated lattice: its arrays set the stream.
+  for (auto &u :
+       dynamic_cast<ProjectionStepper &>(simulation.fluid()).velocity[0])
     u = 1.;
   const auto start = simulation.sample();
   while (simulation.fluid().time() < 5. - 1e-9)
@@ -91,7 +94,7 @@ TEST(FrontTracking, ViscousInteriorDeformsLess)
         {
           // The viscosity field: lambda mu_c at the centre, mu_c far away.
           const auto &l  = simulation.fluid().layout();
-          const auto &mu = simulation.fluid().viscosity;
+          const auto &mu = simulation.fluid().output_fields().viscosity;
           EXPECT_NEAR(mu[l.index(16, 16, 8)], lambda, 0.05 * lambda);
           EXPECT_NEAR(mu[l.index(0, 16, 0)], 1., 1e-12);
         }
@@ -109,7 +112,7 @@ TEST(FrontTracking, DenseInteriorIsCarriedWithTheCapsule)
   RunParameters p                = small_case("periodic box");
   p.front_tracking.density_ratio = 3.;
   FrontTrackingSimulation simulation(p);
-  auto                   &fluid = simulation.fluid();
+  auto &fluid = dynamic_cast<ProjectionStepper &>(simulation.fluid());
   for (auto &u : fluid.velocity[0])
     u = 1.;
   while (fluid.time() < 1. - 1e-9)

@@ -19,6 +19,7 @@
 // - No checkerboard in either: the share of the odd-even mode
 //   (-1)^(i+j+k) in the pressure (LatticeLayout::checkerboard) stays below
 //   1e-3, where a decoupled collocated pressure gives a share of order 1.
+#include <capsule/fluid/projection_stepper.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -66,7 +67,7 @@ namespace
     p.fluid.pressure_form                  = form;
     p.front_tracking.fluid_output_interval = 0.;
     FrontTrackingSimulation simulation(p);
-    ProjectionStepper      &fluid = simulation.fluid();
+    auto &fluid = dynamic_cast<ProjectionStepper &>(simulation.fluid());
 
     Outcome o;
     for (unsigned int n = 1; n <= 400; ++n)

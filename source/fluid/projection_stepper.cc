@@ -473,4 +473,45 @@ namespace Capsule
   {
     return timer_output;
   }
+
+
+
+  std::array<std::vector<double>, 3> &
+  ProjectionStepper::reset_force()
+  {
+    for (unsigned int d = 0; d < 3; ++d)
+      std::fill(force[d].begin(), force[d].end(), parameters.body_force[d]);
+    return force;
+  }
+
+
+
+  void
+  ProjectionStepper::set_material(const MaterialModel       &material,
+                                  const std::vector<double> &indicator)
+  {
+    AssertDimension(indicator.size(), lattice.size());
+    for (std::size_t q = 0; q < indicator.size(); ++q)
+      {
+        viscosity[q] = material.viscosity(indicator[q]);
+        density[q]   = material.density(indicator[q]);
+      }
+    update_material();
+  }
+
+
+
+  const std::array<std::vector<double>, 3> &
+  ProjectionStepper::velocity_field() const
+  {
+    return velocity;
+  }
+
+
+
+  FluidSolver::OutputFields
+  ProjectionStepper::output_fields() const
+  {
+    return {velocity, pressure, viscosity};
+  }
 } // namespace Capsule

@@ -127,21 +127,27 @@ namespace Capsule
     , mesh(fitting_membrane(parameters))
     , law(ConstitutiveLaw::create(parameters.membrane))
     , elastic(mesh, *law)
-    , stepper(communicator, parameters.fluid)
+    , fluid_solver(FluidSolver::create(communicator, parameters.fluid))
+    , material(parameters.fluid.viscosity,
+               parameters.fluid.density(),
+               parameters.front_tracking.viscosity_ratio,
+               parameters.front_tracking.density_ratio)
     , kernel(Kernel::create(parameters.front_tracking.kernel))
-    , coupling(stepper.layout(), stepper.grid().lower_corner(), *kernel)
+    , coupling(fluid_solver->layout(),
+               fluid_solver->grid().lower_corner(),
+               *kernel)
     , advection(parameters.front_tracking.node_advection)
     , membrane_writer(parameters.output_folder, "membrane")
     , fluid_writer(parameters.output_folder,
                    "fluid",
-                   stepper.layout(),
-                   stepper.grid().lower_corner())
+                   fluid_solver->layout(),
+                   fluid_solver->grid().lower_corner())
   {
     // The indicator serves the viscosity field and the fluid output.
     if (parameters.front_tracking.has_material_contrast() ||
         parameters.front_tracking.fluid_output_interval > 0.)
-      indicator =
-        std::make_unique<IndicatorFunction>(stepper.grid(), stepper.layout());
+      indicator = std::make_unique<IndicatorFunction>(fluid_solver->grid(),
+                                                      fluid_solver->layout());
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     reference_volume = shape.volume;
     reference_area   = shape.area;
@@ -237,11 +243,11 @@ namespace Capsule
 
 
 
-  ProjectionStepper::StepReport
+  FluidSolver::StepReport
   FrontTrackingSimulation::step()
   {
     Eigen::Matrix3Xd    &x     = mesh.current_positions;
-    dealii::TimerOutput &timer = stepper.timer();
+    dealii::TimerOutput &timer = fluid_solver->timer();
     {
       dealii::TimerOutput::Scope scope(timer, "membrane force");
       elastic.compute(x, forces);
@@ -253,39 +259,25 @@ namespace Capsule
     {
       dealii::TimerOutput::Scope scope(timer, "kernel weights, spreading");
       coupling.update(x);
-      for (unsigned int d = 0; d < 3; ++d)
-        std::fill(stepper.force[d].begin(),
-                  stepper.force[d].end(),
-                  parameters.fluid.body_force[d]);
-      coupling.spread(forces, stepper.force);
+      coupling.spread(forces, fluid_solver->reset_force());
     }
     if (parameters.front_tracking.has_material_contrast() &&
         n_steps_done % parameters.front_tracking.indicator_interval == 0)
       {
         dealii::TimerOutput::Scope scope(timer, "indicator, material");
         indicator->compute(mesh, coupling, indicator_values);
-        const double mu_c   = parameters.fluid.viscosity;
-        const double rho_c  = parameters.fluid.density();
-        const double lambda = parameters.front_tracking.viscosity_ratio;
-        const double ratio  = parameters.front_tracking.density_ratio;
-        for (std::size_t q = 0; q < indicator_values.size(); ++q)
-          {
-            stepper.viscosity[q] =
-              mu_c * (1. + (lambda - 1.) * indicator_values[q]);
-            stepper.density[q] =
-              rho_c * (1. + (ratio - 1.) * indicator_values[q]);
-          }
-        stepper.update_material();
+        fluid_solver->set_material(material, indicator_values);
       }
     // Throws with the fluid state of the previous step unchanged.
-    const auto report = stepper.step();
+    const auto report = fluid_solver->step();
     ++n_steps_done;
     dealii::TimerOutput::Scope scope(timer, "interpolation, advance");
-    coupling.interpolate(stepper.velocity, node_velocity);
+    coupling.interpolate(fluid_solver->velocity_field(), node_velocity);
     if (!node_velocity.allFinite())
       throw StateLost("the membrane velocity is not finite (NaN or Inf): "
                       "the run is unstable; try a smaller time step.");
     advection.advance(x, node_velocity, parameters.fluid.time_step);
+    fluid_solver->refine(x);
     record_tracked_node();
     return report;
   }
@@ -297,7 +289,7 @@ namespace Capsule
   {
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     Sample                 s;
-    s.time                = stepper.time();
+    s.time                = fluid_solver->time();
     s.taylor_deformation  = shape.taylor_deformation();
     s.profile_deformation = shape.profile_deformation;
     s.theta               = shape.theta;
@@ -367,7 +359,7 @@ namespace Capsule
     if (!root || parameters.front_tracking.vtu_interval <= 0)
       return;
     elastic.element_states(mesh.current_positions, states);
-    membrane_writer.write(stepper.time(), mesh, states);
+    membrane_writer.write(fluid_solver->time(), mesh, states);
   }
 
 
@@ -381,11 +373,14 @@ namespace Capsule
     coupling.update(mesh.current_positions);
     indicator->compute(mesh, coupling, indicator_values);
     if (root)
-      fluid_writer.write(stepper.time(),
-                         stepper.velocity,
-                         stepper.pressure,
-                         stepper.viscosity,
-                         indicator_values);
+      {
+        const auto fields = fluid_solver->output_fields();
+        fluid_writer.write(fluid_solver->time(),
+                           fields.velocity,
+                           fields.pressure,
+                           fields.viscosity,
+                           indicator_values);
+      }
   }
 
 
@@ -407,7 +402,7 @@ namespace Capsule
     checkpoint.set("membrane.positions",
                    mesh.current_positions.data(),
                    mesh.current_positions.size());
-    stepper.save(checkpoint);
+    fluid_solver->save(checkpoint);
     advection.save(checkpoint);
     tank_treading.save(checkpoint);
     membrane_writer.save(checkpoint);
@@ -490,7 +485,7 @@ namespace Capsule
     while (samples.size() > 1 &&
            std::lround(samples.back().time / dt) % parameters.log_every != 0)
       samples.pop_back();
-    stepper.load(checkpoint);
+    fluid_solver->load(checkpoint);
     advection.load(checkpoint);
     tank_treading.load(checkpoint);
     if (root)
@@ -510,12 +505,13 @@ namespace Capsule
   FrontTrackingSimulation::run(std::ostream &log)
   {
     const FluidParameters &f        = parameters.fluid;
-    const MPI_Comm         comm     = stepper.grid().get_communicator();
+    const MPI_Comm         comm     = fluid_solver->grid().get_communicator();
     const bool             resuming = !samples.empty();
     StopRequest            stop;
-    log << (resuming ? "Resuming at step " + std::to_string(n_steps_done) +
-                         " (t = " + std::to_string(stepper.time()) + "). " :
-                       std::string())
+    log << (resuming ?
+              "Resuming at step " + std::to_string(n_steps_done) +
+                " (t = " + std::to_string(fluid_solver->time()) + "). " :
+              std::string())
         << "Capsule: " << mesh.n_nodes() << " nodes, law " << law->name()
         << ", capillary number " << parameters.membrane.capillary_number
         << ", viscosity ratio " << parameters.front_tracking.viscosity_ratio
@@ -523,7 +519,7 @@ namespace Capsule
         << "; fluid " << f.n_cells[0] << " x " << f.n_cells[1] << " x "
         << f.n_cells[2] << ", " << f.imposed_flow << ", Re "
         << f.reynolds_number << ", dt " << f.time_step << " (convective limit "
-        << stepper.convective_time_step_limit() << "), pressure "
+        << fluid_solver->convective_time_step_limit() << "), pressure "
         << f.pressure_solver << ", viscous " << f.viscous_solver
         << (f.viscous_solver == "ADI" ? " (" + f.adi_form + " form)" : "")
         << ", kernel " << parameters.front_tracking.kernel << "\n";
@@ -551,9 +547,9 @@ namespace Capsule
         write_fluid();
       }
     clock.restart();
-    double                        last_checkpoint = 0;
-    Outcome                       outcome         = Outcome::finished;
-    ProjectionStepper::StepReport report{0, 0.};
+    double                  last_checkpoint = 0;
+    Outcome                 outcome         = Outcome::finished;
+    FluidSolver::StepReport report{0, 0.};
     for (unsigned int n = n_steps_done + 1; n <= n_steps; ++n)
       {
         try
@@ -565,8 +561,9 @@ namespace Capsule
           }
         catch (const std::exception &e)
           {
-            log << "The run stopped at step " << n << " (t = " << stepper.time()
-                << "): " << e.what() << "\n";
+            log << "The run stopped at step " << n
+                << " (t = " << fluid_solver->time() << "): " << e.what()
+                << "\n";
             if (dynamic_cast<const StateLost *>(&e) == nullptr)
               {
                 write_checkpoint();
@@ -609,7 +606,7 @@ namespace Capsule
                           s.volume_ratio,
                           report.pressure_iterations,
                           report.pressure_residual,
-                          stepper.max_divergence(),
+                          fluid_solver->max_divergence(),
                           per_step,
                           per_step * (n_steps - n));
             log << line << std::flush;
@@ -635,7 +632,7 @@ namespace Capsule
         if (flags[0] != 0)
           {
             log << "Stopped by " << StopRequest::name(flags[0])
-                << " after step " << n << " (t = " << stepper.time()
+                << " after step " << n << " (t = " << fluid_solver->time()
                 << "); the state is in checkpoint.h5.\n";
             outcome = Outcome::interrupted;
             break;
@@ -723,8 +720,8 @@ namespace Capsule
   void
   FrontTrackingSimulation::write_breakdown(std::ostream &out)
   {
-    const auto times =
-      stepper.timer().get_summary_data(dealii::TimerOutput::total_wall_time);
+    const auto times = fluid_solver->timer().get_summary_data(
+      dealii::TimerOutput::total_wall_time);
     double total = 0;
     for (const auto &[section, seconds] : times)
       total += seconds;
@@ -746,7 +743,7 @@ namespace Capsule
   {
     // The node mean stands for the centroid: equal for the symmetric
     // steady shape, and free of the surface integrals of a ShapeDiagnostics.
-    tank_treading.add(stepper.time(),
+    tank_treading.add(fluid_solver->time(),
                       mesh.current_positions.col(tracked_node),
                       mesh.current_positions.rowwise().mean());
   }
@@ -769,10 +766,10 @@ namespace Capsule
 
 
 
-  ProjectionStepper &
+  FluidSolver &
   FrontTrackingSimulation::fluid()
   {
-    return stepper;
+    return *fluid_solver;
   }
 
 

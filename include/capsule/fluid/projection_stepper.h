@@ -6,6 +6,7 @@
 #include <capsule/fluid/cartesian_grid.h>
 #include <capsule/fluid/finite_element_viscous_step.h>
 #include <capsule/fluid/fluid_parameters.h>
+#include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/implicit_viscous_step.h>
 #include <capsule/fluid/lattice_layout.h>
 #include <capsule/fluid/lattice_slabs.h>
@@ -47,16 +48,9 @@ namespace Capsule
    * uses the constant density rho_c (neutrally buoyant capsules, as in the
    * paper: a density ratio would need the operator re-assembled each step).
    */
-  class ProjectionStepper
+  class ProjectionStepper : public FluidSolver
   {
   public:
-    struct StepReport
-    {
-      unsigned int pressure_iterations;
-      /** Final residual norm of the pressure CG (0 for the FFT solve). */
-      double pressure_residual;
-    };
-
     /** Builds grid and operators and sets the imposed flow as initial
      * state. Throws InputError, before building anything, if the time step
      * exceeds the explicit convective limits of the imposed flow. */
@@ -67,18 +61,33 @@ namespace Capsule
     void
     update_material();
 
-    /** Advances by the parameters' time step. */
+    /** Advances by the parameters' time step under #force. */
     StepReport
-    step();
+    step() override;
 
     double
-    time() const;
+    time() const override;
 
     const LatticeLayout &
-    layout() const;
+    layout() const override;
 
     const CartesianGrid &
-    grid() const;
+    grid() const override;
+
+    /** #force, filled with the parameters' body force. */
+    std::array<std::vector<double>, 3> &
+    reset_force() override;
+
+    /** #viscosity and #density from @p indicator, then update_material(). */
+    void
+    set_material(const MaterialModel       &material,
+                 const std::vector<double> &indicator) override;
+
+    const std::array<std::vector<double>, 3> &
+    velocity_field() const override;
+
+    OutputFields
+    output_fields() const override;
 
     /** Coordinates of lattice point (i, j, k). */
     std::array<double, 3>
@@ -92,26 +101,26 @@ namespace Capsule
      * discretization's divergence. A pass over the whole grid: call it
      * when the value is logged, not every step. */
     double
-    max_divergence();
+    max_divergence() override;
 
     /** The largest stable time step of the explicit convection for the
      * current velocity: min(h / |u|_max, 2 mu / (rho |u|_max^2)). */
     double
-    convective_time_step_limit() const;
+    convective_time_step_limit() const override;
 
     /** Puts the fluid state (velocity, pressure and its last increment,
      * material fields, time) into @p checkpoint as "fluid.*". */
     void
-    save(Checkpoint &checkpoint) const;
+    save(Checkpoint &checkpoint) const override;
 
     /** Restores what save() stored and rebuilds the material-dependent
      * operators; throws if the lattice sizes differ. */
     void
-    load(const Checkpoint &checkpoint);
+    load(const Checkpoint &checkpoint) override;
 
     /** Wall-time breakdown of the steps so far. */
     dealii::TimerOutput &
-    timer();
+    timer() override;
 
     /** Velocity components, pressure, material fields and the body force
      * per volume, as lattice arrays. */

@@ -5,7 +5,8 @@
 #include <capsule/coupling/indicator_function.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
-#include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/fluid_solver.h>
+#include <capsule/fluid/material_model.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/node_advection.h>
@@ -102,7 +103,7 @@ namespace Capsule
      * std::runtime_error if the membrane reaches a wall, a solve fails or
      * the velocity is not finite, with the state of the previous step
      * unchanged (so it can be checkpointed). */
-    ProjectionStepper::StepReport
+    FluidSolver::StepReport
     step();
 
     /** Diagnostics of the current state. */
@@ -110,7 +111,7 @@ namespace Capsule
     sample() const;
 
     /** The fluid, e.g. to set an initial velocity field. */
-    ProjectionStepper &
+    FluidSolver &
     fluid();
 
     const ShellMesh &
@@ -158,7 +159,8 @@ namespace Capsule
     ShellMesh                        mesh;
     std::unique_ptr<ConstitutiveLaw> law;
     ElasticForce                     elastic;
-    ProjectionStepper                stepper;
+    std::unique_ptr<FluidSolver>     fluid_solver;
+    const MaterialModel              material;
     std::unique_ptr<Kernel>          kernel;
     MarkerCoupling                   coupling;
     NodeAdvection                    advection;

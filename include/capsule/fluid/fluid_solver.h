@@ -1,0 +1,127 @@
+#ifndef capsule_fluid_fluid_solver_h
+#define capsule_fluid_fluid_solver_h
+
+#include <capsule/base/checkpoint.h>
+#include <capsule/fluid/cartesian_grid.h>
+#include <capsule/fluid/fluid_parameters.h>
+#include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/material_model.h>
+
+#include <deal.II/base/timer.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * The fluid as the front-tracking simulation sees it: a discretization
+   * of the incompressible Navier-Stokes equations in the box of
+   * FluidParameters that advances by one time step under the Eulerian
+   * force the coupling spread onto it. A new discretization (the staggered
+   * grid, an adaptive mesh) is a new implementation of this class and one
+   * line in create(); the simulation does not change.
+   *
+   * The coupling works on the points of layout() from grid().lower_corner()
+   * (the vertex lattice of the box): it spreads into force_field() and
+   * interpolates velocity_field() there. What the imposed flow means
+   * (walls, periodicity, boundary and initial values, body force) is the
+   * implementation's business.
+   */
+  class FluidSolver
+  {
+  public:
+    /** What one step's pressure solve did. */
+    struct StepReport
+    {
+      unsigned int pressure_iterations;
+      /** Final residual norm of the pressure CG (0 for a direct solve). */
+      double pressure_residual;
+    };
+
+    /** Output fields on the points of layout(). */
+    struct OutputFields
+    {
+      const std::array<std::vector<double>, 3> &velocity;
+      const std::vector<double>                &pressure;
+      const std::vector<double>                &viscosity;
+    };
+
+    virtual ~FluidSolver() = default;
+
+    /** The discretization the parameters name (today: the collocated
+     * lattice of ProjectionStepper); throws InputError for a time step
+     * above the imposed flow's convective limit. */
+    static std::unique_ptr<FluidSolver>
+    create(MPI_Comm communicator, const FluidParameters &parameters);
+
+    /** The box and its deal.II mesh (the indicator's Poisson solve). */
+    virtual const CartesianGrid &
+    grid() const = 0;
+
+    /** The points the coupling spreads onto and interpolates from. */
+    virtual const LatticeLayout &
+    layout() const = 0;
+
+    /** The Eulerian force per volume of the next step on the points of
+     * layout(), reset to the imposed body force: the coupling adds the
+     * membrane's force to it. */
+    virtual std::array<std::vector<double>, 3> &
+    reset_force() = 0;
+
+    /** Sets mu and rho from @p indicator on the points of layout(); the
+     * operators that depend on them are rebuilt here, not in step(). */
+    virtual void
+    set_material(const MaterialModel       &material,
+                 const std::vector<double> &indicator) = 0;
+
+    /** Advances by the parameters' time step under the force of
+     * reset_force(). Throws std::runtime_error, with the state of the
+     * previous step unchanged, if a solve fails or the state is not
+     * finite. */
+    virtual StepReport
+    step() = 0;
+
+    /** The velocity on the points of layout(). */
+    virtual const std::array<std::vector<double>, 3> &
+    velocity_field() const = 0;
+
+    virtual OutputFields
+    output_fields() const = 0;
+
+    /** Adapts the mesh to the membrane nodes @p positions; fixed grids do
+     * nothing. */
+    virtual void
+    refine(const Eigen::Matrix3Xd &positions);
+
+    virtual double
+    time() const = 0;
+
+    /** The largest stable time step of the explicit convection for the
+     * current velocity. */
+    virtual double
+    convective_time_step_limit() const = 0;
+
+    /** Max |div u| after the last projection, in the discretization's own
+     * divergence (a pass over the mesh: call it when it is logged). */
+    virtual double
+    max_divergence() = 0;
+
+    /** The fluid state as "fluid.*" entries of @p checkpoint. */
+    virtual void
+    save(Checkpoint &checkpoint) const = 0;
+
+    /** Restores what save() stored; throws if the discretization differs. */
+    virtual void
+    load(const Checkpoint &checkpoint) = 0;
+
+    /** Wall-time breakdown of the steps so far. */
+    virtual dealii::TimerOutput &
+    timer() = 0;
+  };
+} // namespace Capsule
+
+#endif
