@@ -68,6 +68,26 @@ namespace Capsule
 
 
   void
+  ImplicitViscousStep::set_material(const double  dt,
+                                    const double *rho,
+                                    const double *mu)
+  {
+    assemble(dt, rho, mu);
+  }
+
+
+
+  void
+  ImplicitViscousStep::apply(std::array<std::vector<double>, 3> &u_star,
+                             const std::array<std::vector<double>, 3> &)
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      apply(c, u_star[c].data());
+  }
+
+
+
+  void
   ImplicitViscousStep::assemble(const double  dt,
                                 const double *rho,
                                 const double *mu)

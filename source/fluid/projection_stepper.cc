@@ -80,15 +80,13 @@ namespace Capsule
     : communicator(communicator)
     , parameters(checked(parameters))
     , reference_density(parameters.density())
-    , explicit_double_derivatives(parameters.viscous_solver == "ADI" &&
-                                  parameters.adi_form == "increment")
     , cartesian_grid(communicator,
                      parameters.extent,
                      parameters.n_cells,
                      parameters.periodic())
     , lattice(parameters.n_cells, parameters.periodic(), spacing_of(parameters))
     , slabs(lattice, communicator)
-    , adi(lattice)
+    , viscous(ViscousSolve::create(parameters, cartesian_grid, lattice, slabs))
     , projection(
         PressureProjection::create(parameters.pressure_solver,
                                    cartesian_grid,
@@ -123,25 +121,6 @@ namespace Capsule
             for (unsigned int c = 0; c < 3; ++c)
               velocity[c][p] = u[c];
           }
-    if (parameters.viscous_solver == "implicit")
-      implicit_viscous =
-        std::make_unique<ImplicitViscousStep>(cartesian_grid, lattice);
-    if (parameters.viscous_solver == "implicit finite element")
-      {
-        std::set<types::boundary_id> walls;
-        for (unsigned int d = 0; d < 3; ++d)
-          if (!cartesian_grid.is_periodic(d))
-            walls.insert(
-              {types::boundary_id(2 * d), types::boundary_id(2 * d + 1)});
-        fe_viscous = std::make_unique<FiniteElementViscousStep>(
-          cartesian_grid.dof_handler(),
-          cartesian_grid.constraints(),
-          walls,
-          communicator);
-        transfer = std::make_unique<LatticeTransfer>(cartesian_grid, lattice);
-        for (auto *v : {&dof_rho, &dof_mu, &dof_u})
-          v->reinit(cartesian_grid.locally_owned_dofs(), communicator);
-      }
     update_material();
   }
 
@@ -150,17 +129,9 @@ namespace Capsule
   void
   ProjectionStepper::update_material()
   {
-    adi.set_material(parameters.time_step, density.data(), viscosity.data());
-    if (implicit_viscous)
-      implicit_viscous->assemble(parameters.time_step,
-                                 density.data(),
-                                 viscosity.data());
-    if (fe_viscous)
-      {
-        transfer->to_dofs(density.data(), dof_rho);
-        transfer->to_dofs(viscosity.data(), dof_mu);
-        fe_viscous->assemble(parameters.time_step, dof_rho, dof_mu);
-      }
+    viscous->set_material(parameters.time_step,
+                          density.data(),
+                          viscosity.data());
     if (parameters.pressure_form == "incremental")
       {
         inverse_density.resize(density.size());
@@ -200,9 +171,12 @@ namespace Capsule
   void
   ProjectionStepper::predictor(const double dt)
   {
-    const auto           &u   = velocity;
-    const auto           &rho = density;
-    const auto           &mu  = viscosity;
+    const auto &u   = velocity;
+    const auto &rho = density;
+    const auto &mu  = viscosity;
+    // ADI in delta form: the double derivatives at t^n are explicit too.
+    const bool explicit_double_derivatives =
+      viscous->needs_explicit_double_derivatives();
     std::array<double, 3> inv_h;
     for (unsigned int d = 0; d < 3; ++d)
       inv_h[d] = 1. / lattice.spacing(d);
@@ -308,35 +282,7 @@ namespace Capsule
     try
       {
         TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
-        for (unsigned int c = 0; c < 3; ++c)
-          if (implicit_viscous)
-            implicit_viscous->apply(c, u_star[c].data());
-          else if (fe_viscous)
-            {
-              transfer->to_dofs(u_star[c].data(), dof_u);
-              fe_viscous->apply(c, dof_u);
-              transfer->to_lattice(dof_u, u_star[c].data());
-            }
-          else
-            {
-              // Delta form: sweep the increment u* - u^n, which vanishes on
-              // the walls (their values do not change), and add it back.
-              double *const u   = u_star[c].data();
-              const auto   &old = velocity[c];
-              if (explicit_double_derivatives)
-                for (std::size_t p = 0; p < old.size(); ++p)
-                  u[p] -= old[p];
-              // z lines by j-slabs, then y and x lines by k-slabs: both of
-              // the latter lie in a k-plane, so one exchange serves them.
-              adi.sweep(2, c, u, 1, slabs.j_begin, slabs.j_end);
-              slabs.share_j_slab(u);
-              adi.sweep(1, c, u, 2, slabs.k_begin, slabs.k_end);
-              adi.sweep(0, c, u, 2, slabs.k_begin, slabs.k_end);
-              slabs.share_k_slab(u);
-              if (explicit_double_derivatives)
-                for (std::size_t p = 0; p < old.size(); ++p)
-                  u[p] += old[p];
-            }
+        viscous->apply(u_star, velocity);
       }
     catch (const dealii::ExceptionBase &)
       {

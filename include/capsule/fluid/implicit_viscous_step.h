@@ -4,6 +4,7 @@
 #include <capsule/fluid/cartesian_grid.h>
 #include <capsule/fluid/lattice_layout.h>
 #include <capsule/fluid/lattice_transfer.h>
+#include <capsule/fluid/viscous_solve.h>
 
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -28,10 +29,19 @@ namespace Capsule
    * fixed sparsity pattern and must be called again when those change (a
    * moving capsule with a viscosity ratio), not every step otherwise.
    */
-  class ImplicitViscousStep
+  class ImplicitViscousStep : public ViscousSolve
   {
   public:
     ImplicitViscousStep(const CartesianGrid &grid, const LatticeLayout &layout);
+
+    /** assemble() (`Viscous solver = implicit`). */
+    void
+    set_material(double dt, const double *rho, const double *mu) override;
+
+    /** apply() for each component. */
+    void
+    apply(std::array<std::vector<double>, 3>       &u_star,
+          const std::array<std::vector<double>, 3> &old) override;
 
     /** Sets the matrix values for lattice fields @p rho and @p mu. */
     void

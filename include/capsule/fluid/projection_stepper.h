@@ -2,15 +2,13 @@
 #define capsule_fluid_projection_stepper_h
 
 #include <capsule/base/checkpoint.h>
-#include <capsule/fluid/adi_viscous_step.h>
 #include <capsule/fluid/cartesian_grid.h>
-#include <capsule/fluid/finite_element_viscous_step.h>
 #include <capsule/fluid/fluid_parameters.h>
 #include <capsule/fluid/fluid_solver.h>
-#include <capsule/fluid/implicit_viscous_step.h>
 #include <capsule/fluid/lattice_layout.h>
 #include <capsule/fluid/lattice_slabs.h>
 #include <capsule/fluid/pressure_projection.h>
+#include <capsule/fluid/viscous_solve.h>
 
 #include <deal.II/base/timer.h>
 
@@ -56,8 +54,8 @@ namespace Capsule
      * exceeds the explicit convective limits of the imposed flow. */
     ProjectionStepper(MPI_Comm communicator, const FluidParameters &parameters);
 
-    /** To be called after changing #density or #viscosity: the ADI line
-     * factors and the implicit viscous matrices are rebuilt. */
+    /** To be called after changing #density or #viscosity: the viscous
+     * solve's line factors or matrices are rebuilt. */
     void
     update_material();
 
@@ -135,26 +133,16 @@ namespace Capsule
     predictor(double dt);
 
     /** For the one reduction per step that detects a non-finite state. */
-    const MPI_Comm        communicator;
-    const FluidParameters parameters;
-    const double          reference_density;
-    /** ADI in delta form: the predictor also evaluates the double
-     * derivatives at t^n and the sweeps act on u* - u^n. */
-    const bool     explicit_double_derivatives;
-    CartesianGrid  cartesian_grid;
-    LatticeLayout  lattice;
-    LatticeSlabs   slabs;
-    AdiViscousStep adi;
-    /** Only with Viscous solver = implicit. */
-    std::unique_ptr<ImplicitViscousStep> implicit_viscous;
-    /** Only with Viscous solver = implicit finite element: the Q1 operator
-     * (the one for meshes with hanging nodes) on the lattice's DoFs. */
-    std::unique_ptr<FiniteElementViscousStep> fe_viscous;
-    std::unique_ptr<LatticeTransfer>          transfer;
-    dealii::TrilinosWrappers::MPI::Vector     dof_rho, dof_mu, dof_u;
-    std::unique_ptr<PressureProjection>       projection;
-    dealii::TimerOutput                       timer_output;
-    double                                    current_time = 0;
+    const MPI_Comm                      communicator;
+    const FluidParameters               parameters;
+    const double                        reference_density;
+    CartesianGrid                       cartesian_grid;
+    LatticeLayout                       lattice;
+    LatticeSlabs                        slabs;
+    std::unique_ptr<ViscousSolve>       viscous;
+    std::unique_ptr<PressureProjection> projection;
+    dealii::TimerOutput                 timer_output;
+    double                              current_time = 0;
 
     /** 1 on the wall (Dirichlet) points. */
     std::vector<unsigned char> on_wall;

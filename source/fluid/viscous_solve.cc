@@ -1,0 +1,34 @@
+#include <capsule/fluid/adi_viscous_solve.h>
+#include <capsule/fluid/implicit_viscous_step.h>
+#include <capsule/fluid/lattice_finite_element_viscous.h>
+#include <capsule/fluid/viscous_solve.h>
+
+#include <stdexcept>
+
+namespace Capsule
+{
+  std::unique_ptr<ViscousSolve>
+  ViscousSolve::create(const FluidParameters &parameters,
+                       const CartesianGrid   &grid,
+                       const LatticeLayout   &layout,
+                       LatticeSlabs          &slabs)
+  {
+    if (parameters.viscous_solver == "ADI")
+      return std::make_unique<AdiViscousSolve>(
+        layout, slabs, parameters.adi_form == "increment");
+    if (parameters.viscous_solver == "implicit")
+      return std::make_unique<ImplicitViscousStep>(grid, layout);
+    if (parameters.viscous_solver == "implicit finite element")
+      return std::make_unique<LatticeFiniteElementViscous>(grid, layout);
+    throw std::logic_error("ViscousSolve::create: <" +
+                           parameters.viscous_solver + "> is not a solver");
+  }
+
+
+
+  bool
+  ViscousSolve::needs_explicit_double_derivatives() const
+  {
+    return false;
+  }
+} // namespace Capsule
