@@ -113,10 +113,11 @@ TEST(CapsuleShear, StokesLimitExtrapolatesToTheFirstOrderTheory)
   // cells, level 4 at 64) and the first-order extrapolation in h. The
   // tolerance is the sum of what was measured to separate this number from
   // the theory (doc/validation_small_deformation.md): the second-order
-  // term at epsilon = 0.02 (-1.7%), the 10 x 10 x 5 box (+0.7%), the
-  // window before full relaxation and the drift (+1%: 2.333 against the
-  // drift-free 2.308 at 64 cells), and the two-grid extrapolation (2%:
-  // 32/64 gives 2.126, 64/128 gives 2.086): 5.4%, rounded up to 6%.
+  // term at epsilon = 0.02 (-1.7%), the 10 x 10 x 5 box (+1.3% against
+  // a box twice as large), the window before full relaxation and the
+  // drift (+1%: 2.333 against the drift-free 2.308 at 64 cells), and the
+  // two-grid extrapolation (2%: 32/64 gives 2.126, 64/128 gives 2.086):
+  // 6.0%.
   // Measured: 2.536 (32), 2.331 (64), limit 2.126 (+2.0%). The paper's
   // form of the ADI gives 2.537, 2.515 and a limit of 2.493 (+20%).
   const double coarse = stokes_limit_run(32, 3);
