@@ -26,8 +26,8 @@ namespace Capsule
    * line in create(); the simulation does not change.
    *
    * The coupling works on the points of layout() from grid().lower_corner()
-   * (the vertex lattice of the box): it spreads into force_field() and
-   * interpolates velocity_field() there. What the imposed flow means
+   * (the vertex lattice of the box): it spreads into the arrays of
+   * reset_force() and interpolates velocity_field() there. What the imposed flow means
    * (walls, periodicity, boundary and initial values, body force) is the
    * implementation's business.
    */
