@@ -6,16 +6,17 @@ namespace Capsule
 {
   namespace
   {
-    std::unique_ptr<FiniteElementViscousStep>
-    viscous_step(const CartesianGrid &grid)
+    /** The boundary ids of the walls: both faces of each direction that
+     * is not periodic. */
+    std::set<dealii::types::boundary_id>
+    walls(const CartesianGrid &grid)
     {
-      std::set<dealii::types::boundary_id> walls;
+      std::set<dealii::types::boundary_id> ids;
       for (unsigned int d = 0; d < 3; ++d)
         if (!grid.is_periodic(d))
-          walls.insert({dealii::types::boundary_id(2 * d),
-                        dealii::types::boundary_id(2 * d + 1)});
-      return std::make_unique<FiniteElementViscousStep>(
-        grid.dof_handler(), grid.constraints(), walls, grid.get_communicator());
+          ids.insert({dealii::types::boundary_id(2 * d),
+                      dealii::types::boundary_id(2 * d + 1)});
+      return ids;
     }
   } // namespace
 
@@ -24,7 +25,10 @@ namespace Capsule
   LatticeFiniteElementViscous::LatticeFiniteElementViscous(
     const CartesianGrid &grid,
     const LatticeLayout &layout)
-    : step(viscous_step(grid))
+    : step(grid.dof_handler(),
+           grid.constraints(),
+           walls(grid),
+           grid.get_communicator())
     , transfer(grid, layout)
   {
     for (auto *v : {&dof_rho, &dof_mu, &dof_u})
@@ -40,7 +44,7 @@ namespace Capsule
   {
     transfer.to_dofs(rho, dof_rho);
     transfer.to_dofs(mu, dof_mu);
-    step->assemble(dt, dof_rho, dof_mu);
+    step.assemble(dt, dof_rho, dof_mu);
   }
 
 
@@ -52,7 +56,7 @@ namespace Capsule
     for (unsigned int c = 0; c < 3; ++c)
       {
         transfer.to_dofs(u_star[c].data(), dof_u);
-        step->apply(c, dof_u);
+        step.apply(c, dof_u);
         transfer.to_lattice(dof_u, u_star[c].data());
       }
   }

@@ -9,8 +9,6 @@
 
 #include <deal.II/lac/trilinos_vector.h>
 
-#include <memory>
-
 namespace Capsule
 {
   /**
@@ -32,9 +30,9 @@ namespace Capsule
           const std::array<std::vector<double>, 3> &old) override;
 
   private:
-    std::unique_ptr<FiniteElementViscousStep> step;
-    LatticeTransfer                           transfer;
-    dealii::TrilinosWrappers::MPI::Vector     dof_rho, dof_mu, dof_u;
+    FiniteElementViscousStep              step;
+    LatticeTransfer                       transfer;
+    dealii::TrilinosWrappers::MPI::Vector dof_rho, dof_mu, dof_u;
   };
 } // namespace Capsule
 
