@@ -1,18 +1,23 @@
 // The coupled simulation under mpirun -np 2 equals the serial one to
 // solver tolerance: a capsule in shear, 50 steps, with the distributed CG
-// pressure and with the FFT pressure.
+// pressure, with the FFT pressure and on the staggered grid.
 #include <capsule/simulation/front_tracking_simulation.h>
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 using namespace Capsule;
 
 TEST(FrontTrackingMpi, ParallelEqualsSerial)
 {
-  for (const std::string solver :
-       {"finite difference", "finite difference FFT"})
+  for (const auto &[solver, arrangement] :
+       std::vector<std::pair<std::string, std::string>>{
+         {"finite difference", "collocated"},
+         {"finite difference FFT", "collocated"},
+         {"finite difference FFT", "staggered"}})
     {
       RunParameters p;
       p.output_folder =
@@ -22,6 +27,7 @@ TEST(FrontTrackingMpi, ParallelEqualsSerial)
       p.fluid.n_cells             = {{32, 32, 16}};
       p.fluid.time_step           = 2e-3;
       p.fluid.pressure_solver     = solver;
+      p.fluid.grid_arrangement    = arrangement;
       p.fluid.pressure_tolerance  = 1e-12;
       FrontTrackingSimulation parallel(p, MPI_COMM_WORLD);
       FrontTrackingSimulation serial(p, MPI_COMM_SELF);
@@ -32,12 +38,13 @@ TEST(FrontTrackingMpi, ParallelEqualsSerial)
         }
       const Eigen::Matrix3Xd moved = serial.membrane().current_positions -
                                      serial.membrane().reference_positions();
-      EXPECT_GT(moved.cwiseAbs().maxCoeff(), 1e-3) << solver;
+      EXPECT_GT(moved.cwiseAbs().maxCoeff(), 1e-3)
+        << solver << ", " << arrangement;
       EXPECT_LT((parallel.membrane().current_positions -
                  serial.membrane().current_positions)
                   .cwiseAbs()
                   .maxCoeff(),
                 1e-9 * moved.cwiseAbs().maxCoeff())
-        << solver;
+        << solver << ", " << arrangement;
     }
 }

@@ -3,6 +3,7 @@
 // deforms nor loses volume.
 #include <capsule/base/checkpoint.h>
 #include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/staggered_stepper.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 
 #include <gtest/gtest.h>
@@ -37,41 +38,52 @@ namespace
 
 TEST(FrontTracking, CapsuleAtRestStaysAtRest)
 {
-  const RunParameters     p = small_case("channel");
-  FrontTrackingSimulation simulation(p);
-  for (unsigned int n = 0; n < 50; ++n)
-    simulation.step();
-  double speed = 0;
-  for (const auto &component : simulation.fluid().velocity_field())
-    for (const double u : component)
-      speed = std::max(speed, std::abs(u));
-  EXPECT_LT(speed, 1e-10);
-  EXPECT_LT((simulation.membrane().current_positions -
-             simulation.membrane().reference_positions())
-              .cwiseAbs()
-              .maxCoeff(),
-            1e-10);
+  for (const std::string arrangement : {"collocated", "staggered"})
+    {
+      RunParameters p          = small_case("channel");
+      p.fluid.grid_arrangement = arrangement;
+      FrontTrackingSimulation simulation(p);
+      for (unsigned int n = 0; n < 50; ++n)
+        simulation.step();
+      double speed = 0;
+      for (const auto &component : simulation.fluid().velocity_field())
+        for (const double u : component)
+          speed = std::max(speed, std::abs(u));
+      EXPECT_LT(speed, 1e-10) << arrangement;
+      EXPECT_LT((simulation.membrane().current_positions -
+                 simulation.membrane().reference_positions())
+                  .cwiseAbs()
+                  .maxCoeff(),
+                1e-10)
+        << arrangement;
+    }
 }
 
 TEST(FrontTracking, UniformStreamCarriesTheCapsuleUndeformed)
 {
   // Periodic box of length 5 moving at u = 1 along x: one transit is t = 5.
-  RunParameters p   = small_case("periodic box");
-  p.fluid.time_step = 0.02;
-  FrontTrackingSimulation simulation(p);
-  // These cases run on the collocated lattice: its arrays set the stream.
-  for (auto &u :
-       dynamic_cast<ProjectionStepper &>(simulation.fluid()).velocity[0])
-    u = 1.;
-  const auto start = simulation.sample();
-  while (simulation.fluid().time() < 5. - 1e-9)
-    simulation.step();
-  const auto end = simulation.sample();
-  EXPECT_LT(end.taylor_deformation, 1e-3);
-  EXPECT_NEAR(end.volume_ratio, 1., 1e-3);
-  // The centroid moved one box length (the mesh is not wrapped).
-  EXPECT_NEAR(end.centroid[0] - start.centroid[0], 5., 1e-6);
-  EXPECT_NEAR(end.centroid[1], start.centroid[1], 1e-9);
+  for (const std::string arrangement : {"collocated", "staggered"})
+    {
+      RunParameters p          = small_case("periodic box");
+      p.fluid.time_step        = 0.02;
+      p.fluid.grid_arrangement = arrangement;
+      FrontTrackingSimulation simulation(p);
+      // The stepper's own arrays set the stream.
+      auto &u =
+        arrangement == "collocated" ?
+          dynamic_cast<ProjectionStepper &>(simulation.fluid()).velocity[0] :
+          dynamic_cast<StaggeredStepper &>(simulation.fluid()).velocity[0];
+      std::fill(u.begin(), u.end(), 1.);
+      const auto start = simulation.sample();
+      while (simulation.fluid().time() < 5. - 1e-9)
+        simulation.step();
+      const auto end = simulation.sample();
+      EXPECT_LT(end.taylor_deformation, 1e-3) << arrangement;
+      EXPECT_NEAR(end.volume_ratio, 1., 1e-3) << arrangement;
+      // The centroid moved one box length (the mesh is not wrapped).
+      EXPECT_NEAR(end.centroid[0] - start.centroid[0], 5., 1e-6) << arrangement;
+      EXPECT_NEAR(end.centroid[1], start.centroid[1], 1e-9) << arrangement;
+    }
 }
 
 TEST(FrontTracking, ViscousInteriorDeformsLess)

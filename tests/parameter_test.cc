@@ -90,10 +90,11 @@ TEST(Parameters, PrintedDefaultsAreDocumentedAndReadBack)
   EXPECT_TRUE(contains(text.str(), "subsection Membrane"));
   // Reading it back runs the default case; point its output to scratch
   // and shorten it (by editing the lines: a key set twice is an error).
-  std::string edited = std::regex_replace(
-    text.str(),
-    std::regex("set Output folder( *)= .*"),
-    "set Output folder$1= " + scratch("defaults.out").string());
+  std::string edited =
+    std::regex_replace(text.str(),
+                       std::regex("set Output folder( *)= .*"),
+                       "set Output folder$1= " +
+                         scratch("defaults.out").string());
   edited = std::regex_replace(edited,
                               std::regex("set End time( *)= .*"),
                               "set End time$1= 0.01");
@@ -181,7 +182,9 @@ TEST(Parameters, EveryEntryReachesTheRun)
   std::ofstream(file) << "set Output folder = "
                       << scratch("density.out").string() << "\n"
                       << "subsection Fluid\n  set Cells = 16, 16, 8\n"
-                      << "  set Time step = 1e-3\nend\n"
+                      << "  set Time step = 1e-3\n"
+                      << "  set Grid arrangement = staggered\n"
+                      << "  set Pressure solver = finite difference FFT\nend\n"
                       << "subsection Membrane\n  set Icosphere level = 1\n"
                       << "  set Radius = 0.5\nend\n"
                       << "subsection Front tracking\n"
@@ -193,6 +196,7 @@ TEST(Parameters, EveryEntryReachesTheRun)
   EXPECT_TRUE(contains(result.out, "viscosity ratio 3, density ratio 2"))
     << result.out;
   EXPECT_TRUE(contains(result.out, "kernel linear")) << result.out;
+  EXPECT_TRUE(contains(result.out, "16 x 16 x 8 (staggered)")) << result.out;
 }
 
 TEST(Parameters, MissingFilesAreNamed)

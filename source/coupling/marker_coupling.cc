@@ -1,5 +1,7 @@
 #include <capsule/coupling/marker_coupling.h>
 
+#include <deal.II/base/exceptions.h>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -54,6 +56,59 @@ namespace Capsule
   MarkerCoupling::spread(const Eigen::Matrix3Xd             &forces,
                          std::array<std::vector<double>, 3> &density) const
   {
+    spread_components(
+      forces,
+      {{density[0].data(), density[1].data(), density[2].data()}},
+      0,
+      3);
+  }
+
+
+
+  void
+  MarkerCoupling::spread(const Eigen::Matrix3Xd &forces,
+                         std::vector<double>    &density,
+                         const unsigned int      c) const
+  {
+    std::array<double *, 3> target = {{nullptr, nullptr, nullptr}};
+    target[c]                      = density.data();
+    spread_components(forces, target, c, c + 1);
+  }
+
+
+
+  void
+  MarkerCoupling::interpolate(const std::array<std::vector<double>, 3> &u,
+                              Eigen::Matrix3Xd &velocities) const
+  {
+    velocities.resize(3, first.size());
+    interpolate_components({{u[0].data(), u[1].data(), u[2].data()}},
+                           velocities,
+                           0,
+                           3);
+  }
+
+
+
+  void
+  MarkerCoupling::interpolate(const std::vector<double> &u,
+                              Eigen::Matrix3Xd          &velocities,
+                              const unsigned int         c) const
+  {
+    AssertDimension(velocities.cols(), first.size());
+    std::array<const double *, 3> source = {{nullptr, nullptr, nullptr}};
+    source[c]                            = u.data();
+    interpolate_components(source, velocities, c, c + 1);
+  }
+
+
+
+  void
+  MarkerCoupling::spread_components(const Eigen::Matrix3Xd        &forces,
+                                    const std::array<double *, 3> &density,
+                                    const unsigned int             c_begin,
+                                    const unsigned int             c_end) const
+  {
     const double inv_volume =
       1. / (layout.spacing(0) * layout.spacing(1) * layout.spacing(2));
     const auto wrap = [this](const unsigned int d, const int i) {
@@ -75,7 +130,7 @@ namespace Capsule
                     const std::size_t q =
                       layout.index(wrap(0, first[j][0] + int(a)), i_y, k);
                     const double weight = w[a] * wyz;
-                    for (unsigned int d = 0; d < 3; ++d)
+                    for (unsigned int d = c_begin; d < c_end; ++d)
                       density[d][q] += forces(d, j) * weight;
                   }
               }
@@ -86,10 +141,11 @@ namespace Capsule
 
 
   void
-  MarkerCoupling::interpolate(const std::array<std::vector<double>, 3> &u,
-                              Eigen::Matrix3Xd &velocities) const
+  MarkerCoupling::interpolate_components(const std::array<const double *, 3> &u,
+                                         Eigen::Matrix3Xd  &velocities,
+                                         const unsigned int c_begin,
+                                         const unsigned int c_end) const
   {
-    velocities.resize(3, first.size());
     const auto wrap = [this](const unsigned int d, const int i) {
       const int n = layout.n_points(d);
       return static_cast<unsigned int>(((i % n) + n) % n);
@@ -110,12 +166,13 @@ namespace Capsule
                     const std::size_t q =
                       layout.index(wrap(0, first[j][0] + int(a)), i_y, k);
                     const double weight = w[a] * wyz;
-                    for (unsigned int d = 0; d < 3; ++d)
+                    for (unsigned int d = c_begin; d < c_end; ++d)
                       sum[d] += u[d][q] * weight;
                   }
               }
           }
-        velocities.col(j) = sum;
+        for (unsigned int d = c_begin; d < c_end; ++d)
+          velocities(d, j) = sum[d];
       }
   }
 } // namespace Capsule

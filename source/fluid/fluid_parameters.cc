@@ -4,6 +4,9 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace Capsule
 {
   using namespace dealii;
@@ -78,6 +81,21 @@ namespace Capsule
                       "Simulated time at which the run stops, in units of "
                       "1/gamma_dot.",
                       Patterns::Double(0.));
+    prm.add_parameter("Grid arrangement",
+                      grid_arrangement,
+                      "Where the unknowns live. collocated: velocity and "
+                      "pressure on the grid vertices (an approximate "
+                      "projection: a small divergence remains, see "
+                      "max |div u| in the log). staggered: the paper's "
+                      "marker-and-cell grid, u, v, w on the x-, y-, z-faces "
+                      "of the cells and p at their centres; the projection "
+                      "is exact (div u = 0 to round-off) and each force and "
+                      "velocity component is spread and interpolated on its "
+                      "own faces. staggered needs 'Viscous solver = ADI', "
+                      "'ADI form = increment' and 'Pressure solver = finite "
+                      "difference FFT' (the cell-centred Poisson solved by "
+                      "FFT and cosine transforms).",
+                      Patterns::Selection("collocated|staggered"));
     prm.add_parameter("Viscous solver",
                       viscous_solver,
                       "Implicit part of the viscous term: ADI (three "
@@ -183,7 +201,8 @@ namespace Capsule
         wall_needed(0, "planar extension prescribes u on the x faces");
         wall_needed(1, "planar extension prescribes u on the y faces");
       }
-    if (pressure_solver == "finite difference FFT" && !p[2])
+    if (pressure_solver == "finite difference FFT" && !p[2] &&
+        grid_arrangement == "collocated")
       throw InputError(ParameterReader::entry_error(
         "Fluid",
         "Pressure solver",
@@ -196,6 +215,24 @@ namespace Capsule
         "FFT serves 'Pressure solver = finite element'; for the finite "
         "difference operator choose 'finite difference FFT', its direct "
         "solve."));
+    if (grid_arrangement == "staggered")
+      {
+        const auto needs = [](const char        *entry,
+                              const std::string &value,
+                              const char        *required) {
+          if (value != required)
+            throw InputError(ParameterReader::entry_error(
+              "Fluid",
+              entry,
+              "is '" + value + "'; 'Grid arrangement = staggered' needs '" +
+                required +
+                "' (the other choices are the collocated grid's, kept for "
+                "comparison there)."));
+        };
+        needs("Viscous solver", viscous_solver, "ADI");
+        needs("ADI form", adi_form, "increment");
+        needs("Pressure solver", pressure_solver, "finite difference FFT");
+      }
     if (pressure_preconditioner == "FFT" && !p[2])
       throw InputError(ParameterReader::entry_error(
         "Fluid",
@@ -239,5 +276,46 @@ namespace Capsule
   FluidParameters::density() const
   {
     return reynolds_number * viscosity / shear_rate;
+  }
+
+
+
+  std::array<double, 3>
+  FluidParameters::imposed_velocity(const std::array<double, 3> &x) const
+  {
+    const double g = shear_rate;
+    if (imposed_flow == "simple shear")
+      return {{g * x[1], 0., 0.}};
+    if (imposed_flow == "planar extension")
+      return {{g * x[0], -g * x[1], 0.}};
+    return {{0., 0., 0.}};
+  }
+
+
+
+  double
+  FluidParameters::viscous_number() const
+  {
+    const auto   h     = spacing();
+    const double h_min = std::min({h[0], h[1], h[2]});
+    return viscosity / density() * time_step / (h_min * h_min);
+  }
+
+
+
+  std::array<double, 3>
+  FluidParameters::spacing() const
+  {
+    return {
+      {extent[0] / n_cells[0], extent[1] / n_cells[1], extent[2] / n_cells[2]}};
+  }
+
+
+
+  double
+  FluidParameters::imposed_speed_limit() const
+  {
+    const auto u = imposed_velocity({{0.5 * extent[0], 0.5 * extent[1], 0.}});
+    return std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
   }
 } // namespace Capsule

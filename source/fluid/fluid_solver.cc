@@ -1,12 +1,76 @@
+#include <capsule/base/input_error.h>
+#include <capsule/base/parameter_reader.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/staggered_stepper.h>
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
 
 namespace Capsule
 {
   std::unique_ptr<FluidSolver>
   FluidSolver::create(MPI_Comm communicator, const FluidParameters &parameters)
   {
+    if (parameters.grid_arrangement == "staggered")
+      return std::make_unique<StaggeredStepper>(communicator, parameters);
     return std::make_unique<ProjectionStepper>(communicator, parameters);
+  }
+
+
+
+  double
+  FluidSolver::convective_limit(const double h_min,
+                                const double u_max,
+                                const double mu,
+                                const double rho)
+  {
+    if (u_max == 0)
+      return std::numeric_limits<double>::max();
+    return std::min(h_min / u_max, 2. * mu / (rho * u_max * u_max));
+  }
+
+
+
+  const FluidParameters &
+  FluidSolver::checked_time_step(const FluidParameters &p)
+  {
+    const auto   h     = p.spacing();
+    const double h_min = std::min({h[0], h[1], h[2]});
+    const double limit = convective_limit(h_min,
+                                          p.imposed_speed_limit(),
+                                          p.viscosity,
+                                          p.density());
+    if (p.time_step > limit)
+      {
+        std::ostringstream message;
+        message << "is " << p.time_step
+                << ", above the limit of the explicit convection for the "
+                   "imposed flow, "
+                << limit
+                << " (min of h/|u|_max and 2 mu/(rho |u|_max^2)); choose a "
+                   "time step below it.";
+        throw InputError(
+          ParameterReader::entry_error("Fluid", "Time step", message.str()));
+      }
+    return p;
+  }
+
+
+
+  const LatticeLayout &
+  FluidSolver::velocity_layout(unsigned int) const
+  {
+    return layout();
+  }
+
+
+
+  std::array<double, 3>
+  FluidSolver::velocity_origin(unsigned int) const
+  {
+    return grid().lower_corner();
   }
 
 

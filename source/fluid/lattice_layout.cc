@@ -12,6 +12,29 @@ namespace Capsule
   {
     for (unsigned int d = 0; d < 3; ++d)
       points[d] = periodic[d] ? n_cells[d] : n_cells[d] + 1;
+    build_offsets();
+  }
+
+
+
+  LatticeLayout
+  LatticeLayout::with_points(const std::array<unsigned int, 3> &points,
+                             const std::array<bool, 3>         &periodic,
+                             const std::array<double, 3>       &spacing)
+  {
+    LatticeLayout layout;
+    layout.points   = points;
+    layout.periodic = periodic;
+    layout.h        = spacing;
+    layout.build_offsets();
+    return layout;
+  }
+
+
+
+  void
+  LatticeLayout::build_offsets()
+  {
     for (unsigned int d = 0; d < 3; ++d)
       {
         const long         s  = stride(d);

@@ -16,75 +16,18 @@ namespace Capsule
 {
   using namespace dealii;
 
-  namespace
-  {
-    std::array<double, 3>
-    spacing_of(const FluidParameters &p)
-    {
-      return {{p.extent[0] / p.n_cells[0],
-               p.extent[1] / p.n_cells[1],
-               p.extent[2] / p.n_cells[2]}};
-    }
-
-    /** The explicit-convection limit min(h / |u|, 2 mu / (rho |u|^2)) for a
-     * speed @p u_max; unlimited for fluid at rest. */
-    double
-    convective_limit(const double h_min,
-                     const double u_max,
-                     const double mu,
-                     const double rho)
-    {
-      if (u_max == 0)
-        return std::numeric_limits<double>::max();
-      return std::min(h_min / u_max, 2. * mu / (rho * u_max * u_max));
-    }
-
-    /**
-     * The parameters, after checking the time step against the explicit
-     * convective limits of the imposed flow, before anything is built:
-     * min(h / |u|_max, 2 mu / (rho |u|_max^2)), |u|_max from the box corner.
-     */
-    const FluidParameters &
-    checked(const FluidParameters &p)
-    {
-      const auto   h     = spacing_of(p);
-      const double h_min = std::min({h[0], h[1], h[2]});
-      const double hx = 0.5 * p.extent[0], hy = 0.5 * p.extent[1];
-      double       u_max = 0;
-      if (p.imposed_flow == "simple shear")
-        u_max = p.shear_rate * hy;
-      else if (p.imposed_flow == "planar extension")
-        u_max = p.shear_rate * std::sqrt(hx * hx + hy * hy);
-      const double limit =
-        convective_limit(h_min, u_max, p.viscosity, p.density());
-      if (p.time_step > limit)
-        {
-          std::ostringstream message;
-          message << "is " << p.time_step
-                  << ", above the limit of the explicit convection for the "
-                     "imposed flow, "
-                  << limit
-                  << " (min of h/|u|_max and 2 mu/(rho |u|_max^2)); choose a "
-                     "time step below it.";
-          throw InputError(
-            ParameterReader::entry_error("Fluid", "Time step", message.str()));
-        }
-      return p;
-    }
-  } // namespace
-
 
 
   ProjectionStepper::ProjectionStepper(MPI_Comm               communicator,
                                        const FluidParameters &parameters)
     : communicator(communicator)
-    , parameters(checked(parameters))
+    , parameters(checked_time_step(parameters))
     , reference_density(parameters.density())
     , cartesian_grid(communicator,
                      parameters.extent,
                      parameters.n_cells,
                      parameters.periodic())
-    , lattice(parameters.n_cells, parameters.periodic(), spacing_of(parameters))
+    , lattice(parameters.n_cells, parameters.periodic(), parameters.spacing())
     , slabs(lattice, communicator)
     , viscous(ViscousSolve::create(parameters, cartesian_grid, lattice, slabs))
     , projection(
@@ -158,12 +101,7 @@ namespace Capsule
   std::array<double, 3>
   ProjectionStepper::imposed_velocity(const std::array<double, 3> &x) const
   {
-    const double g = parameters.shear_rate;
-    if (parameters.imposed_flow == "simple shear")
-      return {{g * x[1], 0., 0.}};
-    if (parameters.imposed_flow == "planar extension")
-      return {{g * x[0], -g * x[1], 0.}};
-    return {{0., 0., 0.}};
+    return parameters.imposed_velocity(x);
   }
 
 
@@ -382,10 +320,10 @@ namespace Capsule
                        std::sqrt(velocity[0][p] * velocity[0][p] +
                                  velocity[1][p] * velocity[1][p] +
                                  velocity[2][p] * velocity[2][p]));
-    return convective_limit(h_min,
-                            u_max,
-                            parameters.viscosity,
-                            reference_density);
+    return FluidSolver::convective_limit(h_min,
+                                         u_max,
+                                         parameters.viscosity,
+                                         reference_density);
   }
 
 

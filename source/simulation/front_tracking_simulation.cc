@@ -133,9 +133,7 @@ namespace Capsule
                parameters.front_tracking.viscosity_ratio,
                parameters.front_tracking.density_ratio)
     , kernel(Kernel::create(parameters.front_tracking.kernel))
-    , coupling(fluid_solver->layout(),
-               fluid_solver->grid().lower_corner(),
-               *kernel)
+    , coupling(*fluid_solver, *kernel)
     , advection(parameters.front_tracking.node_advection)
     , membrane_writer(parameters.output_folder, "membrane")
     , fluid_writer(parameters.output_folder,
@@ -265,7 +263,7 @@ namespace Capsule
         n_steps_done % parameters.front_tracking.indicator_interval == 0)
       {
         dealii::TimerOutput::Scope scope(timer, "indicator, material");
-        indicator->compute(mesh, coupling, indicator_values);
+        indicator->compute(mesh, coupling.vertices(), indicator_values);
         fluid_solver->set_material(material, indicator_values);
       }
     // Throws with the fluid state of the previous step unchanged.
@@ -371,7 +369,7 @@ namespace Capsule
       return;
     // Collective (the indicator's solve); only the root writes.
     coupling.update(mesh.current_positions);
-    indicator->compute(mesh, coupling, indicator_values);
+    indicator->compute(mesh, coupling.vertices(), indicator_values);
     if (root)
       {
         const auto fields = fluid_solver->output_fields();
@@ -517,9 +515,10 @@ namespace Capsule
         << ", viscosity ratio " << parameters.front_tracking.viscosity_ratio
         << ", density ratio " << parameters.front_tracking.density_ratio
         << "; fluid " << f.n_cells[0] << " x " << f.n_cells[1] << " x "
-        << f.n_cells[2] << ", " << f.imposed_flow << ", Re "
-        << f.reynolds_number << ", dt " << f.time_step << " (convective limit "
-        << fluid_solver->convective_time_step_limit() << "), pressure "
+        << f.n_cells[2] << " (" << f.grid_arrangement << "), " << f.imposed_flow
+        << ", Re " << f.reynolds_number << ", dt " << f.time_step
+        << " (convective limit " << fluid_solver->convective_time_step_limit()
+        << ", viscous number nu dt/h^2 " << f.viscous_number() << "), pressure "
         << f.pressure_solver << ", viscous " << f.viscous_solver
         << (f.viscous_solver == "ADI" ? " (" + f.adi_form + " form)" : "")
         << ", kernel " << parameters.front_tracking.kernel << "\n";

@@ -37,17 +37,51 @@ namespace Capsule
     void
     update(const Eigen::Matrix3Xd &positions);
 
+    /** Nodes of the last update(). */
+    unsigned int
+    n_nodes() const
+    {
+      return first.size();
+    }
+
     /** Adds the spread nodal forces @p forces to @p density. */
     void
     spread(const Eigen::Matrix3Xd             &forces,
            std::array<std::vector<double>, 3> &density) const;
+
+    /** The same for component @p c alone: the staggered grid spreads each
+     * component onto its own lattice. */
+    void
+    spread(const Eigen::Matrix3Xd &forces,
+           std::vector<double>    &density,
+           unsigned int            c) const;
 
     /** The velocity @p u interpolated at the nodes. */
     void
     interpolate(const std::array<std::vector<double>, 3> &u,
                 Eigen::Matrix3Xd                         &velocities) const;
 
+    /** Row @p c of @p velocities (sized 3 x nodes) from component @p u. */
+    void
+    interpolate(const std::vector<double> &u,
+                Eigen::Matrix3Xd          &velocities,
+                unsigned int               c) const;
+
   private:
+    /** Adds components [c_begin, c_end) of @p forces to density[c]. */
+    void
+    spread_components(const Eigen::Matrix3Xd        &forces,
+                      const std::array<double *, 3> &density,
+                      unsigned int                   c_begin,
+                      unsigned int                   c_end) const;
+
+    /** Rows [c_begin, c_end) of @p velocities from u[c]. */
+    void
+    interpolate_components(const std::array<const double *, 3> &u,
+                           Eigen::Matrix3Xd                    &velocities,
+                           unsigned int                         c_begin,
+                           unsigned int                         c_end) const;
+
     const LatticeLayout  &layout;
     std::array<double, 3> lower;
     const Kernel         &kernel;

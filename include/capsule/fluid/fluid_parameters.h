@@ -42,6 +42,9 @@ namespace Capsule
     double                viscosity       = 1.;
     double                time_step       = 5e-4;
     double                end_time        = 1.;
+    /** "collocated" (every unknown on the vertices) or "staggered" (the
+     * paper's MAC grid). */
+    std::string grid_arrangement = "collocated";
     /** "ADI", "implicit" or "implicit finite element". */
     std::string viscous_solver = "ADI";
     /** "increment" (delta form, exact steady state) or "velocity" (the
@@ -67,6 +70,24 @@ namespace Capsule
     /** rho = Re mu_c / (R^2 gamma_dot) with R = 1. */
     double
     density() const;
+
+    /** The imposed flow at @p x: the wall and initial values of every
+     * discretization. */
+    std::array<double, 3>
+    imposed_velocity(const std::array<double, 3> &x) const;
+
+    /** nu dt / h_min^2 of the outer fluid: the ADI's time-step error grows
+     * with it (doc/fluid.md). */
+    double
+    viscous_number() const;
+
+    /** Cell size per direction. */
+    std::array<double, 3>
+    spacing() const;
+
+    /** The largest speed of the imposed flow in the box (at its corner). */
+    double
+    imposed_speed_limit() const;
   };
 } // namespace Capsule
 

@@ -25,11 +25,12 @@ namespace Capsule
    * grid, an adaptive mesh) is a new implementation of this class and one
    * line in create(); the simulation does not change.
    *
-   * The coupling works on the points of layout() from grid().lower_corner()
-   * (the vertex lattice of the box): it spreads into the arrays of
-   * reset_force() and interpolates velocity_field() there. What the imposed flow means
-   * (walls, periodicity, boundary and initial values, body force) is the
-   * implementation's business.
+   * The coupling spreads into the arrays of reset_force() and interpolates
+   * velocity_field() on the points of velocity_layout(c) from
+   * velocity_origin(c), one lattice per component (the vertex lattice for
+   * all three on the collocated grid, the faces on the staggered one). What the
+   * imposed flow means (walls, periodicity, boundary and initial values, body
+   * force) is the implementation's business.
    */
   class FluidSolver
   {
@@ -52,23 +53,44 @@ namespace Capsule
 
     virtual ~FluidSolver() = default;
 
-    /** The discretization the parameters name (today: the collocated
-     * lattice of ProjectionStepper); throws InputError for a time step
-     * above the imposed flow's convective limit. */
+    /** The discretization the parameters name ('Grid arrangement':
+     * collocated ProjectionStepper or StaggeredStepper); throws InputError for
+     * a time step above the imposed flow's convective limit. */
     static std::unique_ptr<FluidSolver>
     create(MPI_Comm communicator, const FluidParameters &parameters);
+
+    /** The explicit-convection limit min(h / |u|, 2 mu / (rho |u|^2)) for
+     * a speed @p u_max; unlimited for fluid at rest. */
+    static double
+    convective_limit(double h_min, double u_max, double mu, double rho);
+
+    /** @p parameters, after checking the time step against the convective
+     * limit of the imposed flow (throws InputError naming 'Time step'):
+     * every implementation checks before it builds anything. */
+    static const FluidParameters &
+    checked_time_step(const FluidParameters &parameters);
 
     /** The box and its deal.II mesh (the indicator's Poisson solve). */
     virtual const CartesianGrid &
     grid() const = 0;
 
-    /** The points the coupling spreads onto and interpolates from. */
+    /** The grid vertices: the indicator, the material and the output live
+     * there. */
     virtual const LatticeLayout &
     layout() const = 0;
 
-    /** The Eulerian force per volume of the next step on the points of
-     * layout(), reset to the imposed body force: the coupling adds the
-     * membrane's force to it. */
+    /** The points of velocity (and force) component @p c: layout() on a
+     * collocated grid, the faces normal to e_c on the staggered one. */
+    virtual const LatticeLayout &
+    velocity_layout(unsigned int c) const;
+
+    /** Position of point (0, 0, 0) of velocity_layout(@p c). */
+    virtual std::array<double, 3>
+    velocity_origin(unsigned int c) const;
+
+    /** The Eulerian force per volume of the next step, component c on the
+     * points of velocity_layout(c), reset to the imposed body force: the
+     * coupling adds the membrane's force to it. */
     virtual std::array<std::vector<double>, 3> &
     reset_force() = 0;
 
@@ -85,7 +107,7 @@ namespace Capsule
     virtual StepReport
     step() = 0;
 
-    /** The velocity on the points of layout(). */
+    /** The velocity, component c on the points of velocity_layout(c). */
     virtual const std::array<std::vector<double>, 3> &
     velocity_field() const = 0;
 

@@ -21,6 +21,15 @@ namespace Capsule
                   const std::array<bool, 3>         &periodic,
                   const std::array<double, 3>       &spacing);
 
+    /** A lattice of @p points per direction: the staggered grid's velocity
+     * components and cells, whose counts differ from the vertices'. The
+     * end points of a non-periodic direction count as on_wall() (Dirichlet
+     * or ghost points: no stencil is centred there). */
+    static LatticeLayout
+    with_points(const std::array<unsigned int, 3> &points,
+                const std::array<bool, 3>         &periodic,
+                const std::array<double, 3>       &spacing);
+
     /** Points stored in direction @p d. */
     unsigned int
     n_points(unsigned int d) const
@@ -132,6 +141,12 @@ namespace Capsule
     }
 
   private:
+    LatticeLayout() = default;
+
+    /** The neighbour offset tables of the points. */
+    void
+    build_offsets();
+
     std::array<unsigned int, 3>      points;
     std::array<bool, 3>              periodic;
     std::array<double, 3>            h;

@@ -5,6 +5,7 @@
 #include <capsule/coupling/indicator_function.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
+#include <capsule/coupling/velocity_coupling.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/material_model.h>
 #include <capsule/membrane/constitutive_law.h>
@@ -162,7 +163,7 @@ namespace Capsule
     std::unique_ptr<FluidSolver>     fluid_solver;
     const MaterialModel              material;
     std::unique_ptr<Kernel>          kernel;
-    MarkerCoupling                   coupling;
+    VelocityCoupling                 coupling;
     NodeAdvection                    advection;
     TankTreadingTracker              tank_treading;
     MembraneWriter                   membrane_writer;

@@ -1,0 +1,56 @@
+#ifndef capsule_coupling_velocity_coupling_h
+#define capsule_coupling_velocity_coupling_h
+
+#include <capsule/coupling/kernel.h>
+#include <capsule/coupling/marker_coupling.h>
+#include <capsule/fluid/fluid_solver.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * The kernel coupling between the membrane nodes and a FluidSolver, one
+   * lattice per velocity component (paper eq. 10 at each component's own
+   * points): on the collocated grid every component and the indicator
+   * share the vertex weights; on the staggered grid each component has its
+   * own stencils and weights, and the vertex ones serve the indicator.
+   */
+  class VelocityCoupling
+  {
+  public:
+    VelocityCoupling(const FluidSolver &fluid, const Kernel &kernel);
+
+    /** Stencils and weights for @p positions; throws std::runtime_error
+     * naming the node if a stencil reaches a wall. */
+    void
+    update(const Eigen::Matrix3Xd &positions);
+
+    /** Adds the spread nodal forces to @p density (per component on its
+     * points). */
+    void
+    spread(const Eigen::Matrix3Xd             &forces,
+           std::array<std::vector<double>, 3> &density) const;
+
+    /** The velocity @p u interpolated at the nodes, each component from its
+     * points. */
+    void
+    interpolate(const std::array<std::vector<double>, 3> &u,
+                Eigen::Matrix3Xd                         &velocities) const;
+
+    /** The weights on the grid vertices (the indicator's spreading). */
+    const MarkerCoupling &
+    vertices() const;
+
+  private:
+    MarkerCoupling vertex_coupling;
+    /** One per component on the staggered grid; empty when every component
+     * lives on the vertices. */
+    std::vector<MarkerCoupling> component_couplings;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,67 @@
+#include <capsule/coupling/velocity_coupling.h>
+
+namespace Capsule
+{
+  VelocityCoupling::VelocityCoupling(const FluidSolver &fluid,
+                                     const Kernel      &kernel)
+    : vertex_coupling(fluid.layout(), fluid.grid().lower_corner(), kernel)
+  {
+    bool collocated = true;
+    for (unsigned int c = 0; c < 3; ++c)
+      collocated = collocated && &fluid.velocity_layout(c) == &fluid.layout();
+    if (collocated)
+      return;
+    component_couplings.reserve(3);
+    for (unsigned int c = 0; c < 3; ++c)
+      component_couplings.emplace_back(fluid.velocity_layout(c),
+                                       fluid.velocity_origin(c),
+                                       kernel);
+  }
+
+
+
+  void
+  VelocityCoupling::update(const Eigen::Matrix3Xd &positions)
+  {
+    vertex_coupling.update(positions);
+    for (MarkerCoupling &coupling : component_couplings)
+      coupling.update(positions);
+  }
+
+
+
+  void
+  VelocityCoupling::spread(const Eigen::Matrix3Xd             &forces,
+                           std::array<std::vector<double>, 3> &density) const
+  {
+    if (component_couplings.empty())
+      vertex_coupling.spread(forces, density);
+    else
+      for (unsigned int c = 0; c < 3; ++c)
+        component_couplings[c].spread(forces, density[c], c);
+  }
+
+
+
+  void
+  VelocityCoupling::interpolate(const std::array<std::vector<double>, 3> &u,
+                                Eigen::Matrix3Xd &velocities) const
+  {
+    if (component_couplings.empty())
+      {
+        vertex_coupling.interpolate(u, velocities);
+        return;
+      }
+    velocities.resize(3, vertex_coupling.n_nodes());
+    for (unsigned int c = 0; c < 3; ++c)
+      component_couplings[c].interpolate(u[c], velocities, c);
+  }
+
+
+
+  const MarkerCoupling &
+  VelocityCoupling::vertices() const
+  {
+    return vertex_coupling;
+  }
+} // namespace Capsule

@@ -1,0 +1,706 @@
+#include <capsule/fluid/staggered_stepper.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace Capsule
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** Faces of component @p c: n (periodic) or n + 1 (walls) along c, n
+     * (periodic) or n + 2 (one ghost layer beyond each wall) across. */
+    LatticeLayout
+    face_layout(const unsigned int c, const FluidParameters &p)
+    {
+      const auto                  periodic = p.periodic();
+      std::array<unsigned int, 3> points;
+      for (unsigned int d = 0; d < 3; ++d)
+        points[d] = p.n_cells[d] + (periodic[d] ? 0 : d == c ? 1 : 2);
+      return LatticeLayout::with_points(points, periodic, p.spacing());
+    }
+  } // namespace
+
+
+
+  StaggeredStepper::AxisMap::AxisMap(const LatticeLayout      &source,
+                                     const LatticeLayout      &target,
+                                     const std::array<int, 3> &shift)
+  {
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        const int n = target.n_points(d);
+        axis[d].resize(source.n_points(d));
+        for (unsigned int s = 0; s < source.n_points(d); ++s)
+          {
+            const int t = int(s) + shift[d];
+            axis[d][s]  = long(target.is_periodic(d) ? (t % n + n) % n :
+                                                       std::clamp(t, 0, n - 1)) *
+                         long(target.stride(d));
+          }
+      }
+  }
+
+
+
+  StaggeredStepper::StaggeredStepper(MPI_Comm               communicator,
+                                     const FluidParameters &parameters)
+    : communicator(communicator)
+    , parameters(checked_time_step(parameters))
+    , reference_density(parameters.density())
+    , cartesian_grid(communicator,
+                     parameters.extent,
+                     parameters.n_cells,
+                     parameters.periodic())
+    , vertices(parameters.n_cells, parameters.periodic(), parameters.spacing())
+    , cells(LatticeLayout::with_points(parameters.n_cells,
+                                       parameters.periodic(),
+                                       parameters.spacing()))
+    , faces{{face_layout(0, parameters),
+             face_layout(1, parameters),
+             face_layout(2, parameters)}}
+    , poisson(cells)
+    , tridiagonal(std::max({faces[0].size(), faces[1].size(), faces[2].size()}))
+    , timer_output(communicator,
+                   std::cout,
+                   TimerOutput::never,
+                   TimerOutput::wall_times)
+  {
+    const auto  periodic = parameters.periodic();
+    const auto  h        = parameters.spacing();
+    const auto &lower    = cartesian_grid.lower_corner();
+    for (unsigned int c = 0; c < 3; ++c)
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          offset[c][d] = !periodic[d] && d != c ? 1 : 0;
+          origin[c][d] = lower[d] + (d == c ? 0. : (0.5 - offset[c][d]) * h[d]);
+        }
+
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        const LatticeLayout &f = faces[c];
+        const std::size_t    n = f.size();
+        velocity[c].assign(n, 0.);
+        force[c].assign(n, parameters.body_force[c]);
+        increment[c].assign(n, 0.);
+        face_density[c].assign(n, reference_density);
+        interior[c].assign(n, 0);
+        for (unsigned int d = 0; d < 3; ++d)
+          mu_flux[c][d].assign(n, parameters.viscosity);
+        for (unsigned int k = 0; k < f.n_points(2); ++k)
+          for (unsigned int j = 0; j < f.n_points(1); ++j)
+            for (unsigned int i = 0; i < f.n_points(0); ++i)
+              {
+                const std::array<unsigned int, 3> s = {{i, j, k}};
+                const std::size_t                 q = f.index(i, j, k);
+                velocity[c][q] = parameters.imposed_velocity(position(c, s))[c];
+                interior[c][q] = !f.on_wall(s);
+                // A ghost across one wall, interior along the others:
+                // the stencils of the interior points reach it.
+                for (unsigned int d = 0; d < 3; ++d)
+                  if (offset[c][d] == 1 && f.on_wall(d, s[d]))
+                    {
+                      bool others_interior = true;
+                      for (unsigned int e = 0; e < 3; ++e)
+                        if (e != d && f.on_wall(e, s[e]))
+                          others_interior = false;
+                      if (!others_interior)
+                        continue;
+                      auto mirror = s;
+                      mirror[d]   = s[d] == 0 ? 1 : s[d] - 1;
+                      auto wall   = position(c, s);
+                      wall[d] =
+                        lower[d] + (s[d] == 0 ? 0. : parameters.extent[d]);
+                      ghosts[c].push_back(
+                        {q,
+                         f.index(mirror[0], mirror[1], mirror[2]),
+                         parameters.imposed_velocity(wall)[c]});
+                    }
+              }
+      }
+    pressure.assign(cells.size(), 0.);
+    divergence.assign(cells.size(), 0.);
+    phi.assign(cells.size(), 0.);
+    vertex_density.assign(vertices.size(), reference_density);
+    vertex_viscosity.assign(vertices.size(), parameters.viscosity);
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        std::array<int, 3> to_cell;
+        for (unsigned int d = 0; d < 3; ++d)
+          to_cell[d] = -offset[c][d];
+        face_to_cell[c][0] = AxisMap(faces[c], cells, to_cell);
+        to_cell[c] -= 1;
+        face_to_cell[c][1] = AxisMap(faces[c], cells, to_cell);
+        cell_to_face[c][0] = AxisMap(cells, faces[c], offset[c]);
+        auto above         = offset[c];
+        above[c] += 1;
+        cell_to_face[c][1] = AxisMap(cells, faces[c], above);
+        for (unsigned int d = 0; d < 3; ++d)
+          if (d != c)
+            for (unsigned int m = 0; m < 4; ++m)
+              {
+                std::array<int, 3> shift = {{0, 0, 0}};
+                shift[c]                 = offset[d][c] - int(m % 2);
+                shift[d]                 = 1 - offset[c][d] - int(m / 2);
+                cross[c][d][m]           = AxisMap(faces[c], faces[d], shift);
+              }
+      }
+    const std::size_t longest =
+      std::max({faces[0].size(), faces[1].size(), faces[2].size()});
+    line_lower.resize(longest);
+    line_diag.resize(longest);
+    line_upper.resize(longest);
+    update_material();
+    fill_ghosts();
+  }
+
+
+
+  std::array<double, 3>
+  StaggeredStepper::position(const unsigned int                 c,
+                             const std::array<unsigned int, 3> &s) const
+  {
+    return {{origin[c][0] + s[0] * faces[c].spacing(0),
+             origin[c][1] + s[1] * faces[c].spacing(1),
+             origin[c][2] + s[2] * faces[c].spacing(2)}};
+  }
+
+
+
+  std::size_t
+  StaggeredStepper::wrapped(const unsigned int c, std::array<int, 3> s) const
+  {
+    for (unsigned int d = 0; d < 3; ++d)
+      if (faces[c].is_periodic(d))
+        {
+          const int n = faces[c].n_points(d);
+          s[d]        = (s[d] % n + n) % n;
+        }
+    return faces[c].index(s[0], s[1], s[2]);
+  }
+
+
+
+  std::size_t
+  StaggeredStepper::cell_index(std::array<int, 3> cell) const
+  {
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        const int n = cells.n_points(d);
+        cell[d]     = cells.is_periodic(d) ? (cell[d] % n + n) % n :
+                                             std::clamp(cell[d], 0, n - 1);
+      }
+    return cells.index(cell[0], cell[1], cell[2]);
+  }
+
+
+
+  double
+  StaggeredStepper::vertex_mean(const std::vector<double> &v,
+                                const std::array<int, 3>  &first,
+                                const std::array<int, 3>  &count) const
+  {
+    const auto at = [this](const unsigned int d, const int i) {
+      const int n = vertices.n_points(d);
+      return vertices.is_periodic(d) ? (i % n + n) % n :
+                                       std::clamp(i, 0, n - 1);
+    };
+    double sum = 0;
+    for (int c = 0; c < count[2]; ++c)
+      for (int b = 0; b < count[1]; ++b)
+        for (int a = 0; a < count[0]; ++a)
+          sum += v[vertices.index(
+            at(0, first[0] + a), at(1, first[1] + b), at(2, first[2] + c))];
+    return sum / (count[0] * count[1] * count[2]);
+  }
+
+
+
+  void
+  StaggeredStepper::update_material()
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        const LatticeLayout &f = faces[c];
+        for (unsigned int k = 0; k < f.n_points(2); ++k)
+          for (unsigned int j = 0; j < f.n_points(1); ++j)
+            for (unsigned int i = 0; i < f.n_points(0); ++i)
+              {
+                const std::size_t  q = f.index(i, j, k);
+                std::array<int, 3> s = {{int(i), int(j), int(k)}};
+                // The vertices of the face: one along c, the cell's two
+                // across.
+                std::array<int, 3> first, count;
+                for (unsigned int d = 0; d < 3; ++d)
+                  {
+                    first[d] = d == c ? s[d] : s[d] - offset[c][d];
+                    count[d] = d == c ? 1 : 2;
+                  }
+                face_density[c][q] = vertex_mean(vertex_density, first, count);
+                // The cell above along c: two vertices along c as well.
+                auto cell_count = count;
+                cell_count[c]   = 2;
+                mu_flux[c][c][q] =
+                  vertex_mean(vertex_viscosity, first, cell_count);
+                // The edge above along d != c: one vertex along c and d,
+                // the cell's two along the third direction.
+                for (unsigned int d = 0; d < 3; ++d)
+                  if (d != c)
+                    {
+                      auto edge_first = first;
+                      auto edge_count = count;
+                      edge_first[d] += 1;
+                      edge_count[d] = 1;
+                      mu_flux[c][d][q] =
+                        vertex_mean(vertex_viscosity, edge_first, edge_count);
+                    }
+              }
+      }
+  }
+
+
+
+  void
+  StaggeredStepper::fill_ghosts()
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      for (const Ghost &g : ghosts[c])
+        velocity[c][g.ghost] = 2. * g.wall_value - velocity[c][g.interior];
+  }
+
+
+
+  void
+  StaggeredStepper::predictor(const double dt)
+  {
+    const auto &u           = velocity;
+    const bool  incremental = parameters.pressure_form == "incremental";
+    std::array<double, 3> inv_h;
+    for (unsigned int d = 0; d < 3; ++d)
+      inv_h[d] = 1. / cells.spacing(d);
+
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        const LatticeLayout &f  = faces[c];
+        const auto          &uc = u[c];
+        auto                &r  = increment[c];
+        for (unsigned int k = 0; k < f.n_points(2); ++k)
+          for (unsigned int j = 0; j < f.n_points(1); ++j)
+            for (unsigned int i = 0; i < f.n_points(0); ++i)
+              {
+                const std::size_t p = f.index(i, j, k);
+                if (!interior[c][p])
+                  {
+                    r[p] = 0.;
+                    continue;
+                  }
+                const std::array<int, 3> s    = {{int(i), int(j), int(k)}};
+                double                   rate = force[c][p], convection = 0;
+                for (unsigned int d = 0; d < 3; ++d)
+                  {
+                    const std::size_t a     = p + f.plus_offset(d, s[d]);
+                    const std::size_t b     = p + f.minus_offset(d, s[d]);
+                    const double      upper = 0.5 * (uc[p] + uc[a]);
+                    const double      lower = 0.5 * (uc[b] + uc[p]);
+                    // d/dx_d (mu (1 + delta_cd) du_c/dx_d): the part the
+                    // ADI sweeps treat implicitly, here at t^n (delta form).
+                    rate += (d == c ? 2. : 1.) * inv_h[d] * inv_h[d] *
+                            (mu_flux[c][d][p] * (uc[a] - uc[p]) -
+                             mu_flux[c][d][b] * (uc[p] - uc[b]));
+                    if (d == c)
+                      {
+                        convection +=
+                          inv_h[d] * (upper * upper - lower * lower);
+                        continue;
+                      }
+                    // u_d on the edges above and below along d, on the
+                    // cells after (+) and before (-) the face along c.
+                    const auto  &edges      = cross[c][d];
+                    const auto  &ud         = u[d];
+                    const double up_plus    = ud[edges[0](i, j, k)];
+                    const double up_minus   = ud[edges[1](i, j, k)];
+                    const double down_plus  = ud[edges[2](i, j, k)];
+                    const double down_minus = ud[edges[3](i, j, k)];
+                    convection += 0.5 * inv_h[d] *
+                                  ((up_plus + up_minus) * upper -
+                                   (down_plus + down_minus) * lower);
+                    // Mixed viscous term d/dx_d (mu du_d/dx_c) on the same
+                    // edges.
+                    rate += inv_h[c] * inv_h[d] *
+                            (mu_flux[c][d][p] * (up_plus - up_minus) -
+                             mu_flux[c][d][b] * (down_plus - down_minus));
+                  }
+                const double rho = face_density[c][p];
+                rate -= rho * convection;
+                if (incremental)
+                  rate -= inv_h[c] * (pressure[face_to_cell[c][0](i, j, k)] -
+                                      pressure[face_to_cell[c][1](i, j, k)]);
+                r[p] = dt * rate / rho;
+              }
+      }
+  }
+
+
+
+  void
+  StaggeredStepper::sweep(const unsigned int c,
+                          const unsigned int d,
+                          const double       dt)
+  {
+    const LatticeLayout &f        = faces[c];
+    const bool           periodic = f.is_periodic(d);
+    const bool           ghost    = offset[c][d] == 1;
+    const unsigned int   begin    = periodic ? 0 : 1;
+    const unsigned int   end    = periodic ? f.n_points(d) : f.n_points(d) - 1;
+    const unsigned int   m      = end - begin;
+    const double         h      = f.spacing(d);
+    const double         factor = (d == c ? 2. : 1.) * dt / (h * h);
+    auto                &r      = increment[c];
+    // The lines along d side by side: entry l of line b at l * batch + b
+    // (x: one line at a time; y: the lines of one z plane; z: all lines).
+    const std::size_t batch = d == 0 ? 1 : f.stride(d);
+    const std::size_t block = batch * f.n_points(d);
+    for (std::size_t o = 0; o < f.size() / block; ++o)
+      {
+        // x: line o; y: the z plane o; z: everything.
+        const std::size_t base = o * block;
+        if (d == 0 && !interior[c][base + begin])
+          continue;
+        for (unsigned int l = 0; l < m; ++l)
+          for (std::size_t b = 0; b < batch; ++b)
+            {
+              const std::size_t p = base + (begin + l) * batch + b;
+              const std::size_t q = l * batch + b;
+              if (!interior[c][p])
+                {
+                  line_lower[q] = line_upper[q] = 0.;
+                  line_diag[q]                  = 1.;
+                  continue;
+                }
+              const std::size_t below       = p + f.minus_offset(d, begin + l);
+              const double      coefficient = factor / face_density[c][p];
+              const double      a_plus      = coefficient * mu_flux[c][d][p];
+              const double      a_minus = coefficient * mu_flux[c][d][below];
+              line_lower[q]             = -a_minus;
+              line_upper[q]             = -a_plus;
+              // A ghost's increment is minus its mirror's (the wall value
+              // is fixed); a wall face's is zero.
+              line_diag[q] = 1. + a_plus + a_minus +
+                             (ghost && l == 0 ? a_minus : 0.) +
+                             (ghost && l + 1 == m ? a_plus : 0.);
+            }
+        double *x = &r[base + begin * batch];
+        if (periodic)
+          tridiagonal.solve_periodic_batch(line_lower.data(),
+                                           line_diag.data(),
+                                           line_upper.data(),
+                                           x,
+                                           m,
+                                           batch);
+        else
+          tridiagonal.solve_batch(line_lower.data(),
+                                  line_diag.data(),
+                                  line_upper.data(),
+                                  x,
+                                  m,
+                                  batch);
+      }
+  }
+
+
+
+  void
+  StaggeredStepper::compute_divergence(
+    const std::array<std::vector<double>, 3> &u)
+  {
+    std::array<double, 3> inv_h;
+    for (unsigned int d = 0; d < 3; ++d)
+      inv_h[d] = 1. / cells.spacing(d);
+    for (unsigned int k = 0; k < cells.n_points(2); ++k)
+      for (unsigned int j = 0; j < cells.n_points(1); ++j)
+        for (unsigned int i = 0; i < cells.n_points(0); ++i)
+          {
+            double div = 0;
+            for (unsigned int c = 0; c < 3; ++c)
+              div += inv_h[c] * (u[c][cell_to_face[c][1](i, j, k)] -
+                                 u[c][cell_to_face[c][0](i, j, k)]);
+            divergence[cells.index(i, j, k)] = div;
+          }
+  }
+
+
+
+  FluidSolver::StepReport
+  StaggeredStepper::step()
+  {
+    const double dt          = parameters.time_step;
+    const bool   incremental = parameters.pressure_form == "incremental";
+    {
+      TimerOutput::Scope scope(timer_output, "predictor (explicit terms)");
+      predictor(dt);
+    }
+    {
+      TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          for (const unsigned int d : {2u, 1u, 0u})
+            sweep(c, d, dt);
+          // u* = u^n + increment; wall faces and ghosts keep u^n.
+          auto &u_star = increment[c];
+          for (std::size_t p = 0; p < u_star.size(); ++p)
+            u_star[p] += velocity[c][p];
+        }
+    }
+    {
+      TimerOutput::Scope scope(timer_output, "pressure and correction");
+      compute_divergence(increment);
+      const double scale = -reference_density / dt;
+      for (std::size_t q = 0; q < phi.size(); ++q)
+        phi[q] = scale * divergence[q];
+      poisson.solve(phi);
+      const double factor = dt / reference_density;
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          const LatticeLayout &f      = faces[c];
+          auto                &u_star = increment[c];
+          const double         g      = factor / f.spacing(c);
+          for (unsigned int k = 0; k < f.n_points(2); ++k)
+            for (unsigned int j = 0; j < f.n_points(1); ++j)
+              for (unsigned int i = 0; i < f.n_points(0); ++i)
+                {
+                  const std::size_t p = f.index(i, j, k);
+                  if (!interior[c][p])
+                    continue;
+                  u_star[p] -= g * (phi[face_to_cell[c][0](i, j, k)] -
+                                    phi[face_to_cell[c][1](i, j, k)]);
+                }
+        }
+      // One sum finds a NaN or Inf anywhere; the reduction makes every
+      // rank stop together, with the previous state unchanged.
+      double sum = std::accumulate(phi.begin(), phi.end(), 0.);
+      for (const auto &component : increment)
+        sum += std::accumulate(component.begin(), component.end(), 0.);
+      if (!std::isfinite(Utilities::MPI::sum(sum, communicator)))
+        throw std::runtime_error(
+          "the velocity or pressure is not finite (NaN or Inf): the run is "
+          "unstable (t = " +
+          std::to_string(current_time + dt) + "); try a smaller time step.");
+      if (incremental)
+        for (std::size_t q = 0; q < pressure.size(); ++q)
+          pressure[q] += phi[q];
+      else
+        pressure.swap(phi);
+      for (unsigned int c = 0; c < 3; ++c)
+        velocity[c].swap(increment[c]);
+      fill_ghosts();
+    }
+    current_time += dt;
+    return {0, 0.};
+  }
+
+
+
+  double
+  StaggeredStepper::max_divergence()
+  {
+    compute_divergence(velocity);
+    double m = 0;
+    for (const double d : divergence)
+      m = std::max(m, std::abs(d));
+    return m;
+  }
+
+
+
+  double
+  StaggeredStepper::convective_time_step_limit() const
+  {
+    double speed2 = 0;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        double m = 0;
+        for (std::size_t p = 0; p < velocity[c].size(); ++p)
+          if (interior[c][p])
+            m = std::max(m, std::abs(velocity[c][p]));
+        speed2 += m * m;
+      }
+    const auto h = parameters.spacing();
+    return convective_limit(std::min({h[0], h[1], h[2]}),
+                            std::sqrt(speed2),
+                            parameters.viscosity,
+                            reference_density);
+  }
+
+
+
+  FluidSolver::OutputFields
+  StaggeredStepper::output_fields() const
+  {
+    const auto &lower = cartesian_grid.lower_corner();
+    for (unsigned int c = 0; c < 3; ++c)
+      vertex_velocity[c].resize(vertices.size());
+    vertex_pressure.resize(vertices.size());
+    for (unsigned int k = 0; k < vertices.n_points(2); ++k)
+      for (unsigned int j = 0; j < vertices.n_points(1); ++j)
+        for (unsigned int i = 0; i < vertices.n_points(0); ++i)
+          {
+            const std::array<unsigned int, 3> v  = {{i, j, k}};
+            const std::size_t                 q  = vertices.index(i, j, k);
+            const std::array<int, 3>          vi = {{int(i), int(j), int(k)}};
+            // The mean of the eight cells around the vertex.
+            double p = 0;
+            for (unsigned int corner = 0; corner < 8; ++corner)
+              p += pressure[cell_index({{vi[0] - int(corner & 1),
+                                         vi[1] - int((corner >> 1) & 1),
+                                         vi[2] - int((corner >> 2) & 1)}})];
+            vertex_pressure[q] = p / 8.;
+            if (vertices.on_wall(v))
+              {
+                const auto u = parameters.imposed_velocity(
+                  {{lower[0] + i * vertices.spacing(0),
+                    lower[1] + j * vertices.spacing(1),
+                    lower[2] + k * vertices.spacing(2)}});
+                for (unsigned int c = 0; c < 3; ++c)
+                  vertex_velocity[c][q] = u[c];
+                continue;
+              }
+            // The mean of the four faces of component c around the
+            // vertex.
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                const unsigned int d = (c + 1) % 3, e = (c + 2) % 3;
+                double             sum = 0;
+                for (int b = 0; b < 2; ++b)
+                  for (int a = 0; a < 2; ++a)
+                    {
+                      std::array<int, 3> s;
+                      s[c] = vi[c];
+                      s[d] = vi[d] - a + offset[c][d];
+                      s[e] = vi[e] - b + offset[c][e];
+                      sum += velocity[c][wrapped(c, s)];
+                    }
+                vertex_velocity[c][q] = 0.25 * sum;
+              }
+          }
+    return {vertex_velocity, vertex_pressure, vertex_viscosity};
+  }
+
+
+
+  void
+  StaggeredStepper::save(Checkpoint &checkpoint) const
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      checkpoint.set("fluid.velocity_" + std::to_string(c), velocity[c]);
+    checkpoint.set("fluid.pressure", pressure);
+    checkpoint.set("fluid.density", vertex_density);
+    checkpoint.set("fluid.viscosity", vertex_viscosity);
+    checkpoint.set_scalar("fluid.time", current_time);
+  }
+
+
+
+  void
+  StaggeredStepper::load(const Checkpoint &checkpoint)
+  {
+    const auto take = [&](const std::string &name, std::vector<double> &field) {
+      const auto &v = checkpoint.get(name, field.size());
+      std::copy(v.begin(), v.end(), field.begin());
+    };
+    for (unsigned int c = 0; c < 3; ++c)
+      take("fluid.velocity_" + std::to_string(c), velocity[c]);
+    take("fluid.pressure", pressure);
+    take("fluid.density", vertex_density);
+    take("fluid.viscosity", vertex_viscosity);
+    current_time = checkpoint.get_scalar("fluid.time");
+    update_material();
+    fill_ghosts();
+  }
+
+
+
+  void
+  StaggeredStepper::set_material(const MaterialModel       &material,
+                                 const std::vector<double> &indicator)
+  {
+    AssertDimension(indicator.size(), vertices.size());
+    for (std::size_t q = 0; q < indicator.size(); ++q)
+      {
+        vertex_viscosity[q] = material.viscosity(indicator[q]);
+        vertex_density[q]   = material.density(indicator[q]);
+      }
+    update_material();
+  }
+
+
+
+  std::array<std::vector<double>, 3> &
+  StaggeredStepper::reset_force()
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      std::fill(force[c].begin(), force[c].end(), parameters.body_force[c]);
+    return force;
+  }
+
+
+
+  const std::array<std::vector<double>, 3> &
+  StaggeredStepper::velocity_field() const
+  {
+    return velocity;
+  }
+
+
+
+  const CartesianGrid &
+  StaggeredStepper::grid() const
+  {
+    return cartesian_grid;
+  }
+
+
+
+  const LatticeLayout &
+  StaggeredStepper::layout() const
+  {
+    return vertices;
+  }
+
+
+
+  const LatticeLayout &
+  StaggeredStepper::velocity_layout(const unsigned int c) const
+  {
+    return faces[c];
+  }
+
+
+
+  std::array<double, 3>
+  StaggeredStepper::velocity_origin(const unsigned int c) const
+  {
+    return origin[c];
+  }
+
+
+
+  double
+  StaggeredStepper::time() const
+  {
+    return current_time;
+  }
+
+
+
+  TimerOutput &
+  StaggeredStepper::timer()
+  {
+    return timer_output;
+  }
+} // namespace Capsule

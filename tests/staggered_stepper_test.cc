@@ -1,0 +1,331 @@
+// The staggered (marker-and-cell) projection step: exact and analytic
+// flows at their orders, the divergence after the projection at
+// round-off, variable viscosity, refused time steps.
+#include <capsule/base/input_error.h>
+#include <capsule/fluid/staggered_stepper.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace Capsule;
+
+namespace
+{
+  FluidParameters
+  staggered(FluidParameters p)
+  {
+    p.grid_arrangement = "staggered";
+    p.pressure_solver  = "finite difference FFT";
+    return p;
+  }
+
+  FluidParameters
+  shear_box(const unsigned int n)
+  {
+    FluidParameters p;
+    p.extent          = {{2., 2., 1.}};
+    p.n_cells         = {{n, n, n / 2}};
+    p.imposed_flow    = "simple shear";
+    p.reynolds_number = 1.;
+    p.time_step       = 1e-3;
+    return staggered(p);
+  }
+
+  /** Max over the faces off the walls of |u_c - exact_c(x)|. */
+  template <typename Exact>
+  double
+  max_error(const StaggeredStepper &fluid, const Exact &exact)
+  {
+    double error = 0;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        const auto &l = fluid.velocity_layout(c);
+        for (unsigned int k = 0; k < l.n_points(2); ++k)
+          for (unsigned int j = 0; j < l.n_points(1); ++j)
+            for (unsigned int i = 0; i < l.n_points(0); ++i)
+              if (!l.on_wall({{i, j, k}}))
+                error =
+                  std::max(error,
+                           std::abs(fluid.velocity[c][l.index(i, j, k)] -
+                                    exact(fluid.position(c, {{i, j, k}}))[c]));
+      }
+    return error;
+  }
+
+  /** Sets every face value (ghosts included) from @p field. */
+  template <typename Field>
+  void
+  set_velocity(StaggeredStepper &fluid, const Field &field)
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        const auto &l = fluid.velocity_layout(c);
+        for (unsigned int k = 0; k < l.n_points(2); ++k)
+          for (unsigned int j = 0; j < l.n_points(1); ++j)
+            for (unsigned int i = 0; i < l.n_points(0); ++i)
+              fluid.velocity[c][l.index(i, j, k)] =
+                field(fluid.position(c, {{i, j, k}}))[c];
+      }
+    fluid.fill_ghosts();
+  }
+} // namespace
+
+TEST(StaggeredStepper, SteadyLinearFlowsAreKeptToRoundOff)
+{
+  // Shear between walls in y (and in y and z), and planar extension with
+  // its Dirichlet faces: linear fields the discrete operators reproduce
+  // exactly. The extension's convection (exact for a linear field on the
+  // faces) is balanced by the pressure -rho (x^2 + y^2) / 2, whose face
+  // gradient is exact too; it starts from it (from p = 0 the first step's
+  // viscous sweep of the pressure increment leaves a transient near the
+  // Dirichlet faces, 1.5e-9 after 200 steps, that decays with the flow's
+  // slowest viscous mode).
+  struct Case
+  {
+    std::string flow, periodic;
+  };
+  for (const auto &c : std::vector<Case>{{"simple shear", "auto"},
+                                         {"simple shear", "x"},
+                                         {"planar extension", "auto"}})
+    {
+      FluidParameters p     = shear_box(16);
+      p.imposed_flow        = c.flow;
+      p.periodic_directions = c.periodic;
+      p.extent              = {{2., 2., 1.}};
+      StaggeredStepper fluid(MPI_COMM_WORLD, p);
+      const auto       exact = [&](const std::array<double, 3> &x) {
+        return p.imposed_velocity(x);
+      };
+      if (c.flow == "planar extension")
+        for (unsigned int k = 0; k < p.n_cells[2]; ++k)
+          for (unsigned int j = 0; j < p.n_cells[1]; ++j)
+            for (unsigned int i = 0; i < p.n_cells[0]; ++i)
+              {
+                const double x = -1. + (i + 0.5) * 2. / p.n_cells[0];
+                const double y = -1. + (j + 0.5) * 2. / p.n_cells[1];
+                fluid.pressure[i + p.n_cells[0] * (j + p.n_cells[1] * k)] =
+                  -0.5 * p.density() * (x * x + y * y);
+              }
+      for (unsigned int n = 0; n < 200; ++n)
+        {
+          fluid.step();
+          ASSERT_LT(fluid.max_divergence(), 1e-11) << c.flow << ", " << n;
+        }
+      EXPECT_LT(max_error(fluid, exact), 1e-12)
+        << c.flow << ", periodic " << c.periodic;
+    }
+}
+
+TEST(StaggeredStepper, StartUpCouetteConvergesAtSecondOrderInSpace)
+{
+  // Walls at y = -+1 set in motion with -+1 at t = 0 from rest:
+  // u = y - sum_n 2 (-1)^(n+1)/(n pi) sin(n pi y) exp(-nu n^2 pi^2 t).
+  std::vector<double> errors;
+  for (const unsigned int n : {8u, 16u, 32u})
+    {
+      FluidParameters p = shear_box(n);
+      p.n_cells         = {{8, n, 8}};
+      p.time_step       = 1e-4;
+      StaggeredStepper fluid(MPI_COMM_WORLD, p);
+      set_velocity(fluid, [](const std::array<double, 3> &) {
+        return std::array<double, 3>{{0., 0., 0.}};
+      });
+      while (fluid.time() < 0.05 - 1e-12)
+        fluid.step();
+      const double nu = p.viscosity / p.density();
+      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
+        double u = x[1];
+        for (unsigned int m = 1; m < 200; ++m)
+          u -= 2. * (m % 2 ? 1. : -1.) / (m * M_PI) *
+               std::sin(m * M_PI * x[1]) *
+               std::exp(-nu * m * m * M_PI * M_PI * fluid.time());
+        return std::array<double, 3>{{u, 0., 0.}};
+      }));
+      std::cout << "start-up Couette, n = " << n << ": max error "
+                << errors.back() << std::endl;
+    }
+  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+    EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+      << errors[k] << " -> " << errors[k + 1];
+}
+
+TEST(StaggeredStepper, TaylorGreenDecaysAtSecondOrderDivergenceFree)
+{
+  // u = sin x cos y, v = -cos x sin y in a periodic box of side 2 pi, an
+  // exact solution decaying as exp(-2 nu t); both pressure forms. The
+  // projection is exact: the divergence stays at round-off every step.
+  for (const std::string form : {"incremental", "non-incremental"})
+    {
+      std::vector<double> errors;
+      for (const unsigned int n : {8u, 16u, 32u})
+        {
+          FluidParameters p;
+          p.extent          = {{2 * M_PI, 2 * M_PI, 2 * M_PI}};
+          p.n_cells         = {{n, n, 8}};
+          p.imposed_flow    = "periodic box";
+          p.reynolds_number = 1.;
+          // Small enough that the first-order time error (2e-4 at 1e-3)
+          // stays below the 32-cell grid's spatial one.
+          p.time_step     = 2e-4;
+          p.pressure_form = form;
+          StaggeredStepper fluid(MPI_COMM_WORLD, staggered(p));
+          set_velocity(fluid, [](const std::array<double, 3> &x) {
+            return std::array<double, 3>{{std::sin(x[0]) * std::cos(x[1]),
+                                          -std::cos(x[0]) * std::sin(x[1]),
+                                          0.}};
+          });
+          double divergence = 0;
+          for (unsigned int step = 0; step < 500; ++step)
+            {
+              fluid.step();
+              divergence = std::max(divergence, fluid.max_divergence());
+            }
+          EXPECT_LT(divergence, 1e-12) << form << ", n = " << n;
+          const double decay =
+            std::exp(-2. * p.viscosity / p.density() * fluid.time());
+          errors.push_back(
+            max_error(fluid, [&](const std::array<double, 3> &x) {
+              return std::array<double, 3>{
+                {decay * std::sin(x[0]) * std::cos(x[1]),
+                 -decay * std::cos(x[0]) * std::sin(x[1]),
+                 0.}};
+            }));
+          std::cout << "Taylor-Green, " << form << ", n = " << n
+                    << ": max error " << errors.back() << ", max divergence "
+                    << divergence << std::endl;
+        }
+      for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+        EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+          << form << ": " << errors[k] << " -> " << errors[k + 1];
+    }
+}
+
+TEST(StaggeredStepper, ProjectionOfAnArbitraryForceIsDivergenceFree)
+{
+  // A localized force with a rotational and a gradient part (what a
+  // membrane spreads) in shear and in planar extension: the corrected
+  // velocity's cell fluxes cancel to round-off at every step.
+  for (const std::string flow : {"simple shear", "planar extension"})
+    {
+      FluidParameters p = shear_box(16);
+      p.imposed_flow    = flow;
+      p.n_cells         = {{16, 16, 12}};
+      StaggeredStepper fluid(MPI_COMM_WORLD, p);
+      double           moved = 0;
+      for (unsigned int n = 0; n < 20; ++n)
+        {
+          auto &force = fluid.reset_force();
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              const auto &l = fluid.velocity_layout(c);
+              for (unsigned int k = 0; k < l.n_points(2); ++k)
+                for (unsigned int j = 0; j < l.n_points(1); ++j)
+                  for (unsigned int i = 0; i < l.n_points(0); ++i)
+                    {
+                      const auto   x = fluid.position(c, {{i, j, k}});
+                      const double r2 =
+                        x[0] * x[0] + x[1] * x[1] + 4 * x[2] * x[2];
+                      force[c][l.index(i, j, k)] = 100. * std::exp(-8. * r2) *
+                                                   (x[c] + (c == 0 ? x[1] :
+                                                            c == 1 ? -x[0] :
+                                                                     0.));
+                    }
+            }
+          fluid.step();
+          EXPECT_LT(fluid.max_divergence(), 1e-11) << flow << ", step " << n;
+        }
+      for (const double u : fluid.velocity[2])
+        moved = std::max(moved, std::abs(u));
+      EXPECT_GT(moved, 1e-4) << flow; // the force did drive a flow
+    }
+}
+
+TEST(StaggeredStepper, TwoLayerCouetteWithViscosityJump)
+{
+  // mu1 for y < 0, mu2 for y > 0 between the shear walls: the steady
+  // piecewise-linear profile with mu1 u'_1 = mu2 u'_2, at first order (the
+  // jump is smeared over a cell by the vertex means).
+  const double mu1 = 1., mu2 = 4.;
+  const double slope1 = 2. / (1. + mu1 / mu2), slope2 = slope1 * mu1 / mu2;
+  std::vector<double> errors;
+  for (const unsigned int n : {8u, 16u, 32u})
+    {
+      FluidParameters p = shear_box(n);
+      p.n_cells         = {{8, n, 8}};
+      p.time_step       = 0.02;
+      StaggeredStepper fluid(MPI_COMM_SELF, p);
+      // Indicator 1 below y = 0 (1/2 on it), lambda = mu1 / mu2 inside.
+      const auto         &v = fluid.layout();
+      std::vector<double> indicator(v.size());
+      for (unsigned int k = 0; k < v.n_points(2); ++k)
+        for (unsigned int j = 0; j < v.n_points(1); ++j)
+          for (unsigned int i = 0; i < v.n_points(0); ++i)
+            indicator[v.index(i, j, k)] = 2 * j < n  ? 1. :
+                                          2 * j == n ? 0.5 :
+                                                       0.;
+      fluid.set_material(MaterialModel(mu2, p.density(), mu1 / mu2, 1.),
+                         indicator);
+      for (unsigned int step = 0; step < 400; ++step)
+        fluid.step();
+      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
+        const double y = x[1];
+        return std::array<double, 3>{
+          {y < 0 ? -1. + slope1 * (y + 1.) : 1. - slope2 * (1. - y), 0., 0.}};
+      }));
+      std::cout << "two-layer Couette, n = " << n << ": max error "
+                << errors.back() << std::endl;
+    }
+  EXPECT_LT(errors.back(), 0.03);
+  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+    EXPECT_GT(errors[k] / errors[k + 1], 1.6);
+}
+
+TEST(StaggeredStepper, ChannelFlowConvergesToPoiseuille)
+{
+  // Walls at rest at y = -+1, body force f in x: u = f (1 - y^2) / (2 mu).
+  // u sits half a cell off the walls; the ghost's linear reflection makes
+  // the steady discrete profile second-order accurate (not exact, as on
+  // the vertices).
+  std::vector<double> errors;
+  for (const unsigned int n : {8u, 16u, 32u})
+    {
+      FluidParameters p = shear_box(n);
+      p.n_cells         = {{8, n, 8}};
+      p.imposed_flow    = "channel";
+      p.body_force      = {{3., 0., 0.}};
+      p.time_step       = 0.05;
+      StaggeredStepper fluid(MPI_COMM_SELF, p);
+      for (unsigned int step = 0; step < 800; ++step)
+        fluid.step();
+      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
+        return std::array<double, 3>{
+          {3. * (1. - x[1] * x[1]) / (2. * p.viscosity), 0., 0.}};
+      }));
+      std::cout << "Poiseuille, n = " << n << ": max error " << errors.back()
+                << std::endl;
+    }
+  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+    EXPECT_GT(std::log2(errors[k] / errors[k + 1]), 1.8)
+      << errors[k] << " -> " << errors[k + 1];
+}
+
+TEST(StaggeredStepper, RefusesWhatItDoesNotImplement)
+{
+  FluidParameters p = shear_box(16);
+  p.time_step       = 10.;
+  EXPECT_THROW(StaggeredStepper(MPI_COMM_SELF, p), InputError);
+  for (const auto &[entry, value] :
+       std::vector<std::pair<std::string, std::string>>{{"viscous", "implicit"},
+                                                        {"pressure",
+                                                         "finite element"},
+                                                        {"form", "velocity"}})
+    {
+      FluidParameters q                  = shear_box(16);
+      (entry == "viscous"  ? q.viscous_solver :
+       entry == "pressure" ? q.pressure_solver :
+                             q.adi_form) = value;
+      EXPECT_THROW(q.check(), InputError) << entry;
+    }
+}
