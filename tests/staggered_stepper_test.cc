@@ -255,7 +255,7 @@ TEST(StaggeredStepper, TwoLayerCouetteWithViscosityJump)
       FluidParameters p = shear_box(n);
       p.n_cells         = {{8, n, 8}};
       p.time_step       = 0.02;
-      StaggeredStepper fluid(MPI_COMM_SELF, p);
+      StaggeredStepper fluid(MPI_COMM_WORLD, p);
       // Indicator 1 below y = 0 (1/2 on it), lambda = mu1 / mu2 inside.
       const auto         &v = fluid.layout();
       std::vector<double> indicator(v.size());

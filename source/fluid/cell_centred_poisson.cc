@@ -42,6 +42,9 @@ namespace Capsule
               (i == 0 && j == 0 && k == 0) ? 0. : 1. / (lambda * scaling);
           }
     // FFTW's row-major order: z is the slowest index of the lattice.
+    // FFTW_ESTIMATE, not MEASURE (2 ms faster per solve at 64 x 64 x 32):
+    // a measured plan may differ between ranks and runs, and every rank
+    // must compute the same replicated field to the last bit.
     const int n0 = cells.n_points(2), n1 = cells.n_points(1),
               n2 = cells.n_points(0);
     forward      = fftw_plan_r2r_3d(n0,

@@ -75,6 +75,9 @@ namespace Capsule
     const auto  periodic = parameters.periodic();
     const auto  h        = parameters.spacing();
     const auto &lower    = cartesian_grid.lower_corner();
+    slabs.reserve(3);
+    for (unsigned int c = 0; c < 3; ++c)
+      slabs.emplace_back(faces[c], communicator);
     for (unsigned int c = 0; c < 3; ++c)
       for (unsigned int d = 0; d < 3; ++d)
         {
@@ -156,6 +159,7 @@ namespace Capsule
     line_lower.resize(longest);
     line_diag.resize(longest);
     line_upper.resize(longest);
+    line_rhs.resize(longest);
     update_material();
     fill_ghosts();
   }
@@ -262,6 +266,99 @@ namespace Capsule
                     }
               }
       }
+    uniform_material =
+      std::all_of(vertex_density.begin(),
+                  vertex_density.end(),
+                  [&](const double r) { return r == vertex_density[0]; }) &&
+      std::all_of(vertex_viscosity.begin(),
+                  vertex_viscosity.end(),
+                  [&](const double m) { return m == vertex_viscosity[0]; });
+    if (uniform_material)
+      for (unsigned int c = 0; c < 3; ++c)
+        for (unsigned int d = 0; d < 3; ++d)
+          factorize(c, d);
+  }
+
+
+
+  void
+  StaggeredStepper::factorize(const unsigned int c, const unsigned int d)
+  {
+    const LatticeLayout &f  = faces[c];
+    LineFactors         &lu = line_factors[c][d];
+    lu.periodic             = f.is_periodic(d);
+    const unsigned int m    = lu.periodic ? f.n_points(d) : f.n_points(d) - 2;
+    const double       h    = f.spacing(d);
+    const double       a    = (d == c ? 2. : 1.) * parameters.time_step *
+                     vertex_viscosity[0] / (vertex_density[0] * h * h);
+    std::vector<double> diag(m, 1. + 2. * a), upper(m, -a);
+    lu.lower.assign(m, -a);
+    if (offset[c][d] == 1) // ghosts: minus the mirror's increment
+      {
+        diag[0] += a;
+        diag[m - 1] += a;
+      }
+    // A cyclic matrix is T + u v^T, u = (gamma, 0.., alpha), v = (1, 0..,
+    // beta / gamma), gamma = -diag_0: factor T and keep T^-1 u.
+    const double alpha = -a, beta = -a, gamma = -diag[0];
+    if (lu.periodic)
+      {
+        diag[0] -= gamma;
+        diag[m - 1] -= alpha * beta / gamma;
+      }
+    lu.pivot.resize(m);
+    lu.c_prime.resize(m);
+    for (unsigned int r = 0; r < m; ++r)
+      {
+        const double denominator =
+          diag[r] - (r > 0 ? lu.lower[r] * lu.c_prime[r - 1] : 0.);
+        lu.pivot[r]   = 1. / denominator;
+        lu.c_prime[r] = upper[r] * lu.pivot[r];
+      }
+    if (!lu.periodic)
+      return;
+    lu.periodic = false; // solve() below is the plain substitution
+    lu.correction.assign(m, 0.);
+    lu.correction[0]     = gamma;
+    lu.correction[m - 1] = alpha;
+    lu.solve(lu.correction.data(), 1, 1);
+    lu.periodic = true;
+    lu.ratio    = beta / gamma;
+    lu.inverse_denominator =
+      1. / (1. + lu.correction[0] + lu.ratio * lu.correction[m - 1]);
+  }
+
+
+
+  void
+  StaggeredStepper::LineFactors::solve(double           *x,
+                                       const std::size_t stride,
+                                       const std::size_t count) const
+  {
+    const unsigned int m = pivot.size();
+    for (std::size_t b = 0; b < count; ++b)
+      x[b] *= pivot[0];
+    for (unsigned int r = 1; r < m; ++r)
+      {
+        double *row = x + r * stride, *previous = row - stride;
+        for (std::size_t b = 0; b < count; ++b)
+          row[b] = (row[b] - lower[r] * previous[b]) * pivot[r];
+      }
+    for (unsigned int r = m - 1; r-- > 0;)
+      {
+        double *row = x + r * stride, *next = row + stride;
+        for (std::size_t b = 0; b < count; ++b)
+          row[b] -= c_prime[r] * next[b];
+      }
+    if (!periodic)
+      return;
+    const double *last = x + std::size_t(m - 1) * stride;
+    for (std::size_t b = 0; b < count; ++b)
+      {
+        const double factor = (x[b] + ratio * last[b]) * inverse_denominator;
+        for (unsigned int r = 0; r < m; ++r)
+          x[r * stride + b] -= factor * correction[r];
+      }
   }
 
 
@@ -290,7 +387,7 @@ namespace Capsule
         const LatticeLayout &f  = faces[c];
         const auto          &uc = u[c];
         auto                &r  = increment[c];
-        for (unsigned int k = 0; k < f.n_points(2); ++k)
+        for (unsigned int k = slabs[c].k_begin; k < slabs[c].k_end; ++k)
           for (unsigned int j = 0; j < f.n_points(1); ++j)
             for (unsigned int i = 0; i < f.n_points(0); ++i)
               {
@@ -354,6 +451,7 @@ namespace Capsule
                           const double       dt)
   {
     const LatticeLayout &f        = faces[c];
+    const LatticeSlabs  &slab     = slabs[c];
     const bool           periodic = f.is_periodic(d);
     const bool           ghost    = offset[c][d] == 1;
     const unsigned int   begin    = periodic ? 0 : 1;
@@ -362,21 +460,46 @@ namespace Capsule
     const double         h      = f.spacing(d);
     const double         factor = (d == c ? 2. : 1.) * dt / (h * h);
     auto                &r      = increment[c];
-    // The lines along d side by side: entry l of line b at l * batch + b
-    // (x: one line at a time; y: the lines of one z plane; z: all lines).
-    const std::size_t batch = d == 0 ? 1 : f.stride(d);
-    const std::size_t block = batch * f.n_points(d);
-    for (std::size_t o = 0; o < f.size() / block; ++o)
+    // The lines along d side by side in blocks: row l of line b at
+    // l * stride + b from the block's start. x: one line per block (line
+    // o = j + n_y k); y: the lines of the z plane o; z: one block, its
+    // lines (i, j) at b = i + n_x j. This rank's lines: its k-slab for x
+    // and y, its j-slab for z.
+    const std::size_t stride  = d == 0 ? 1 : f.stride(d);
+    const std::size_t block   = stride * f.n_points(d);
+    std::size_t       o_begin = 0, o_end = 1, b_begin = 0, b_end = stride;
+    if (d == 0)
       {
-        // x: line o; y: the z plane o; z: everything.
-        const std::size_t base = o * block;
-        if (d == 0 && !interior[c][base + begin])
-          continue;
+        o_begin = std::size_t(slab.k_begin) * f.n_points(1);
+        o_end   = std::size_t(slab.k_end) * f.n_points(1);
+      }
+    else if (d == 1)
+      {
+        o_begin = slab.k_begin;
+        o_end   = slab.k_end;
+      }
+    else
+      {
+        b_begin = std::size_t(slab.j_begin) * f.n_points(0);
+        b_end   = std::size_t(slab.j_end) * f.n_points(0);
+      }
+    const std::size_t count = b_end - b_begin;
+    for (std::size_t o = o_begin; o < o_end; ++o)
+      {
+        const std::size_t first = o * block + begin * stride + b_begin;
+        if (uniform_material)
+          {
+            // Every line has the same factors; the lines through walls or
+            // ghosts hold a zero increment, which the solve keeps.
+            line_factors[c][d].solve(&r[first], stride, count);
+            continue;
+          }
         for (unsigned int l = 0; l < m; ++l)
-          for (std::size_t b = 0; b < batch; ++b)
+          for (std::size_t b = 0; b < count; ++b)
             {
-              const std::size_t p = base + (begin + l) * batch + b;
-              const std::size_t q = l * batch + b;
+              const std::size_t p = first + l * stride + b;
+              const std::size_t q = l * count + b;
+              line_rhs[q]         = r[p];
               if (!interior[c][p])
                 {
                   line_lower[q] = line_upper[q] = 0.;
@@ -395,21 +518,23 @@ namespace Capsule
                              (ghost && l == 0 ? a_minus : 0.) +
                              (ghost && l + 1 == m ? a_plus : 0.);
             }
-        double *x = &r[base + begin * batch];
         if (periodic)
           tridiagonal.solve_periodic_batch(line_lower.data(),
                                            line_diag.data(),
                                            line_upper.data(),
-                                           x,
+                                           line_rhs.data(),
                                            m,
-                                           batch);
+                                           count);
         else
           tridiagonal.solve_batch(line_lower.data(),
                                   line_diag.data(),
                                   line_upper.data(),
-                                  x,
+                                  line_rhs.data(),
                                   m,
-                                  batch);
+                                  count);
+        for (unsigned int l = 0; l < m; ++l)
+          for (std::size_t b = 0; b < count; ++b)
+            r[first + l * stride + b] = line_rhs[l * count + b];
       }
   }
 
@@ -444,13 +569,18 @@ namespace Capsule
     {
       TimerOutput::Scope scope(timer_output, "predictor (explicit terms)");
       predictor(dt);
+      for (unsigned int c = 0; c < 3; ++c)
+        slabs[c].share_k_slab(increment[c].data());
     }
     {
       TimerOutput::Scope scope(timer_output, "viscous (implicit part)");
       for (unsigned int c = 0; c < 3; ++c)
         {
-          for (const unsigned int d : {2u, 1u, 0u})
-            sweep(c, d, dt);
+          sweep(c, 2, dt);
+          slabs[c].share_j_slab(increment[c].data());
+          sweep(c, 1, dt);
+          sweep(c, 0, dt);
+          slabs[c].share_k_slab(increment[c].data());
           // u* = u^n + increment; wall faces and ghosts keep u^n.
           auto &u_star = increment[c];
           for (std::size_t p = 0; p < u_star.size(); ++p)

@@ -7,6 +7,7 @@
 #include <capsule/fluid/fluid_parameters.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/lattice_slabs.h>
 #include <capsule/fluid/tridiagonal_solver.h>
 
 #include <deal.II/base/timer.h>
@@ -42,8 +43,11 @@ namespace Capsule
    * vertex values of set_material(). As on the collocated grid the
    * pressure operator uses the reference density rho_c.
    *
-   * Every rank computes the whole grid (no decomposition yet): 2 ranks give
-   * the serial result bit for bit.
+   * Every rank holds the whole grid. The predictor and the sweeps are split
+   * into slabs of whole grid lines per rank (LatticeSlabs) and shared after
+   * each; the FFT pressure solve runs whole on every rank. A line's
+   * arithmetic does not depend on the rank, so 2 ranks give the serial
+   * result bit for bit.
    */
   class StaggeredStepper : public FluidSolver
   {
@@ -140,6 +144,24 @@ namespace Capsule
       std::array<std::vector<long>, 3> axis;
     };
 
+    /**
+     * The LU factors of one line system of a sweep (inverse pivots, c'),
+     * and for a cyclic line the Sherman-Morrison correction: with uniform
+     * rho and mu every line of a component and direction has the same
+     * matrix, so one set serves all of them, without divisions in the step.
+     */
+    struct LineFactors
+    {
+      std::vector<double> lower, pivot, c_prime, correction;
+      double              ratio = 0, inverse_denominator = 0;
+      bool                periodic = false;
+
+      /** x = A^-1 x for @p count interleaved lines, row r of line b at
+       * r stride + b. */
+      void
+      solve(double *x, std::size_t stride, std::size_t count) const;
+    };
+
     /** A ghost point, its interior mirror and the wall value between. */
     struct Ghost
     {
@@ -159,9 +181,13 @@ namespace Capsule
     compute_divergence(const std::array<std::vector<double>, 3> &u);
 
     /** rho on the faces and mu on the cells and edges from the vertex
-     * fields. */
+     * fields; the line factors if they are uniform. */
     void
     update_material();
+
+    /** #line_factors[c][d] for uniform rho and mu. */
+    void
+    factorize(unsigned int c, unsigned int d);
 
     /** Index in velocity_layout(@p c) of storage coordinates @p s, wrapped
      * in periodic directions. */
@@ -191,6 +217,9 @@ namespace Capsule
     std::array<std::array<int, 3>, 3>    offset;
     std::array<std::array<double, 3>, 3> origin;
     std::array<std::vector<Ghost>, 3>    ghosts;
+    /** Per component: the rank's k-slab (predictor, x and y sweeps) and
+     * j-slab (z sweep), shared after each. */
+    std::vector<LatticeSlabs> slabs;
     /** cross[c][d][m], d != c: from the faces of c to those of d on the
      * edges around a face of c; m = 0: edge above along d, cell after
      * along c; 1: above, before; 2: below, after; 3: below, before. */
@@ -211,6 +240,9 @@ namespace Capsule
      * mu_flux[c][d] at the point where the flux of u_c in direction d
      * leaves point p upwards (the cell above for d = c, the edge for
      * d != c). */
+    /** rho and mu constant in space: the sweeps use #line_factors. */
+    bool                                              uniform_material = true;
+    std::array<std::array<LineFactors, 3>, 3>         line_factors;
     std::vector<double>                               vertex_density;
     std::vector<double>                               vertex_viscosity;
     std::array<std::vector<double>, 3>                face_density;
@@ -218,9 +250,9 @@ namespace Capsule
 
     std::array<std::vector<double>, 3> increment;
     std::vector<double>                divergence, phi;
-    /** The tridiagonal coefficients of the sweeps: one line (x) or a
-     * batch of interleaved lines (y, z). */
-    std::vector<double> line_lower, line_diag, line_upper;
+    /** The tridiagonal systems of a block of interleaved lines (sweeps
+     * with variable rho or mu). */
+    std::vector<double> line_lower, line_diag, line_upper, line_rhs;
 
     /** Output on the vertices, filled by output_fields(). */
     mutable std::array<std::vector<double>, 3> vertex_velocity;
