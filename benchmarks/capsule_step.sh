@@ -2,7 +2,8 @@
 # Times the whole front-tracking step (membrane force, spreading, fluid,
 # interpolation, advance) at the paper's resolution: 96x96x48 grid, 2562
 # membrane nodes, gamma_dot dt = 5e-4, NH epsilon = 0.3, for each pressure
-# solver, serial and mpirun -np 2. Writes doc/benchmarks/capsule_step.md.
+# solver on the collocated grid and on the staggered one, serial and
+# mpirun -np 2. Writes doc/benchmarks/capsule_step.md.
 # Usage: benchmarks/capsule_step.sh [STEPS]   (default 40)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,15 +27,18 @@ tmp="$out.partial"
   echo "Goals: well under 0.3 s with the Trilinos finite-element pressure, under"
   echo "0.05 s with the fastest option; the 2008 paper: 3.5 s."
   echo
-  echo "| pressure | preconditioner | ranks | s / step | predictor | viscous (ADI) | pressure + correction | coupling |"
-  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+  echo "| grid | pressure | preconditioner | ranks | s / step | predictor | viscous (ADI) | pressure + correction | coupling |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 } > "$tmp"
 # The seconds per step of a breakdown line of summary.txt.
 section() { awk -v s="$1" 'index($0, "  " s) == 1 {print $(NF-3)}' "$work/out/summary.txt"; }
-for solver in "finite difference FFT/AMG" "finite difference/AMG" "finite element/AMG" \
-              "finite element/FFT"; do
-  pressure=${solver%/*}
-  preconditioner=${solver#*/}
+for solver in "collocated/finite difference FFT/AMG" "collocated/finite difference/AMG" \
+              "collocated/finite element/AMG" "collocated/finite element/FFT" \
+              "staggered/finite difference FFT/AMG"; do
+  grid=${solver%%/*}
+  rest=${solver#*/}
+  pressure=${rest%/*}
+  preconditioner=${rest#*/}
   for np in 1 2; do
     cat > "$work/case.prm" <<PRM
 set Problem       = capsule in flow
@@ -50,6 +54,7 @@ subsection Fluid
   set End time        = $(python3 -c "print($steps * 5e-4)")
   set Pressure solver = $pressure
   set Pressure preconditioner = $preconditioner
+  set Grid arrangement = $grid
 end
 subsection Front tracking
   set Membrane output interval = 0
@@ -64,7 +69,7 @@ PRM
     t=$(awk '/^time per step/ {print $4}' "$work/out/summary.txt")
     coupling=$(awk '/^  (membrane force|kernel weights|interpolation|indicator)/ \
                     {s += $(NF-3)} END {printf "%.4f", s}' "$work/out/summary.txt")
-    echo "| $pressure | $preconditioner | $np | $t | $(section predictor) | $(section viscous) | $(section pressure) | $coupling |" | tee -a "$tmp"
+    echo "| $grid | $pressure | $preconditioner | $np | $t | $(section predictor) | $(section viscous) | $(section pressure) | $coupling |" | tee -a "$tmp"
   done
 done
 rm -rf "$work"

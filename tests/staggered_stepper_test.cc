@@ -242,6 +242,65 @@ TEST(StaggeredStepper, ProjectionOfAnArbitraryForceIsDivergenceFree)
     }
 }
 
+TEST(StaggeredStepper, CgAndFftPressureAgreeToSolverTolerance)
+{
+  // The same forced shear flow with the direct FFT solve and with CG + ML
+  // AMG at a relative tolerance of 1e-10: the velocities agree to the
+  // tolerance, and the CG leaves a divergence of the same order.
+  std::array<std::vector<double>, 3> fft_velocity;
+  for (const std::string solver :
+       {"finite difference FFT", "finite difference"})
+    {
+      FluidParameters p    = shear_box(16);
+      p.n_cells            = {{16, 16, 12}};
+      p.pressure_solver    = solver;
+      p.pressure_tolerance = 1e-10;
+      StaggeredStepper fluid(MPI_COMM_WORLD, p);
+      unsigned int     iterations = 0;
+      double           divergence = 0;
+      for (unsigned int n = 0; n < 10; ++n)
+        {
+          auto &force = fluid.reset_force();
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              const auto &l = fluid.velocity_layout(c);
+              for (unsigned int k = 0; k < l.n_points(2); ++k)
+                for (unsigned int j = 0; j < l.n_points(1); ++j)
+                  for (unsigned int i = 0; i < l.n_points(0); ++i)
+                    {
+                      const auto x = fluid.position(c, {{i, j, k}});
+                      force[c][l.index(i, j, k)] =
+                        100. * std::exp(-8. * (x[0] * x[0] + x[1] * x[1])) *
+                        x[c];
+                    }
+            }
+          iterations = std::max(iterations, fluid.step().pressure_iterations);
+          divergence = std::max(divergence, fluid.max_divergence());
+        }
+      if (solver == "finite difference FFT")
+        {
+          fft_velocity = fluid.velocity;
+          EXPECT_EQ(iterations, 0u);
+          continue;
+        }
+      EXPECT_GT(iterations, 0u);
+      EXPECT_LT(divergence, 1e-8);
+      double difference = 0, size = 0;
+      for (unsigned int c = 0; c < 3; ++c)
+        for (std::size_t q = 0; q < fft_velocity[c].size(); ++q)
+          {
+            difference =
+              std::max(difference,
+                       std::abs(fluid.velocity[c][q] - fft_velocity[c][q]));
+            size = std::max(size, std::abs(fft_velocity[c][q]));
+          }
+      std::cout << "CG + AMG: " << iterations << " iterations, max |div u| "
+                << divergence << ", max velocity difference " << difference
+                << " of " << size << std::endl;
+      EXPECT_LT(difference, 1e-8 * size);
+    }
+}
+
 TEST(StaggeredStepper, TwoLayerCouetteWithViscosityJump)
 {
   // mu1 for y < 0, mu2 for y > 0 between the shear walls: the steady

@@ -91,10 +91,11 @@ namespace Capsule
                       "of the cells and p at their centres; the projection "
                       "is exact (div u = 0 to round-off) and each force and "
                       "velocity component is spread and interpolated on its "
-                      "own faces. staggered needs 'Viscous solver = ADI', "
-                      "'ADI form = increment' and 'Pressure solver = finite "
-                      "difference FFT' (the cell-centred Poisson solved by "
-                      "FFT and cosine transforms).",
+                      "own faces. staggered needs 'Viscous solver = ADI' "
+                      "and 'ADI form = increment'; its cell-centred Poisson "
+                      "equation is solved by 'Pressure solver = finite "
+                      "difference FFT' (FFT and cosine transforms, direct) "
+                      "or 'finite difference' (CG with ML AMG).",
                       Patterns::Selection("collocated|staggered"));
     prm.add_parameter("Viscous solver",
                       viscous_solver,
@@ -131,7 +132,11 @@ namespace Capsule
                       "transform in x; needs z periodic; the fast path), or "
                       "finite element (Q1 stiffness, weak divergence, "
                       "lumped-mass gradient; CG with ML AMG or the FFT "
-                      "inverse, see Pressure preconditioner).",
+                      "inverse, see Pressure preconditioner). On the "
+                      "staggered grid ('Grid arrangement') the first two "
+                      "solve its cell-centred 7-point operator, by CG with "
+                      "ML AMG or directly by FFT and cosine transforms (any "
+                      "periodicity).",
                       Patterns::Selection("finite difference|finite "
                                           "difference FFT|finite element"));
     prm.add_parameter("Pressure form",
@@ -231,7 +236,13 @@ namespace Capsule
         };
         needs("Viscous solver", viscous_solver, "ADI");
         needs("ADI form", adi_form, "increment");
-        needs("Pressure solver", pressure_solver, "finite difference FFT");
+        if (pressure_solver == "finite element")
+          throw InputError(ParameterReader::entry_error(
+            "Fluid",
+            "Pressure solver",
+            "is 'finite element'; 'Grid arrangement = staggered' needs "
+            "'finite difference FFT' (direct) or 'finite difference' (CG "
+            "with ML AMG) for its cell-centred pressure."));
       }
     if (pressure_preconditioner == "FFT" && !p[2])
       throw InputError(ParameterReader::entry_error(

@@ -65,7 +65,10 @@ namespace Capsule
     , faces{{face_layout(0, parameters),
              face_layout(1, parameters),
              face_layout(2, parameters)}}
-    , poisson(cells)
+    , poisson(CellCentredPoisson::create(parameters.pressure_solver,
+                                         cells,
+                                         communicator,
+                                         parameters.pressure_tolerance))
     , tridiagonal(std::max({faces[0].size(), faces[1].size(), faces[2].size()}))
     , timer_output(communicator,
                    std::cout,
@@ -566,6 +569,7 @@ namespace Capsule
   {
     const double dt          = parameters.time_step;
     const bool   incremental = parameters.pressure_form == "incremental";
+    SolveReport  solve;
     {
       TimerOutput::Scope scope(timer_output, "predictor (explicit terms)");
       predictor(dt);
@@ -593,7 +597,16 @@ namespace Capsule
       const double scale = -reference_density / dt;
       for (std::size_t q = 0; q < phi.size(); ++q)
         phi[q] = scale * divergence[q];
-      poisson.solve(phi);
+      try
+        {
+          solve = poisson->solve(phi);
+        }
+      catch (const dealii::ExceptionBase &)
+        {
+          throw std::runtime_error("the pressure solve did not converge (t = " +
+                                   std::to_string(current_time + dt) +
+                                   "); try a smaller time step.");
+        }
       const double factor = dt / reference_density;
       for (unsigned int c = 0; c < 3; ++c)
         {
@@ -631,7 +644,7 @@ namespace Capsule
       fill_ghosts();
     }
     current_time += dt;
-    return {0, 0.};
+    return {solve.iterations, solve.residual};
   }
 
 

@@ -2,48 +2,41 @@
 #define capsule_fluid_cell_centred_poisson_h
 
 #include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/pressure_projection.h>
 
+#include <deal.II/base/mpi.h>
+
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace Capsule
 {
   /**
-   * The direct solve of the staggered grid's pressure Poisson equation,
-   * -Lap_h phi = f, with the cell-centred 7-point Laplacian: periodic
-   * directions wrap, walls are Neumann (the mirror ghost phi_{-1} = phi_0,
-   * which is what a divergence of corrected velocities with fixed wall
-   * normal components gives). That operator is diagonal in the real
-   * Fourier basis of a periodic direction and in the cosine basis
-   * cos(pi k (i + 1/2) / n) of a wall direction, so one three-dimensional
-   * real-to-real FFTW transform (R2HC or REDFT10 per direction), a division
-   * by the eigenvalues and the inverse transform solve it exactly, in
-   * O(N log N) and without iterations. The constant mode, the null space,
-   * is set to zero.
+   * The staggered grid's pressure Poisson equation -Lap_h phi = f on the
+   * cells, with the cell-centred 7-point Laplacian: periodic directions
+   * wrap, walls are Neumann (the mirror phi_{-1} = phi_0, which is what the
+   * divergence of face gradients with fixed wall normal velocities gives).
+   * Fields are whole cell arrays (LatticeLayout order) on every rank; phi
+   * is returned mean-free.
    */
   class CellCentredPoisson
   {
   public:
-    /** @p cells: one point per cell, n per direction. */
-    explicit CellCentredPoisson(const LatticeLayout &cells);
+    virtual ~CellCentredPoisson() = default;
 
-    ~CellCentredPoisson();
+    /** 'finite difference FFT': the direct CellCentredFftPoisson;
+     * 'finite difference': CellCentredCgPoisson (CG + ML AMG, relative
+     * tolerance @p tolerance). */
+    static std::unique_ptr<CellCentredPoisson>
+    create(const std::string   &solver,
+           const LatticeLayout &cells,
+           MPI_Comm             communicator,
+           double               tolerance);
 
-    CellCentredPoisson(const CellCentredPoisson &) = delete;
-    CellCentredPoisson &
-    operator=(const CellCentredPoisson &) = delete;
-
-    /** Overwrites @p field (f on entry, its mean ignored) with the
-     * mean-free phi. */
-    void
-    solve(std::vector<double> &field);
-
-  private:
-    /** 1 / (sum of the 1D eigenvalues) per transformed entry, divided by
-     * the transforms' scaling; 0 for the constant mode. */
-    std::vector<double> inverse_eigenvalue;
-    std::vector<double> buffer;
-    void               *forward  = nullptr;
-    void               *backward = nullptr;
+    /** Overwrites @p field (f on entry, its mean ignored) with phi. */
+    virtual SolveReport
+    solve(std::vector<double> &field) = 0;
   };
 } // namespace Capsule
 

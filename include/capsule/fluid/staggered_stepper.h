@@ -230,7 +230,7 @@ namespace Capsule
     /** 1 at the points a step updates (not a wall face, not a ghost). */
     std::array<std::vector<unsigned char>, 3> interior;
 
-    CellCentredPoisson  poisson;
+    std::unique_ptr<CellCentredPoisson> poisson;
     TridiagonalSolver   tridiagonal;
     dealii::TimerOutput timer_output;
     double              current_time = 0;
