@@ -695,6 +695,12 @@ namespace Capsule
                  "about the centre; run longer)\n";
     const unsigned int segment_steps = n_steps_done - earlier_steps;
     summary << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
+            << "\ngrid                   "
+            << parameters.fluid.grid_arrangement << ", max |div u| "
+            << fluid_solver->max_divergence()
+            << " after the last projection"
+            << "\nviscous number         " << parameters.fluid.viscous_number()
+            << "   (nu dt / h^2; the ADI's time-step error grows with it)"
             << "\nsteps                  " << n_steps_done
             << "\ntime per step          "
             << (earlier_wall_time + clock.wall_time()) /
