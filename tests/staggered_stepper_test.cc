@@ -54,10 +54,13 @@ namespace
     return error;
   }
 
-  /** Sets every face value (ghosts included) from @p field. */
+  /** Sets every face value of @p target (ghosts included) to @p field at
+   * its position. */
   template <typename Field>
   void
-  set_velocity(StaggeredStepper &fluid, const Field &field)
+  sample(const StaggeredStepper             &fluid,
+         std::array<std::vector<double>, 3> &target,
+         const Field                        &field)
   {
     for (unsigned int c = 0; c < 3; ++c)
       {
@@ -65,9 +68,16 @@ namespace
         for (unsigned int k = 0; k < l.n_points(2); ++k)
           for (unsigned int j = 0; j < l.n_points(1); ++j)
             for (unsigned int i = 0; i < l.n_points(0); ++i)
-              fluid.velocity[c][l.index(i, j, k)] =
+              target[c][l.index(i, j, k)] =
                 field(fluid.position(c, {{i, j, k}}))[c];
       }
+  }
+
+  template <typename Field>
+  void
+  set_velocity(StaggeredStepper &fluid, const Field &field)
+  {
+    sample(fluid, fluid.velocity, field);
     fluid.fill_ghosts();
   }
 } // namespace
@@ -216,23 +226,15 @@ TEST(StaggeredStepper, ProjectionOfAnArbitraryForceIsDivergenceFree)
       double           moved = 0;
       for (unsigned int n = 0; n < 20; ++n)
         {
-          auto &force = fluid.reset_force();
-          for (unsigned int c = 0; c < 3; ++c)
-            {
-              const auto &l = fluid.velocity_layout(c);
-              for (unsigned int k = 0; k < l.n_points(2); ++k)
-                for (unsigned int j = 0; j < l.n_points(1); ++j)
-                  for (unsigned int i = 0; i < l.n_points(0); ++i)
-                    {
-                      const auto   x = fluid.position(c, {{i, j, k}});
-                      const double r2 =
-                        x[0] * x[0] + x[1] * x[1] + 4 * x[2] * x[2];
-                      force[c][l.index(i, j, k)] = 100. * std::exp(-8. * r2) *
-                                                   (x[c] + (c == 0 ? x[1] :
-                                                            c == 1 ? -x[0] :
-                                                                     0.));
-                    }
-            }
+          sample(fluid,
+                 fluid.reset_force(),
+                 [](const std::array<double, 3> &x) {
+                   const double r2 =
+                     x[0] * x[0] + x[1] * x[1] + 4 * x[2] * x[2];
+                   const double g = 100. * std::exp(-8. * r2);
+                   return std::array<double, 3>{
+                     {g * (x[0] + x[1]), g * (x[1] - x[0]), g * x[2]}};
+                 });
           fluid.step();
           EXPECT_LT(fluid.max_divergence(), 1e-11) << flow << ", step " << n;
         }
@@ -260,20 +262,13 @@ TEST(StaggeredStepper, CgAndFftPressureAgreeToSolverTolerance)
       double           divergence = 0;
       for (unsigned int n = 0; n < 10; ++n)
         {
-          auto &force = fluid.reset_force();
-          for (unsigned int c = 0; c < 3; ++c)
-            {
-              const auto &l = fluid.velocity_layout(c);
-              for (unsigned int k = 0; k < l.n_points(2); ++k)
-                for (unsigned int j = 0; j < l.n_points(1); ++j)
-                  for (unsigned int i = 0; i < l.n_points(0); ++i)
-                    {
-                      const auto x = fluid.position(c, {{i, j, k}});
-                      force[c][l.index(i, j, k)] =
-                        100. * std::exp(-8. * (x[0] * x[0] + x[1] * x[1])) *
-                        x[c];
-                    }
-            }
+          sample(fluid,
+                 fluid.reset_force(),
+                 [](const std::array<double, 3> &x) {
+                   const double g =
+                     100. * std::exp(-8. * (x[0] * x[0] + x[1] * x[1]));
+                   return std::array<double, 3>{{g * x[0], g * x[1], g * x[2]}};
+                 });
           iterations = std::max(iterations, fluid.step().pressure_iterations);
           divergence = std::max(divergence, fluid.max_divergence());
         }
