@@ -199,6 +199,29 @@ TEST(Parameters, EveryEntryReachesTheRun)
   EXPECT_TRUE(contains(result.out, "16 x 16 x 8 (staggered)")) << result.out;
 }
 
+TEST(Parameters, PapersAdiFormWarnsAtLargeViscousNumber)
+{
+  // nu dt / h^2 = 10 * 0.05 / 0.625^2 = 1.28 with the paper's ADI form:
+  // the log says that its splitting error grows with it; the delta form
+  // at the same step does not warn.
+  for (const std::string form : {"velocity", "increment"})
+    {
+      const auto file = scratch("adi_" + form + ".prm");
+      std::ofstream(file) << "set Output folder = "
+                          << scratch("adi_" + form + ".out").string() << "\n"
+                          << "subsection Fluid\n  set Cells = 16, 16, 8\n"
+                          << "  set Time step = 0.05\n"
+                          << "  set ADI form = " << form << "\nend\n"
+                          << "subsection Membrane\n  set Icosphere level = 1\n"
+                          << "end\n";
+      const Result result = run({"--overwrite", "--steps", "1", file.string()});
+      EXPECT_EQ(result.code, 0) << result.err;
+      EXPECT_EQ(contains(result.out, "Warning: 'ADI form = velocity'"),
+                form == "velocity")
+        << result.out;
+    }
+}
+
 TEST(Parameters, MissingFilesAreNamed)
 {
   const Result no_prm = run({"/nonexistent/case.prm"});

@@ -522,6 +522,14 @@ namespace Capsule
         << f.pressure_solver << ", viscous " << f.viscous_solver
         << (f.viscous_solver == "ADI" ? " (" + f.adi_form + " form)" : "")
         << ", kernel " << parameters.front_tracking.kernel << "\n";
+    if (f.viscous_solver == "ADI" && f.adi_form == "velocity" &&
+        f.viscous_number() > 1.)
+      log << "Warning: 'ADI form = velocity' (the paper's eq. 19) at nu dt/h^2 "
+          << f.viscous_number()
+          << " > 1: its steady splitting error grows with nu dt/h^2 and "
+             "raised D_xy by 0.7% at 0.8 and 1.8% at 3.3 in the measurements "
+             "of doc/validation_small_deformation.md; 'ADI form = increment' "
+             "has none.\n";
 
     const unsigned int n_steps =
       static_cast<unsigned int>(std::ceil(f.end_time / f.time_step - 1e-9));
@@ -695,9 +703,8 @@ namespace Capsule
                  "about the centre; run longer)\n";
     const unsigned int segment_steps = n_steps_done - earlier_steps;
     summary << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
-            << "\ngrid                   "
-            << parameters.fluid.grid_arrangement << ", max |div u| "
-            << fluid_solver->max_divergence()
+            << "\ngrid                   " << parameters.fluid.grid_arrangement
+            << ", max |div u| " << fluid_solver->max_divergence()
             << " after the last projection"
             << "\nviscous number         " << parameters.fluid.viscous_number()
             << "   (nu dt / h^2; the ADI's time-step error grows with it)"
