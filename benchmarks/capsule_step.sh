@@ -62,9 +62,9 @@ subsection Front tracking
 end
 PRM
     if [ "$np" = 1 ]; then
-      "$exe" "$work/case.prm" > "$work/log"
+      "$exe" --overwrite "$work/case.prm" > "$work/log"
     else
-      mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" "$work/case.prm" > "$work/log"
+      mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" --overwrite "$work/case.prm" > "$work/log"
     fi
     t=$(awk '/^time per step/ {print $4}' "$work/out/summary.txt")
     coupling=$(awk '/^  (membrane force|kernel weights|interpolation|indicator)/ \
