@@ -26,15 +26,15 @@ main(int argc, char **argv)
       return 2;
     }
   Capsule::FluidParameters p;
-  p.n_cells                = {{unsigned(std::stoi(argv[1])),
-                               unsigned(std::stoi(argv[2])),
-                               unsigned(std::stoi(argv[3]))}};
-  p.pressure_solver        = argv[4];
-  p.viscous_solver         = argv[5];
-  const unsigned int steps = std::stoi(argv[6]);
+  p.n_cells                 = {{unsigned(std::stoi(argv[1])),
+                                unsigned(std::stoi(argv[2])),
+                                unsigned(std::stoi(argv[3]))}};
+  p.pressure_solver         = argv[4];
+  p.viscous_solver          = argv[5];
+  const unsigned int steps  = std::stoi(argv[6]);
   p.pressure_preconditioner = argc == 8 ? argv[7] : "AMG";
-  p.reynolds_number        = 0.1;
-  p.time_step              = 5e-4;
+  p.reynolds_number         = 0.1;
+  p.time_step               = 5e-4;
 
   dealii::Timer              setup;
   Capsule::ProjectionStepper fluid(MPI_COMM_WORLD, p);
@@ -68,9 +68,12 @@ main(int argc, char **argv)
         fluid.timer().get_summary_data(dealii::TimerOutput::total_wall_time);
       std::cout << std::fixed << std::setprecision(4) << "| " << argv[1] << "x"
                 << argv[2] << "x" << argv[3] << " | " << argv[4]
-                << (p.pressure_preconditioner == "FFT" ? " (FFT precond.)" : "")
-                << " | " << argv[5] << " | " << n_ranks << " | " << setup.wall_time()
-                << " | " << timer.wall_time() / steps;
+                << (p.pressure_preconditioner ==
+                        Capsule::PressurePreconditioner::fft ?
+                      " (FFT precond.)" :
+                      "")
+                << " | " << argv[5] << " | " << n_ranks << " | "
+                << setup.wall_time() << " | " << timer.wall_time() / steps;
       for (const char *section : {"predictor (explicit terms)",
                                   "viscous (implicit part)",
                                   "pressure and correction"})

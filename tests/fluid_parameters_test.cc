@@ -123,3 +123,46 @@ TEST(FluidParameters, FftPreconditionerOnlyForPeriodicFiniteElement)
                      "set Pressure preconditioner = FFT"),
             "");
 }
+
+TEST(FluidParameters, OptionsAreEnumsReadOnceFromTheirNames)
+{
+  // Every name of the pattern reads back to its own value, and a file's
+  // entry arrives as the enum.
+  for (const auto &[value, name] : option_names(PressureSolver{}))
+    {
+      const Option<PressureSolver> option(name);
+      EXPECT_EQ(static_cast<PressureSolver>(option), value) << name;
+      EXPECT_EQ(option.name(), name);
+    }
+  EXPECT_EQ(Option<PressureSolver>::selection(),
+            "finite difference|finite difference FFT|finite element");
+
+  dealii::ParameterHandler prm;
+  FluidParameters          p;
+  p.add_parameters(prm);
+  prm.parse_input_from_string("subsection Fluid\n"
+                              "  set Grid arrangement = staggered\n"
+                              "  set Pressure solver = finite difference FFT\n"
+                              "  set Imposed flow = planar extension\n"
+                              "end\n");
+  EXPECT_EQ(p.grid_arrangement, GridArrangement::staggered);
+  EXPECT_EQ(p.pressure_solver, PressureSolver::finite_difference_fft);
+  EXPECT_EQ(p.imposed_flow, ImposedFlow::planar_extension);
+  EXPECT_EQ(p.viscous_solver, ViscousSolver::adi); // the default
+
+  // A name set in code is checked as a file's would be.
+  try
+    {
+      p.viscous_solver = "Crank-Nicolson";
+      ADD_FAILURE() << "an unknown name was accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find(
+                  "<Crank-Nicolson> is not one of: ADI|implicit|implicit "
+                  "finite element"),
+                std::string::npos)
+        << e.what();
+    }
+  EXPECT_EQ(p.viscous_solver, ViscousSolver::adi);
+}

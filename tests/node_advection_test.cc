@@ -51,5 +51,5 @@ TEST(NodeAdvection, ConvergenceOrders)
 
 TEST(NodeAdvection, UnknownSchemeIsRefused)
 {
-  EXPECT_THROW(NodeAdvection("Runge-Kutta 4"), std::invalid_argument);
+  EXPECT_THROW(NodeAdvection("Runge-Kutta 4"), InputError);
 }

@@ -370,16 +370,19 @@ TEST(StaggeredStepper, RefusesWhatItDoesNotImplement)
   FluidParameters p = shear_box(16);
   p.time_step       = 10.;
   EXPECT_THROW(StaggeredStepper(MPI_COMM_SELF, p), InputError);
-  for (const auto &[entry, value] :
-       std::vector<std::pair<std::string, std::string>>{{"viscous", "implicit"},
-                                                        {"pressure",
-                                                         "finite element"},
-                                                        {"form", "velocity"}})
+  const std::vector<std::pair<std::string, void (*)(FluidParameters &)>>
+    changes = {
+      {"viscous",
+       [](FluidParameters &q) { q.viscous_solver = ViscousSolver::implicit; }},
+      {"pressure",
+       [](FluidParameters &q) {
+         q.pressure_solver = PressureSolver::finite_element;
+       }},
+      {"form", [](FluidParameters &q) { q.adi_form = AdiForm::velocity; }}};
+  for (const auto &[entry, change] : changes)
     {
-      FluidParameters q                  = shear_box(16);
-      (entry == "viscous"  ? q.viscous_solver :
-       entry == "pressure" ? q.pressure_solver :
-                             q.adi_form) = value;
+      FluidParameters q = shear_box(16);
+      change(q);
       EXPECT_THROW(q.check(), InputError) << entry;
     }
 }

@@ -8,15 +8,18 @@
 namespace Capsule
 {
   std::unique_ptr<Kernel>
-  Kernel::create(const std::string &name)
+  Kernel::create(const Option<KernelType> &type)
   {
-    if (name == "cosine")
-      return std::make_unique<CosineKernel>();
-    if (name == "peskin 4-point")
-      return std::make_unique<PeskinKernel>();
-    if (name == "linear")
-      return std::make_unique<LinearKernel>();
-    throw std::logic_error("Kernel::create: <" + name +
-                           "> is in the parameter pattern but not here.");
+    switch (type)
+      {
+        case KernelType::cosine:
+          return std::make_unique<CosineKernel>();
+        case KernelType::peskin_4_point:
+          return std::make_unique<PeskinKernel>();
+        case KernelType::linear:
+          return std::make_unique<LinearKernel>();
+      }
+    throw std::logic_error("Kernel::create: no kernel for <" + type.name() +
+                           ">.");
   }
 } // namespace Capsule

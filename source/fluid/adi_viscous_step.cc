@@ -37,7 +37,7 @@ namespace Capsule
         const auto        shape = block_shape(layout, d);
         const std::size_t lines = shape[0] * shape[1];
         const std::size_t size  = lines * n_unknowns(layout, d);
-        largest                 = std::max(largest, shape[0] * layout.n_points(d));
+        largest = std::max(largest, shape[0] * layout.n_points(d));
         for (const bool own : {false, true})
           {
             Factors &f = factors[2 * d + own];
@@ -66,8 +66,9 @@ namespace Capsule
     for (auto &f : factors)
       std::fill(f.ready.begin(), f.ready.end(), 0);
     const std::size_t n = layout.size();
-    uniform = std::all_of(rho, rho + n, [&](double v) { return v == rho[0]; }) &&
-              std::all_of(mu, mu + n, [&](double v) { return v == mu[0]; });
+    uniform =
+      std::all_of(rho, rho + n, [&](double v) { return v == rho[0]; }) &&
+      std::all_of(mu, mu + n, [&](double v) { return v == mu[0]; });
   }
 
 
@@ -93,10 +94,10 @@ namespace Capsule
                         const unsigned int slab_end)
   {
     assert(density && viscosity);
-    const unsigned int d   = direction;
-    const bool         own = component == d;
-    Factors           &f   = factors[2 * d + own];
-    std::array<unsigned int, 3> lo = {{0, 0, 0}}, hi;
+    const unsigned int          d   = direction;
+    const bool                  own = component == d;
+    Factors                    &f   = factors[2 * d + own];
+    std::array<unsigned int, 3> lo  = {{0, 0, 0}}, hi;
     for (unsigned int c = 0; c < 3; ++c)
       hi[c] = layout.n_points(c);
     lo[slab_direction] = slab_begin;
@@ -139,9 +140,10 @@ namespace Capsule
     const std::size_t  stride   = layout.stride(d);
     const bool         periodic = layout.is_periodic(d);
     const unsigned int first    = periodic ? 0 : 1;
-    const double factor = (own ? 2. : 1.) / (layout.spacing(d) * layout.spacing(d));
-    const std::size_t s    = block.id * m * nb; // the block's factors
-    const std::size_t line = block.id * nb;     // its first line
+    const double       factor =
+      (own ? 2. : 1.) / (layout.spacing(d) * layout.spacing(d));
+    const std::size_t s     = block.id * m * nb; // the block's factors
+    const std::size_t line  = block.id * nb;     // its first line
     double *const     lower = f.lower.data() + s;
     // The diagonal and upper entries first, overwritten by the factors.
     double *const diag  = f.inverse_diagonal.data() + s;
@@ -158,19 +160,20 @@ namespace Capsule
         const std::size_t  rp  = block.base + stride * ip;
         for (std::size_t b = 0; b < nb; ++b)
           {
-            const double mu_i     = viscosity[row + b];
-            const double a_lo     = 0.5 * (mu_i + viscosity[rm + b]) * factor;
-            const double a_hi     = 0.5 * (mu_i + viscosity[rp + b]) * factor;
-            lower[r * nb + b]     = -a_lo;
-            upper[r * nb + b]     = -a_hi;
-            diag[r * nb + b]      = density[row + b] * inv_dt + a_lo + a_hi;
+            const double mu_i = viscosity[row + b];
+            const double a_lo = 0.5 * (mu_i + viscosity[rm + b]) * factor;
+            const double a_hi = 0.5 * (mu_i + viscosity[rp + b]) * factor;
+            lower[r * nb + b] = -a_lo;
+            upper[r * nb + b] = -a_hi;
+            diag[r * nb + b]  = density[row + b] * inv_dt + a_lo + a_hi;
           }
       }
     const std::size_t last = std::size_t(m - 1) * nb;
     for (std::size_t b = 0; b < nb; ++b)
       if (periodic)
         {
-          // A = T + u v^T, u = (gamma, 0, ..., alpha), v = (1, ..., beta/gamma).
+          // A = T + u v^T, u = (gamma, 0, ..., alpha), v = (1, ...,
+          // beta/gamma).
           const double alpha = upper[last + b], beta = lower[b];
           const double gamma = -diag[b];
           diag[b] -= gamma;
@@ -194,8 +197,8 @@ namespace Capsule
       for (std::size_t b = 0; b < nb; ++b)
         {
           const std::size_t o = r * nb + b;
-          diag[o]  = 1. / (diag[o] - lower[o] * upper[o - nb]);
-          upper[o] = upper[o] * diag[o];
+          diag[o]             = 1. / (diag[o] - lower[o] * upper[o - nb]);
+          upper[o]            = upper[o] * diag[o];
         }
     if (!periodic)
       return;
@@ -237,19 +240,19 @@ namespace Capsule
                         const Block       &block,
                         double            *u)
   {
-    const Factors     &f        = factors[2 * d + own];
-    const unsigned int n        = layout.n_points(d);
-    const unsigned int m        = n_unknowns(layout, d);
-    const std::size_t  nb       = block_shape(layout, d)[0];
-    const std::size_t  stride   = layout.stride(d);
-    const bool         periodic = layout.is_periodic(d);
-    const unsigned int first    = periodic ? 0 : 1;
-    const std::size_t  s        = block.id * m * nb;
-    const std::size_t  line     = block.id * nb;
-    const double *const lower = f.lower.data() + s;
-    const double *const pivot = f.inverse_diagonal.data() + s;
-    const double *const cp    = f.c_prime.data() + s;
-    double *const       x     = block_x.data();
+    const Factors      &f        = factors[2 * d + own];
+    const unsigned int  n        = layout.n_points(d);
+    const unsigned int  m        = n_unknowns(layout, d);
+    const std::size_t   nb       = block_shape(layout, d)[0];
+    const std::size_t   stride   = layout.stride(d);
+    const bool          periodic = layout.is_periodic(d);
+    const unsigned int  first    = periodic ? 0 : 1;
+    const std::size_t   s        = block.id * m * nb;
+    const std::size_t   line     = block.id * nb;
+    const double *const lower    = f.lower.data() + s;
+    const double *const pivot    = f.inverse_diagonal.data() + s;
+    const double *const cp       = f.c_prime.data() + s;
+    double *const       x        = block_x.data();
 
     // Uniform density: one mass factor, one array less to stream.
     const double mass = density[0] * inv_dt;

@@ -5,12 +5,12 @@
 namespace Capsule
 {
   std::unique_ptr<CellCentredPoisson>
-  CellCentredPoisson::create(const std::string   &solver,
+  CellCentredPoisson::create(const PressureSolver solver,
                              const LatticeLayout &cells,
                              const MPI_Comm       communicator,
                              const double         tolerance)
   {
-    if (solver == "finite difference")
+    if (solver == PressureSolver::finite_difference)
       return std::make_unique<CellCentredCgPoisson>(cells,
                                                     communicator,
                                                     tolerance);

@@ -27,8 +27,8 @@ namespace Capsule
       throw InputError("parameter <Pressure solver> in subsection <Fluid>: "
                        "the FFT solve needs a box periodic in z.");
     const double hx = layout.spacing(0), hy = layout.spacing(1),
-                 hz = layout.spacing(2);
-    const bool   y_periodic = layout.is_periodic(1);
+                 hz       = layout.spacing(2);
+    const bool y_periodic = layout.is_periodic(1);
     // Per wave number: the eigenvalues of the 1D operators in x and z,
     // stiffness s and mass m (finite difference: s = second difference,
     // m = 1), at the angle theta = 2 pi k / n of a periodic direction or
@@ -136,9 +136,9 @@ namespace Capsule
       }
     // Walls in x: a cosine transform (DCT-I) of every x line in place, then
     // a real transform along z of every (i, j) line into the spectrum.
-    const int          n_x  = int(nx);
+    const int           n_x  = int(nx);
     const fftw_r2r_kind kind = FFTW_REDFT00;
-    cosine_plan = fftw_plan_many_r2r(1,
+    cosine_plan              = fftw_plan_many_r2r(1,
                                      &n_x,
                                      int(ny * nz),
                                      real_buffer.data(),
@@ -151,18 +151,20 @@ namespace Capsule
                                      int(nx),
                                      &kind,
                                      FFTW_ESTIMATE);
-    fftw_iodim z_forward   = {int(nz), int(nx * ny), int(nkx)};
-    fftw_iodim z_backward  = {int(nz), int(nkx), int(nx * ny)};
-    fftw_iodim lines_in[2] = {{int(nx), 1, 1}, {int(ny), int(nx), int(nkz * nkx)}};
-    fftw_iodim lines_out[2] = {{int(nx), 1, 1}, {int(ny), int(nkz * nkx), int(nx)}};
-    forward_plan  = fftw_plan_guru_dft_r2c(1,
+    fftw_iodim z_forward     = {int(nz), int(nx * ny), int(nkx)};
+    fftw_iodim z_backward    = {int(nz), int(nkx), int(nx * ny)};
+    fftw_iodim lines_in[2]   = {{int(nx), 1, 1},
+                                {int(ny), int(nx), int(nkz * nkx)}};
+    fftw_iodim lines_out[2]  = {{int(nx), 1, 1},
+                                {int(ny), int(nkz * nkx), int(nx)}};
+    forward_plan             = fftw_plan_guru_dft_r2c(1,
                                           &z_forward,
                                           2,
                                           lines_in,
                                           real_buffer.data(),
                                           complex_data,
                                           FFTW_ESTIMATE);
-    backward_plan = fftw_plan_guru_dft_c2r(1,
+    backward_plan            = fftw_plan_guru_dft_c2r(1,
                                            &z_backward,
                                            2,
                                            lines_out,
@@ -244,8 +246,7 @@ namespace Capsule
         double f_sum = 0, weight = 0;
         for (unsigned int j = 0; j < ny; ++j)
           {
-            const double w =
-              (!periodic && (j == 0 || j + 1 == ny)) ? 0.5 : 1.;
+            const double w = (!periodic && (j == 0 || j + 1 == ny)) ? 0.5 : 1.;
             f_sum += w * x[std::size_t(j) * batch];
             weight += w;
           }

@@ -51,12 +51,12 @@ namespace Capsule
         b.reinit(owned, owned, pattern, comm);
     lumped_mass.reinit(owned, comm);
 
-    const QGauss<3>    quadrature(2);
-    FEValues<3>        fe_values(dofs.get_fe(),
+    const QGauss<3>                   quadrature(2);
+    FEValues<3>                       fe_values(dofs.get_fe(),
                           quadrature,
                           update_values | update_gradients | update_JxW_values);
-    const unsigned int n = dofs.get_fe().n_dofs_per_cell();
-    FullMatrix<double> cell_k(n, n);
+    const unsigned int                n = dofs.get_fe().n_dofs_per_cell();
+    FullMatrix<double>                cell_k(n, n);
     std::array<FullMatrix<double>, 3> cell_b;
     for (auto &b : cell_b)
       b.reinit(n, n);

@@ -14,10 +14,10 @@ namespace Capsule
   using namespace dealii;
 
   FiniteElementViscousStep::FiniteElementViscousStep(
-    const DoFHandler<3>                 &dofs,
-    const AffineConstraints<double>     &constraints,
+    const DoFHandler<3>                &dofs,
+    const AffineConstraints<double>    &constraints,
     const std::set<types::boundary_id> &walls,
-    const MPI_Comm                       comm)
+    const MPI_Comm                      comm)
     : dofs(dofs)
     , constraints(constraints)
   {
@@ -75,8 +75,7 @@ namespace Capsule
         cell_a[c].reinit(n, n);
         cell_k[c].reinit(n, n);
       }
-    std::vector<double>                  rho_q(quadrature.size()),
-      mu_q(quadrature.size());
+    std::vector<double> rho_q(quadrature.size()), mu_q(quadrature.size());
     std::vector<types::global_dof_index> indices(n);
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -98,9 +97,9 @@ namespace Capsule
                     cell_a[c](i, i) += m / dt;
                   for (unsigned int j = 0; j < n; ++j)
                     {
-                      const auto &gi = fe_values.shape_grad(i, q);
-                      const auto &gj = fe_values.shape_grad(j, q);
-                      const double k = mu_q[q] * (gi * gj) * w;
+                      const auto  &gi = fe_values.shape_grad(i, q);
+                      const auto  &gj = fe_values.shape_grad(j, q);
+                      const double k  = mu_q[q] * (gi * gj) * w;
                       for (unsigned int c = 0; c < 3; ++c)
                         cell_k[c](i, j) += k + mu_q[q] * gi[c] * gj[c] * w;
                     }

@@ -35,9 +35,7 @@ namespace Capsule
                       "'Body force'. periodic box: periodic in every "
                       "direction, no walls, fluid at rest unless driven. The "
                       "initial velocity is the imposed flow (zero for the "
-                      "channel and the periodic box).",
-                      Patterns::Selection(
-                        "simple shear|planar extension|channel|periodic box"));
+                      "channel and the periodic box).");
     prm.add_parameter("Periodic directions",
                       periodic_directions,
                       "auto: as the imposed flow implies (simple shear and "
@@ -95,8 +93,7 @@ namespace Capsule
                       "and 'ADI form = increment'; its cell-centred Poisson "
                       "equation is solved by 'Pressure solver = finite "
                       "difference FFT' (FFT and cosine transforms, direct) "
-                      "or 'finite difference' (CG with ML AMG).",
-                      Patterns::Selection("collocated|staggered"));
+                      "or 'finite difference' (CG with ML AMG).");
     prm.add_parameter("Viscous solver",
                       viscous_solver,
                       "Implicit part of the viscous term: ADI (three "
@@ -105,9 +102,7 @@ namespace Capsule
                       "solve per component on an assembled matrix), or "
                       "implicit finite element (its Q1 weak form, 27-point "
                       "here, the one that also serves meshes with hanging "
-                      "nodes).",
-                      Patterns::Selection("ADI|implicit|implicit finite "
-                                          "element"));
+                      "nodes).");
     prm.add_parameter("ADI form",
                       adi_form,
                       "What the ADI sweeps solve for. increment: the "
@@ -120,8 +115,7 @@ namespace Capsule
                       "its steady state carries a splitting error of order "
                       "nu dt / h^2 (measured in "
                       "doc/validation_small_deformation.md), kept for "
-                      "comparison.",
-                      Patterns::Selection("increment|velocity"));
+                      "comparison.");
     prm.add_parameter("Pressure solver",
                       pressure_solver,
                       "Discretization of the pressure projection, on the grid "
@@ -136,9 +130,7 @@ namespace Capsule
                       "staggered grid ('Grid arrangement') the first two "
                       "solve its cell-centred 7-point operator, by CG with "
                       "ML AMG or directly by FFT and cosine transforms (any "
-                      "periodicity).",
-                      Patterns::Selection("finite difference|finite "
-                                          "difference FFT|finite element"));
+                      "periodicity).");
     prm.add_parameter("Pressure form",
                       pressure_form,
                       "non-incremental: the projection solves for the whole "
@@ -148,8 +140,7 @@ namespace Capsule
                       "p^n / rho(x) and the projection solves for the "
                       "increment (van Kan), so the steady state has the exact "
                       "pressure and is discretely divergence-free, and the "
-                      "density field enters the pressure term.",
-                      Patterns::Selection("non-incremental|incremental"));
+                      "density field enters the pressure term.");
     prm.add_parameter("Pressure preconditioner",
                       pressure_preconditioner,
                       "Preconditioner of the finite element pressure CG: AMG "
@@ -157,8 +148,7 @@ namespace Capsule
                       "the Q1 operator on the uniform lattice by FFT in z and "
                       "FFT or cosine transform in x: 3-6 CG steps instead of "
                       "10-20 AMG steps; needs z periodic). The finite "
-                      "difference CG uses AMG.",
-                      Patterns::Selection("AMG|FFT"));
+                      "difference CG uses AMG.");
     prm.add_parameter("Pressure tolerance",
                       pressure_tolerance,
                       "Relative residual reduction of the pressure CG solve "
@@ -197,30 +187,32 @@ namespace Capsule
                                        std::string("cannot make ") + "xyz"[d] +
                                          " periodic: " + why + "."));
     };
-    if (imposed_flow == "simple shear" || imposed_flow == "channel")
+    if (imposed_flow == ImposedFlow::simple_shear ||
+        imposed_flow == ImposedFlow::channel)
       wall_needed(1,
                   "the walls of the shear flow and the channel are at "
                   "y = +-L_y/2");
-    if (imposed_flow == "planar extension")
+    if (imposed_flow == ImposedFlow::planar_extension)
       {
         wall_needed(0, "planar extension prescribes u on the x faces");
         wall_needed(1, "planar extension prescribes u on the y faces");
       }
-    if (pressure_solver == "finite difference FFT" && !p[2] &&
-        grid_arrangement == "collocated")
+    if (pressure_solver == PressureSolver::finite_difference_fft && !p[2] &&
+        grid_arrangement == GridArrangement::collocated)
       throw InputError(ParameterReader::entry_error(
         "Fluid",
         "Pressure solver",
         "'finite difference FFT' needs z periodic ('Periodic "
         "directions'); use 'finite difference' or 'finite element'."));
-    if (pressure_preconditioner == "FFT" && pressure_solver != "finite element")
+    if (pressure_preconditioner == PressurePreconditioner::fft &&
+        pressure_solver != PressureSolver::finite_element)
       throw InputError(ParameterReader::entry_error(
         "Fluid",
         "Pressure preconditioner",
         "FFT serves 'Pressure solver = finite element'; for the finite "
         "difference operator choose 'finite difference FFT', its direct "
         "solve."));
-    if (grid_arrangement == "staggered")
+    if (grid_arrangement == GridArrangement::staggered)
       {
         const auto needs = [](const char        *entry,
                               const std::string &value,
@@ -234,9 +226,9 @@ namespace Capsule
                 "' (the other choices are the collocated grid's, kept for "
                 "comparison there)."));
         };
-        needs("Viscous solver", viscous_solver, "ADI");
-        needs("ADI form", adi_form, "increment");
-        if (pressure_solver == "finite element")
+        needs("Viscous solver", viscous_solver.name(), "ADI");
+        needs("ADI form", adi_form.name(), "increment");
+        if (pressure_solver == PressureSolver::finite_element)
           throw InputError(ParameterReader::entry_error(
             "Fluid",
             "Pressure solver",
@@ -244,7 +236,7 @@ namespace Capsule
             "'finite difference FFT' (direct) or 'finite difference' (CG "
             "with ML AMG) for its cell-centred pressure."));
       }
-    if (pressure_preconditioner == "FFT" && !p[2])
+    if (pressure_preconditioner == PressurePreconditioner::fft && !p[2])
       throw InputError(ParameterReader::entry_error(
         "Fluid",
         "Pressure preconditioner",
@@ -274,10 +266,16 @@ namespace Capsule
           }
         return p;
       }
-    if (imposed_flow == "planar extension")
-      return {{false, false, true}};
-    if (imposed_flow == "periodic box")
-      return {{true, true, true}};
+    switch (imposed_flow)
+      {
+        case ImposedFlow::planar_extension:
+          return {{false, false, true}};
+        case ImposedFlow::periodic_box:
+          return {{true, true, true}};
+        case ImposedFlow::simple_shear:
+        case ImposedFlow::channel:
+          break;
+      }
     return {{true, false, true}};
   }
 
@@ -295,10 +293,16 @@ namespace Capsule
   FluidParameters::imposed_velocity(const std::array<double, 3> &x) const
   {
     const double g = shear_rate;
-    if (imposed_flow == "simple shear")
-      return {{g * x[1], 0., 0.}};
-    if (imposed_flow == "planar extension")
-      return {{g * x[0], -g * x[1], 0.}};
+    switch (imposed_flow)
+      {
+        case ImposedFlow::simple_shear:
+          return {{g * x[1], 0., 0.}};
+        case ImposedFlow::planar_extension:
+          return {{g * x[0], -g * x[1], 0.}};
+        case ImposedFlow::channel:
+        case ImposedFlow::periodic_box:
+          break;
+      }
     return {{0., 0., 0.}};
   }
 

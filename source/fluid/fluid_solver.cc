@@ -10,12 +10,36 @@
 
 namespace Capsule
 {
+  FluidSolver::FluidSolver(MPI_Comm communicator, dealii::TimerOutput *timer)
+    : own_timer(timer != nullptr ? nullptr :
+                                   std::make_unique<dealii::TimerOutput>(
+                                     communicator,
+                                     std::cout,
+                                     dealii::TimerOutput::never,
+                                     dealii::TimerOutput::wall_times))
+    , timer_output(timer != nullptr ? *timer : *own_timer)
+  {}
+
+
+
   std::unique_ptr<FluidSolver>
-  FluidSolver::create(MPI_Comm communicator, const FluidParameters &parameters)
+  FluidSolver::create(MPI_Comm               communicator,
+                      const FluidParameters &parameters,
+                      dealii::TimerOutput   *timer)
   {
-    if (parameters.grid_arrangement == "staggered")
-      return std::make_unique<StaggeredStepper>(communicator, parameters);
-    return std::make_unique<ProjectionStepper>(communicator, parameters);
+    if (parameters.grid_arrangement == GridArrangement::staggered)
+      return std::make_unique<StaggeredStepper>(communicator,
+                                                parameters,
+                                                timer);
+    return std::make_unique<ProjectionStepper>(communicator, parameters, timer);
+  }
+
+
+
+  dealii::TimerOutput &
+  FluidSolver::timer()
+  {
+    return timer_output;
   }
 
 

@@ -8,22 +8,29 @@
 namespace Capsule
 {
   std::unique_ptr<PressureProjection>
-  PressureProjection::create(const std::string   &name,
-                             const CartesianGrid &grid,
-                             const LatticeLayout &layout,
-                             const double         relative_tolerance,
-                             const bool           fft_preconditioner)
+  PressureProjection::create(const Option<PressureSolver> &solver,
+                             const CartesianGrid          &grid,
+                             const LatticeLayout          &layout,
+                             const double                  relative_tolerance,
+                             const bool                    fft_preconditioner)
   {
-    if (name == "finite difference" || name == "finite difference FFT")
-      return std::make_unique<FiniteDifferenceProjection>(
-        grid, layout, relative_tolerance, name == "finite difference FFT");
-    if (name == "finite element")
-      return std::make_unique<FiniteElementProjection>(grid,
-                                                       layout,
-                                                       relative_tolerance,
-                                                       fft_preconditioner);
-    throw std::logic_error("PressureProjection::create: <" + name +
-                           "> is in the parameter pattern but not here.");
+    switch (solver)
+      {
+        case PressureSolver::finite_difference:
+        case PressureSolver::finite_difference_fft:
+          return std::make_unique<FiniteDifferenceProjection>(
+            grid,
+            layout,
+            relative_tolerance,
+            solver == PressureSolver::finite_difference_fft);
+        case PressureSolver::finite_element:
+          return std::make_unique<FiniteElementProjection>(grid,
+                                                           layout,
+                                                           relative_tolerance,
+                                                           fft_preconditioner);
+      }
+    throw std::logic_error("PressureProjection::create: no projection for <" +
+                           solver.name() + ">.");
   }
 
 

@@ -19,8 +19,10 @@ namespace Capsule
 
 
   ProjectionStepper::ProjectionStepper(MPI_Comm               communicator,
-                                       const FluidParameters &parameters)
-    : communicator(communicator)
+                                       const FluidParameters &parameters,
+                                       dealii::TimerOutput   *timer)
+    : FluidSolver(communicator, timer)
+    , communicator(communicator)
     , parameters(checked_time_step(parameters))
     , reference_density(parameters.density())
     , cartesian_grid(communicator,
@@ -35,11 +37,8 @@ namespace Capsule
                                    cartesian_grid,
                                    lattice,
                                    parameters.pressure_tolerance,
-                                   parameters.pressure_preconditioner == "FFT"))
-    , timer_output(communicator,
-                   std::cout,
-                   TimerOutput::never,
-                   TimerOutput::wall_times)
+                                   parameters.pressure_preconditioner ==
+                                     PressurePreconditioner::fft))
   {
     const std::size_t n = lattice.size();
     for (unsigned int c = 0; c < 3; ++c)
@@ -49,7 +48,7 @@ namespace Capsule
         force[c].assign(n, parameters.body_force[c]);
       }
     pressure.assign(n, 0.);
-    if (parameters.pressure_form == "incremental")
+    if (parameters.pressure_form == PressureForm::incremental)
       pressure_increment.assign(n, 0.);
     density.assign(n, reference_density);
     viscosity.assign(n, parameters.viscosity);
@@ -75,7 +74,7 @@ namespace Capsule
     viscous->set_material(parameters.time_step,
                           density.data(),
                           viscosity.data());
-    if (parameters.pressure_form == "incremental")
+    if (parameters.pressure_form == PressureForm::incremental)
       {
         inverse_density.resize(density.size());
         for (std::size_t p = 0; p < density.size(); ++p)
@@ -348,14 +347,6 @@ namespace Capsule
   ProjectionStepper::grid() const
   {
     return cartesian_grid;
-  }
-
-
-
-  TimerOutput &
-  ProjectionStepper::timer()
-  {
-    return timer_output;
   }
 
 

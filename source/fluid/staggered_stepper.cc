@@ -50,8 +50,10 @@ namespace Capsule
 
 
   StaggeredStepper::StaggeredStepper(MPI_Comm               communicator,
-                                     const FluidParameters &parameters)
-    : communicator(communicator)
+                                     const FluidParameters &parameters,
+                                     dealii::TimerOutput   *timer)
+    : FluidSolver(communicator, timer)
+    , communicator(communicator)
     , parameters(checked_time_step(parameters))
     , reference_density(parameters.density())
     , cartesian_grid(communicator,
@@ -70,10 +72,6 @@ namespace Capsule
                                          communicator,
                                          parameters.pressure_tolerance))
     , tridiagonal(std::max({faces[0].size(), faces[1].size(), faces[2].size()}))
-    , timer_output(communicator,
-                   std::cout,
-                   TimerOutput::never,
-                   TimerOutput::wall_times)
   {
     const auto  periodic = parameters.periodic();
     const auto  h        = parameters.spacing();
@@ -379,8 +377,9 @@ namespace Capsule
   void
   StaggeredStepper::predictor(const double dt)
   {
-    const auto &u           = velocity;
-    const bool  incremental = parameters.pressure_form == "incremental";
+    const auto &u = velocity;
+    const bool  incremental =
+      parameters.pressure_form == PressureForm::incremental;
     std::array<double, 3> inv_h;
     for (unsigned int d = 0; d < 3; ++d)
       inv_h[d] = 1. / cells.spacing(d);
@@ -567,9 +566,10 @@ namespace Capsule
   FluidSolver::StepReport
   StaggeredStepper::step()
   {
-    const double dt          = parameters.time_step;
-    const bool   incremental = parameters.pressure_form == "incremental";
-    SolveReport  solve;
+    const double dt = parameters.time_step;
+    const bool   incremental =
+      parameters.pressure_form == PressureForm::incremental;
+    SolveReport solve;
     {
       TimerOutput::Scope scope(timer_output, "predictor (explicit terms)");
       predictor(dt);
@@ -837,13 +837,5 @@ namespace Capsule
   StaggeredStepper::time() const
   {
     return current_time;
-  }
-
-
-
-  TimerOutput &
-  StaggeredStepper::timer()
-  {
-    return timer_output;
   }
 } // namespace Capsule

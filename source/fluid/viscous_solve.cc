@@ -13,15 +13,19 @@ namespace Capsule
                        const LatticeLayout   &layout,
                        LatticeSlabs          &slabs)
   {
-    if (parameters.viscous_solver == "ADI")
-      return std::make_unique<AdiViscousSolve>(
-        layout, slabs, parameters.adi_form == "increment");
-    if (parameters.viscous_solver == "implicit")
-      return std::make_unique<ImplicitViscousStep>(grid, layout);
-    if (parameters.viscous_solver == "implicit finite element")
-      return std::make_unique<LatticeFiniteElementViscous>(grid, layout);
+    switch (parameters.viscous_solver)
+      {
+        case ViscousSolver::adi:
+          return std::make_unique<AdiViscousSolve>(
+            layout, slabs, parameters.adi_form == AdiForm::increment);
+        case ViscousSolver::implicit:
+          return std::make_unique<ImplicitViscousStep>(grid, layout);
+        case ViscousSolver::implicit_finite_element:
+          return std::make_unique<LatticeFiniteElementViscous>(grid, layout);
+      }
     throw std::logic_error("ViscousSolve::create: <" +
-                           parameters.viscous_solver + "> is not a solver");
+                           parameters.viscous_solver.name() +
+                           "> is not a solver");
   }
 
 

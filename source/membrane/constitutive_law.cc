@@ -21,13 +21,16 @@ namespace Capsule
   ConstitutiveLaw::create(const MembraneParameters &parameters)
   {
     const double modulus = parameters.modulus();
-    if (parameters.law == "neo-hookean")
-      return std::make_unique<NeoHookeanLaw>(modulus);
-    if (parameters.law == "skalak")
-      return std::make_unique<SkalakLaw>(modulus, parameters.skalak_c);
-    if (parameters.law == "drop")
-      return std::make_unique<DropLaw>(modulus);
-    throw std::logic_error("ConstitutiveLaw::create: law <" + parameters.law +
-                           "> is in the parameter pattern but not here.");
+    switch (parameters.law)
+      {
+        case LawType::neo_hookean:
+          return std::make_unique<NeoHookeanLaw>(modulus);
+        case LawType::skalak:
+          return std::make_unique<SkalakLaw>(modulus, parameters.skalak_c);
+        case LawType::drop:
+          return std::make_unique<DropLaw>(modulus);
+      }
+    throw std::logic_error("ConstitutiveLaw::create: no law for <" +
+                           parameters.law.name() + ">.");
   }
 } // namespace Capsule

@@ -9,7 +9,6 @@ namespace Capsule
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
   using dealii::Patterns::List;
-  using dealii::Patterns::Selection;
 
 
 
@@ -21,8 +20,7 @@ namespace Capsule
                       mesh_source,
                       "Where the membrane mesh comes from: a generated "
                       "icosphere, or a closed triangle surface read from "
-                      "'Mesh file'.",
-                      Selection("icosphere|file"));
+                      "'Mesh file'.");
     prm.add_parameter("Icosphere level",
                       icosphere_level,
                       "Subdivision level n of the icosphere: 10*4^n+2 nodes "
@@ -52,8 +50,7 @@ namespace Capsule
                       "Membrane law: neo-hookean (paper eq. 4), skalak (eq. "
                       "6, with area-dilatation parameter C), or drop (an "
                       "isotropic surface tension, for comparisons with a "
-                      "drop, paper Fig. 4).",
-                      Selection("neo-hookean|skalak|drop"));
+                      "drop, paper Fig. 4).");
     prm.add_parameter("Capillary number",
                       capillary_number,
                       "Capillary number epsilon = mu_c R gamma_dot / G_s "
@@ -85,7 +82,7 @@ namespace Capsule
   void
   MembraneParameters::check() const
   {
-    if (mesh_source == "file")
+    if (mesh_source == MeshSource::file)
       {
         if (mesh_file.empty())
           throw InputError(ParameterReader::entry_error(

@@ -4,13 +4,9 @@
 
 namespace Capsule
 {
-  NodeAdvection::NodeAdvection(const std::string &scheme)
-    : second_order(scheme == "Adams-Bashforth 2")
-  {
-    if (!second_order && scheme != "forward Euler")
-      throw std::invalid_argument("unknown node advection scheme '" + scheme +
-                                  "'");
-  }
+  NodeAdvection::NodeAdvection(const Option<NodeAdvectionScheme> &scheme)
+    : second_order(scheme == NodeAdvectionScheme::adams_bashforth_2)
+  {}
 
 
 

@@ -15,7 +15,7 @@ namespace Capsule
   ShellMesh
   ShellMeshFactory::create(const MembraneParameters &parameters)
   {
-    ShellMesh mesh = parameters.mesh_source == "file" ?
+    ShellMesh mesh = parameters.mesh_source == MeshSource::file ?
                        read_gmsh(parameters.mesh_file) :
                        icosphere(parameters.icosphere_level, parameters.radius);
 
@@ -30,11 +30,12 @@ namespace Capsule
     reference.colwise() -= center;
     reference /= parameters.prestretch;
     reference.colwise() += center;
-    ShellMesh result = from_triangles(reference,
-                                      mesh.triangles(),
-                                      parameters.mesh_source == "file" ?
-                                        parameters.mesh_file :
-                                        "icosphere");
+    ShellMesh result =
+      from_triangles(reference,
+                     mesh.triangles(),
+                     parameters.mesh_source == MeshSource::file ?
+                       parameters.mesh_file :
+                       "icosphere");
     result.current_positions = initial;
     return result;
   }

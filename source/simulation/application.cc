@@ -142,10 +142,10 @@ namespace Capsule
         ParameterReader::read(prm, filename);
         parameters.check();
         parameters.entries = ParameterReader::entries(prm);
-        if (resume && parameters.problem != "capsule in flow")
-          throw InputError("--resume continues a 'capsule in flow' run; <" +
-                           filename + "> has Problem = " + parameters.problem +
-                           ".");
+        if (resume && parameters.problem != ProblemType::capsule_in_flow)
+          throw InputError(
+            "--resume continues a 'capsule in flow' run; <" + filename +
+            "> has Problem = " + parameters.problem.name() + ".");
 
         const std::filesystem::path folder(parameters.output_folder);
         if (!resume && !overwrite)
@@ -188,7 +188,7 @@ namespace Capsule
         // The checkpoint and the simulation are checked before anything in
         // the folder is touched.
         std::unique_ptr<FrontTrackingSimulation> simulation;
-        if (parameters.problem == "capsule in flow")
+        if (parameters.problem == ProblemType::capsule_in_flow)
           {
             const Checkpoint checkpoint =
               resume ? Checkpoint::read((folder / "checkpoint.h5").string()) :
@@ -265,7 +265,7 @@ namespace Capsule
                 status = 3;
                 break;
             }
-        else if (parameters.problem == "fluid only")
+        else if (parameters.problem == ProblemType::fluid_only)
           status = FluidRun(parameters).run(log);
         else
           MembraneDemo(parameters).run(log);

@@ -1,5 +1,5 @@
 #include <capsule/base/atomic_output_file.h>
-#include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/fluid_solver.h>
 #include <capsule/simulation/fluid_run.h>
 
 #include <deal.II/base/mpi.h>
@@ -24,13 +24,16 @@ namespace Capsule
     const FluidParameters &p = parameters.fluid;
     const bool             root =
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    dealii::Timer     setup;
-    ProjectionStepper fluid(MPI_COMM_WORLD, p);
-    const auto       &l = fluid.layout();
+    dealii::Timer                      setup;
+    const std::unique_ptr<FluidSolver> solver =
+      FluidSolver::create(MPI_COMM_WORLD, p);
+    FluidSolver &fluid = *solver;
+    const auto  &l     = fluid.layout();
+    const auto  &lower = fluid.grid().lower_corner();
     log << "Fluid: " << p.n_cells[0] << " x " << p.n_cells[1] << " x "
-        << p.n_cells[2] << " cells, " << p.imposed_flow << ", Re "
-        << p.reynolds_number << ", rho " << p.density() << ", dt "
-        << p.time_step << " (convective limit "
+        << p.n_cells[2] << " cells (" << p.grid_arrangement << "), "
+        << p.imposed_flow << ", Re " << p.reynolds_number << ", rho "
+        << p.density() << ", dt " << p.time_step << " (convective limit "
         << fluid.convective_time_step_limit() << "), pressure "
         << p.pressure_solver << " (tolerance " << p.pressure_tolerance
         << "), viscous " << p.viscous_solver << "; set-up " << setup.wall_time()
@@ -59,13 +62,15 @@ namespace Capsule
     for (unsigned int step = 1; step <= n_steps; ++step)
       {
         const auto report = fluid.step();
-        double     energy = 0, speed = 0;
+        // On the vertices (the staggered grid averages its faces there);
+        // without a capsule the density is uniform.
+        const auto &u      = fluid.output_fields().velocity;
+        double      energy = 0, speed = 0;
         for (std::size_t q = 0; q < l.size(); ++q)
           {
-            const double u2 = fluid.velocity[0][q] * fluid.velocity[0][q] +
-                              fluid.velocity[1][q] * fluid.velocity[1][q] +
-                              fluid.velocity[2][q] * fluid.velocity[2][q];
-            energy += 0.5 * fluid.density[q] * u2 * cell_volume;
+            const double u2 =
+              u[0][q] * u[0][q] + u[1][q] * u[1][q] + u[2][q] * u[2][q];
+            energy += 0.5 * p.density() * u2 * cell_volume;
             speed = std::max(speed, u2);
           }
         speed               = std::sqrt(speed);
@@ -110,13 +115,13 @@ namespace Capsule
         // u(y) on the grid line nearest x = z = 0.
         AtomicOutputFile file(parameters.output_folder + "/profile.csv");
         file.stream() << "y,u_x,u_y,u_z\n" << std::setprecision(10);
+        const auto        &u = fluid.output_fields().velocity;
         const unsigned int i = l.n_points(0) / 2, k = l.n_points(2) / 2;
         for (unsigned int j = 0; j < l.n_points(1); ++j)
           {
             const auto q = l.index(i, j, k);
-            file.stream() << fluid.position(i, j, k)[1] << ','
-                          << fluid.velocity[0][q] << ',' << fluid.velocity[1][q]
-                          << ',' << fluid.velocity[2][q] << '\n';
+            file.stream() << lower[1] + j * l.spacing(1) << ',' << u[0][q]
+                          << ',' << u[1][q] << ',' << u[2][q] << '\n';
           }
         file.commit();
       }

@@ -12,15 +12,13 @@ namespace Capsule
                       kernel,
                       "Regularized delta function for spreading and "
                       "interpolation: cosine (paper eq. 9, support 4h), "
-                      "peskin 4-point (support 4h), linear (support 2h).",
-                      Patterns::Selection("cosine|peskin 4-point|linear"));
+                      "peskin 4-point (support 4h), linear (support 2h).");
     prm.add_parameter("Node advection",
                       node_advection,
                       "Time integration of the membrane nodes: forward Euler "
                       "(first order, as the paper) or Adams-Bashforth 2 "
                       "(second order, same cost: X += dt (3/2 U^n - 1/2 "
-                      "U^(n-1))).",
-                      Patterns::Selection("forward Euler|Adams-Bashforth 2"));
+                      "U^(n-1))).");
     prm.add_parameter("Viscosity ratio",
                       viscosity_ratio,
                       "lambda = mu_d / mu_c, inner over outer viscosity "

@@ -1,6 +1,8 @@
 #include <capsule/base/atomic_output_file.h>
 #include <capsule/base/input_error.h>
 #include <capsule/base/stop_request.h>
+#include <capsule/coupling/kernel.h>
+#include <capsule/coupling/marker_coupling.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -40,25 +42,31 @@ namespace Capsule
       const double                   eps    = p.membrane.capillary_number;
       const double                   lambda = p.front_tracking.viscosity_ratio;
       std::pair<double, std::string> d;
-      if (p.membrane.law == "drop")
-        d = {eps * (19. * lambda + 16.) / (16. * lambda + 16.),
-             "Taylor: Ca (19 lambda + 16) / (16 lambda + 16)"};
-      else if (p.membrane.law == "skalak")
+      switch (p.membrane.law)
         {
-          const double c = p.membrane.skalak_c;
-          d              = {1.25 * (2. + 3. * c) / (1. + 2. * c) * eps,
-                            "Barthes-Biesel: 5 (2 + 3C) epsilon / (4 (1 + 2C))"};
+          case LawType::drop:
+            d = {eps * (19. * lambda + 16.) / (16. * lambda + 16.),
+                 "Taylor: Ca (19 lambda + 16) / (16 lambda + 16)"};
+            break;
+          case LawType::skalak:
+            {
+              const double c = p.membrane.skalak_c;
+              d              = {1.25 * (2. + 3. * c) / (1. + 2. * c) * eps,
+                                "Barthes-Biesel: 5 (2 + 3C) epsilon / (4 (1 + 2C))"};
+              break;
+            }
+          case LawType::neo_hookean:
+            d = {25. * eps / 12., "Barthes-Biesel: 25 epsilon / 12"};
+            break;
         }
-      else
-        d = {25. * eps / 12., "Barthes-Biesel: 25 epsilon / 12"};
-      if (p.fluid.imposed_flow == "planar extension")
+      if (p.fluid.imposed_flow == ImposedFlow::planar_extension)
         {
           d.first *= 2.;
           d.second = "twice the shear value, " + d.second;
         }
-      else if (p.fluid.imposed_flow != "simple shear")
+      else if (p.fluid.imposed_flow != ImposedFlow::simple_shear)
         d = {std::numeric_limits<double>::quiet_NaN(),
-             "no theory for the flow '" + p.fluid.imposed_flow + "'"};
+             "no theory for the flow '" + p.fluid.imposed_flow.name() + "'"};
       return d;
     }
   } // namespace
@@ -124,28 +132,19 @@ namespace Capsule
     MPI_Comm             communicator)
     : parameters(parameters)
     , root(dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+    , timer(communicator,
+            std::cout,
+            dealii::TimerOutput::never,
+            dealii::TimerOutput::wall_times)
     , mesh(fitting_membrane(parameters))
-    , law(ConstitutiveLaw::create(parameters.membrane))
-    , elastic(mesh, *law)
-    , fluid_solver(FluidSolver::create(communicator, parameters.fluid))
-    , material(parameters.fluid.viscosity,
-               parameters.fluid.density(),
-               parameters.front_tracking.viscosity_ratio,
-               parameters.front_tracking.density_ratio)
-    , kernel(Kernel::create(parameters.front_tracking.kernel))
-    , coupling(*fluid_solver, *kernel)
-    , advection(parameters.front_tracking.node_advection)
+    , fluid_solver(FluidSolver::create(communicator, parameters.fluid, &timer))
+    , coupling(parameters, mesh, *fluid_solver)
     , membrane_writer(parameters.output_folder, "membrane")
     , fluid_writer(parameters.output_folder,
                    "fluid",
                    fluid_solver->layout(),
                    fluid_solver->grid().lower_corner())
   {
-    // The indicator serves the viscosity field and the fluid output.
-    if (parameters.front_tracking.has_material_contrast() ||
-        parameters.front_tracking.fluid_output_interval > 0.)
-      indicator = std::make_unique<IndicatorFunction>(fluid_solver->grid(),
-                                                      fluid_solver->layout());
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     reference_volume = shape.volume;
     reference_area   = shape.area;
@@ -155,9 +154,8 @@ namespace Capsule
     const std::size_t      n_steps_planned =
       static_cast<std::size_t>(std::ceil(f.end_time / f.time_step)) + 2;
     tank_treading.reserve(n_steps_planned);
-    samples.reserve(n_steps_planned / parameters.log_every + 2);
+    series.reserve(n_steps_planned / parameters.log_every + 2);
     record_tracked_node();
-    coupling.update(mesh.current_positions);
   }
 
 
@@ -182,53 +180,6 @@ namespace Capsule
       "Front tracking/Fluid output interval",
       "Front tracking/Averaging window"};
 
-    constexpr unsigned int sample_size = 18;
-
-    void
-    to_array(const FrontTrackingSimulation::Sample &s, double *a)
-    {
-      const double values[sample_size] = {s.time,
-                                          s.taylor_deformation,
-                                          s.theta,
-                                          s.L,
-                                          s.B,
-                                          s.W,
-                                          s.volume_ratio,
-                                          s.area_ratio,
-                                          s.centroid[0],
-                                          s.centroid[1],
-                                          s.centroid[2],
-                                          s.tracked_node[0],
-                                          s.tracked_node[1],
-                                          s.tracked_node[2],
-                                          s.tau_min,
-                                          s.tau_max,
-                                          s.compressive_fraction,
-                                          s.profile_deformation};
-      std::copy(values, values + sample_size, a);
-    }
-
-    FrontTrackingSimulation::Sample
-    from_array(const double *a)
-    {
-      FrontTrackingSimulation::Sample s;
-      s.time                 = a[0];
-      s.taylor_deformation   = a[1];
-      s.theta                = a[2];
-      s.L                    = a[3];
-      s.B                    = a[4];
-      s.W                    = a[5];
-      s.volume_ratio         = a[6];
-      s.area_ratio           = a[7];
-      s.centroid             = Eigen::Vector3d(a[8], a[9], a[10]);
-      s.tracked_node         = Eigen::Vector3d(a[11], a[12], a[13]);
-      s.tau_min              = a[14];
-      s.tau_max              = a[15];
-      s.compressive_fraction = a[16];
-      s.profile_deformation  = a[17];
-      return s;
-    }
-
     std::string
     entries_text(const std::map<std::string, std::string> &entries)
     {
@@ -244,38 +195,28 @@ namespace Capsule
   FluidSolver::StepReport
   FrontTrackingSimulation::step()
   {
-    Eigen::Matrix3Xd    &x     = mesh.current_positions;
-    dealii::TimerOutput &timer = fluid_solver->timer();
     {
       dealii::TimerOutput::Scope scope(timer, "membrane force");
-      elastic.compute(x, forces);
-      if (!forces.allFinite())
-        throw std::runtime_error(
-          "the membrane force is not finite (NaN or Inf): the membrane "
-          "has become unstable; try a smaller time step.");
+      coupling.compute_force();
     }
     {
       dealii::TimerOutput::Scope scope(timer, "kernel weights, spreading");
-      coupling.update(x);
-      coupling.spread(forces, fluid_solver->reset_force());
+      coupling.spread_force();
     }
-    if (parameters.front_tracking.has_material_contrast() &&
-        n_steps_done % parameters.front_tracking.indicator_interval == 0)
+    if (coupling.material_due(n_steps_done))
       {
         dealii::TimerOutput::Scope scope(timer, "indicator, material");
-        indicator->compute(mesh, coupling.vertices(), indicator_values);
-        fluid_solver->set_material(material, indicator_values);
+        coupling.update_material();
       }
     // Throws with the fluid state of the previous step unchanged.
     const auto report = fluid_solver->step();
     ++n_steps_done;
     dealii::TimerOutput::Scope scope(timer, "interpolation, advance");
-    coupling.interpolate(fluid_solver->velocity_field(), node_velocity);
-    if (!node_velocity.allFinite())
+    if (!coupling.interpolate_velocity())
       throw StateLost("the membrane velocity is not finite (NaN or Inf): "
                       "the run is unstable; try a smaller time step.");
-    advection.advance(x, node_velocity, parameters.fluid.time_step);
-    fluid_solver->refine(x);
+    coupling.advance(mesh.current_positions, parameters.fluid.time_step);
+    fluid_solver->refine(mesh.current_positions);
     record_tracked_node();
     return report;
   }
@@ -299,7 +240,7 @@ namespace Capsule
     s.centroid            = shape.centroid;
     s.tracked_node        = mesh.current_positions.col(tracked_node);
     std::vector<ElasticForce::ElementState> element;
-    elastic.element_states(mesh.current_positions, element);
+    coupling.elastic_force().element_states(mesh.current_positions, element);
     s.tau_min          = std::numeric_limits<double>::max();
     s.tau_max          = -std::numeric_limits<double>::max();
     double compressive = 0, total = 0;
@@ -318,35 +259,10 @@ namespace Capsule
 
 
   void
-  FrontTrackingSimulation::record_sample()
-  {
-    samples.push_back(sample());
-  }
-
-
-
-  void
   FrontTrackingSimulation::write_csv() const
   {
-    if (!root)
-      return;
-    AtomicOutputFile file(parameters.output_folder + "/capsule.csv");
-    std::ostream    &csv = file.stream();
-    csv << "t [1/gamma_dot],D_xy [-],theta/pi [-],L [R],B [R],W [R],V/V0 "
-           "[-],A/A0 [-],centroid_x [R],centroid_y [R],centroid_z [R],"
-           "tau_min [mu gamma_dot R],tau_max [mu gamma_dot R],"
-           "compressive_area_fraction [-],tracked_x [R],tracked_y [R],"
-           "tracked_z [R],D_profile [-]\n"
-        << std::setprecision(10);
-    for (const Sample &s : samples)
-      csv << s.time << ',' << s.taylor_deformation << ',' << s.theta / M_PI
-          << ',' << s.L << ',' << s.B << ',' << s.W << ',' << s.volume_ratio
-          << ',' << s.area_ratio << ',' << s.centroid[0] << ',' << s.centroid[1]
-          << ',' << s.centroid[2] << ',' << s.tau_min << ',' << s.tau_max << ','
-          << s.compressive_fraction << ',' << s.tracked_node[0] << ','
-          << s.tracked_node[1] << ',' << s.tracked_node[2] << ','
-          << s.profile_deformation << '\n';
-    file.commit();
+    if (root)
+      series.write_csv(parameters.output_folder + "/capsule.csv");
   }
 
 
@@ -356,7 +272,7 @@ namespace Capsule
   {
     if (!root || parameters.front_tracking.vtu_interval <= 0)
       return;
-    elastic.element_states(mesh.current_positions, states);
+    coupling.elastic_force().element_states(mesh.current_positions, states);
     membrane_writer.write(fluid_solver->time(), mesh, states);
   }
 
@@ -368,8 +284,7 @@ namespace Capsule
     if (parameters.front_tracking.fluid_output_interval <= 0.)
       return;
     // Collective (the indicator's solve); only the root writes.
-    coupling.update(mesh.current_positions);
-    indicator->compute(mesh, coupling.vertices(), indicator_values);
+    const std::vector<double> &indicator = coupling.indicator();
     if (root)
       {
         const auto fields = fluid_solver->output_fields();
@@ -377,7 +292,7 @@ namespace Capsule
                            fields.velocity,
                            fields.pressure,
                            fields.viscosity,
-                           indicator_values);
+                           indicator);
       }
   }
 
@@ -391,17 +306,14 @@ namespace Capsule
     checkpoint.set_scalar("run.wall_time",
                           earlier_wall_time + clock.wall_time());
     checkpoint.set_scalar("run.segment_steps", n_steps_done - earlier_steps);
-    std::vector<double> series(samples.size() * sample_size);
-    for (std::size_t i = 0; i < samples.size(); ++i)
-      to_array(samples[i], &series[i * sample_size]);
-    checkpoint.set("run.samples", series);
+    series.save(checkpoint);
     const Eigen::Matrix3Xd &reference = mesh.reference_positions();
     checkpoint.set("membrane.reference", reference.data(), reference.size());
     checkpoint.set("membrane.positions",
                    mesh.current_positions.data(),
                    mesh.current_positions.size());
     fluid_solver->save(checkpoint);
-    advection.save(checkpoint);
+    coupling.save(checkpoint);
     tank_treading.save(checkpoint);
     membrane_writer.save(checkpoint);
     fluid_writer.save(checkpoint);
@@ -470,21 +382,15 @@ namespace Capsule
       Eigen::Map<const Eigen::Matrix3Xd>(positions.data(), 3, reference.cols());
     n_steps_done =
       static_cast<unsigned int>(checkpoint.get_scalar("run.steps"));
-    earlier_steps      = n_steps_done;
-    earlier_wall_time  = checkpoint.get_scalar("run.wall_time");
-    const auto &series = checkpoint.get("run.samples");
-    samples.clear();
-    for (std::size_t i = 0; i + sample_size <= series.size(); i += sample_size)
-      samples.push_back(from_array(&series[i]));
+    earlier_steps     = n_steps_done;
+    earlier_wall_time = checkpoint.get_scalar("run.wall_time");
     // A segment that ended off the 'Log every' cadence (--steps, the end
     // time of the first segment) sampled its last step; the whole run
-    // would not have: drop that row, so that the series has no extra row.
+    // would not have: load() drops that row.
     const double dt = parameters.fluid.time_step;
-    while (samples.size() > 1 &&
-           std::lround(samples.back().time / dt) % parameters.log_every != 0)
-      samples.pop_back();
+    series.load(checkpoint, dt, parameters.log_every);
     fluid_solver->load(checkpoint);
-    advection.load(checkpoint);
+    coupling.load(checkpoint);
     tank_treading.load(checkpoint);
     if (root)
       {
@@ -494,7 +400,7 @@ namespace Capsule
     const std::size_t n_steps_planned =
       static_cast<std::size_t>(std::ceil(parameters.fluid.end_time / dt)) + 2;
     tank_treading.reserve(n_steps_planned);
-    samples.reserve(n_steps_planned / parameters.log_every + 2);
+    series.reserve(n_steps_planned / parameters.log_every + 2);
   }
 
 
@@ -504,26 +410,29 @@ namespace Capsule
   {
     const FluidParameters &f        = parameters.fluid;
     const MPI_Comm         comm     = fluid_solver->grid().get_communicator();
-    const bool             resuming = !samples.empty();
+    const bool             resuming = !series.empty();
     StopRequest            stop;
     log << (resuming ?
               "Resuming at step " + std::to_string(n_steps_done) +
                 " (t = " + std::to_string(fluid_solver->time()) + "). " :
               std::string())
-        << "Capsule: " << mesh.n_nodes() << " nodes, law " << law->name()
-        << ", capillary number " << parameters.membrane.capillary_number
-        << ", viscosity ratio " << parameters.front_tracking.viscosity_ratio
-        << ", density ratio " << parameters.front_tracking.density_ratio
-        << "; fluid " << f.n_cells[0] << " x " << f.n_cells[1] << " x "
-        << f.n_cells[2] << " (" << f.grid_arrangement << "), " << f.imposed_flow
-        << ", Re " << f.reynolds_number << ", dt " << f.time_step
-        << " (convective limit " << fluid_solver->convective_time_step_limit()
+        << "Capsule: " << mesh.n_nodes() << " nodes, law "
+        << coupling.law().name() << ", capillary number "
+        << parameters.membrane.capillary_number << ", viscosity ratio "
+        << parameters.front_tracking.viscosity_ratio << ", density ratio "
+        << parameters.front_tracking.density_ratio << "; fluid " << f.n_cells[0]
+        << " x " << f.n_cells[1] << " x " << f.n_cells[2] << " ("
+        << f.grid_arrangement << "), " << f.imposed_flow << ", Re "
+        << f.reynolds_number << ", dt " << f.time_step << " (convective limit "
+        << fluid_solver->convective_time_step_limit()
         << ", viscous number nu dt/h^2 " << f.viscous_number() << "), pressure "
         << f.pressure_solver << ", viscous " << f.viscous_solver
-        << (f.viscous_solver == "ADI" ? " (" + f.adi_form + " form)" : "")
+        << (f.viscous_solver == ViscousSolver::adi ?
+              " (" + f.adi_form.name() + " form)" :
+              "")
         << ", kernel " << parameters.front_tracking.kernel << "\n";
-    if (f.viscous_solver == "ADI" && f.adi_form == "velocity" &&
-        f.viscous_number() > 1.)
+    if (f.viscous_solver == ViscousSolver::adi &&
+        f.adi_form == AdiForm::velocity && f.viscous_number() > 1.)
       log << "Warning: 'ADI form = velocity' (the paper's eq. 19) at nu dt/h^2 "
           << f.viscous_number()
           << " > 1: its steady splitting error grows with nu dt/h^2 and "
@@ -549,7 +458,7 @@ namespace Capsule
     const double checkpoint_wall = 60. * parameters.checkpoint_wall_interval;
     if (!resuming)
       {
-        record_sample();
+        series.add(sample());
         write_membrane();
         write_fluid();
       }
@@ -583,15 +492,13 @@ namespace Capsule
           }
         if (n % parameters.log_every == 0 || n == n_steps)
           {
-            record_sample();
-            const Sample &s = samples.back();
-            if (samples.size() > 2 &&
-                std::abs(s.taylor_deformation -
-                         samples[samples.size() - 2].taylor_deformation) > 0.2)
+            const double previous = series.back().taylor_deformation;
+            series.add(sample());
+            const Sample &s = series.back();
+            if (series.jumped(0.2))
               {
                 log << "The run stopped at step " << n << ": D_xy jumped from "
-                    << samples[samples.size() - 2].taylor_deformation << " to "
-                    << s.taylor_deformation
+                    << previous << " to " << s.taylor_deformation
                     << " within one log interval; the run is unstable "
                        "(try a smaller time step). The output up to here "
                        "is kept.\n";
@@ -658,34 +565,17 @@ namespace Capsule
   FrontTrackingSimulation::write_summary(std::ostream &log)
   {
     // Steady values: averages over the last part of the run.
-    const double t_end = samples.back().time;
-    const double t_start =
-      t_end * (1. - parameters.front_tracking.averaging_window);
-    double       d = 0, theta = 0;
-    unsigned int count = 0;
-    for (const auto &s : samples)
-      if (s.time >= t_start)
-        {
-          d += s.taylor_deformation;
-          theta += s.theta;
-          ++count;
-        }
-    d /= count;
-    theta /= count;
-    const auto peak =
-      std::max_element(samples.begin(),
-                       samples.end(),
-                       [](const Sample &a, const Sample &b) {
-                         return a.taylor_deformation < b.taylor_deformation;
-                       });
+    const CapsuleSeries::Steady steady =
+      series.steady(parameters.front_tracking.averaging_window);
     const auto small_deformation = small_deformation_estimate(parameters);
     std::ostringstream summary;
-    summary << std::setprecision(6) << "steady D_xy            " << d
-            << "   (mean over t in [" << t_start << ", " << t_end << "], "
-            << count << " samples)\n"
-            << "steady theta/pi        " << theta / M_PI << "\n"
-            << "peak D_xy              " << peak->taylor_deformation
-            << "   (at t = " << peak->time
+    summary << std::setprecision(6) << "steady D_xy            "
+            << steady.taylor_deformation << "   (mean over t in ["
+            << steady.from << ", " << steady.to << "], " << steady.n_samples
+            << " samples)\n"
+            << "steady theta/pi        " << steady.theta / M_PI << "\n"
+            << "peak D_xy              " << steady.peak_deformation
+            << "   (at t = " << steady.peak_time
             << "; the paper's 'stable deformation' at small epsilon is "
                "the plateau before a slow decrease)\n"
             << "small-deformation D_xy " << small_deformation.first << "   ("
@@ -702,7 +592,7 @@ namespace Capsule
       summary << "not available (the tracked node has not made half a turn "
                  "about the centre; run longer)\n";
     const unsigned int segment_steps = n_steps_done - earlier_steps;
-    summary << "volume drift V/V0 - 1  " << samples.back().volume_ratio - 1.
+    summary << "volume drift V/V0 - 1  " << series.back().volume_ratio - 1.
             << "\ngrid                   " << parameters.fluid.grid_arrangement
             << ", max |div u| " << fluid_solver->max_divergence()
             << " after the last projection"
@@ -732,8 +622,8 @@ namespace Capsule
   void
   FrontTrackingSimulation::write_breakdown(std::ostream &out)
   {
-    const auto times = fluid_solver->timer().get_summary_data(
-      dealii::TimerOutput::total_wall_time);
+    const auto times =
+      timer.get_summary_data(dealii::TimerOutput::total_wall_time);
     double total = 0;
     for (const auto &[section, seconds] : times)
       total += seconds;

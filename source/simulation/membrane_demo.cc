@@ -18,18 +18,22 @@ namespace Capsule
   {
     /** The linear map of subsection "Prescribed deformation". */
     Eigen::Matrix3d
-    deformation_map(const std::string &map, const double a)
+    deformation_map(const DeformationMap map, const double a)
     {
       Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
-      if (map == "simple shear")
-        A(0, 1) = a;
-      else if (map == "planar extension")
+      switch (map)
         {
-          A(0, 0) = std::exp(a);
-          A(1, 1) = std::exp(-a);
+          case DeformationMap::simple_shear:
+            A(0, 1) = a;
+            break;
+          case DeformationMap::planar_extension:
+            A(0, 0) = std::exp(a);
+            A(1, 1) = std::exp(-a);
+            break;
+          case DeformationMap::uniaxial:
+            A(0, 0) = 1. + a;
+            break;
         }
-      else
-        A(0, 0) = 1. + a;
       return A;
     }
   } // namespace

@@ -20,9 +20,7 @@ namespace Capsule
                       "membrane under a prescribed deformation map, without "
                       "fluid (see subsection 'Prescribed deformation'). "
                       "'fluid only': the fluid of subsection 'Fluid' without "
-                      "a capsule, to the end time.",
-                      Patterns::Selection(
-                        "capsule in flow|membrane demonstration|fluid only"));
+                      "a capsule, to the end time.");
     prm.add_parameter("Output folder",
                       output_folder,
                       "Folder for all output (created if missing). Files of "
@@ -66,9 +64,7 @@ namespace Capsule
                       "Deformation applied to the reference capsule: simple "
                       "shear x -> x + a y; planar extension x -> e^a x, y -> "
                       "e^-a y; uniaxial x -> (1 + a) x. Positions are taken "
-                      "relative to the capsule centre.",
-                      Patterns::Selection(
-                        "simple shear|planar extension|uniaxial"));
+                      "relative to the capsule centre.");
     prm.add_parameter("Amplitudes",
                       deformation.amplitudes,
                       "The amplitudes a of the map (dimensionless), one "

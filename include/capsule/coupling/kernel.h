@@ -1,11 +1,31 @@
 #ifndef capsule_coupling_kernel_h
 #define capsule_coupling_kernel_h
 
+#include <capsule/base/option.h>
+
 #include <memory>
 #include <string>
 
 namespace Capsule
 {
+  /** 'Kernel': the regularized delta function of the coupling. */
+  enum class KernelType
+  {
+    cosine,
+    peskin_4_point,
+    linear
+  };
+
+  inline const OptionNames<KernelType> &
+  option_names(KernelType)
+  {
+    static const OptionNames<KernelType> names = {
+      {KernelType::cosine, "cosine"},
+      {KernelType::peskin_4_point, "peskin 4-point"},
+      {KernelType::linear, "linear"}};
+    return names;
+  }
+
   /**
    * A one-dimensional regularized delta function phi(r), r in grid
    * spacings; the 3D kernel is D(x) = prod_d phi((x_d - X_d)/h_d) / h_d
@@ -26,10 +46,10 @@ namespace Capsule
     virtual unsigned int
     support() const = 0;
 
-    /** "cosine" (eq. 9), "peskin 4-point" or "linear". Add a kernel here
-     * (one file and one line). */
+    /** The kernel of @p type (or of its parameter name). Add a kernel here
+     * (one file, one enum value and one case). */
     static std::unique_ptr<Kernel>
-    create(const std::string &name);
+    create(const Option<KernelType> &type);
   };
 } // namespace Capsule
 

@@ -72,7 +72,7 @@ namespace Capsule
      * m x nb values (row r of line b at r nb + b). */
     struct Factors
     {
-      std::vector<double>        lower, inverse_diagonal, c_prime, correction;
+      std::vector<double> lower, inverse_diagonal, c_prime, correction;
       /** Per line: the wall row's upper entry; the Sherman-Morrison
        * beta/gamma and 1 / (1 + v . z). */
       std::vector<double>        upper_last, ratio, inverse_denominator;
@@ -98,9 +98,9 @@ namespace Capsule
     const LatticeLayout &layout;
     /** rho and mu constant: all lines of a direction share one block's
      * factors, which stay in cache. */
-    bool                 uniform = false;
-    double               inv_dt  = 0;
-    const double        *density = nullptr, *viscosity = nullptr;
+    bool          uniform = false;
+    double        inv_dt  = 0;
+    const double *density = nullptr, *viscosity = nullptr;
     /** By 2 d + own. */
     std::array<Factors, 6> factors;
     /** Right-hand sides and correction factors of one block. */

@@ -29,7 +29,7 @@ namespace Capsule
      * 'finite difference': CellCentredCgPoisson (CG + ML AMG, relative
      * tolerance @p tolerance). */
     static std::unique_ptr<CellCentredPoisson>
-    create(const std::string   &solver,
+    create(PressureSolver       solver,
            const LatticeLayout &cells,
            MPI_Comm             communicator,
            double               tolerance);

@@ -73,9 +73,9 @@ namespace Capsule
     const LatticeLayout &layout;
     const Operator       op;
     /** x between walls: cosine modes (DCT-I) instead of Fourier modes. */
-    const bool           x_walls;
+    const bool x_walls;
     /** Lattice points; modes stored in x and z. */
-    const unsigned int   nx, ny, nz, nkx, nkz;
+    const unsigned int  nx, ny, nz, nkx, nkz;
     std::vector<double> real_buffer;
     /** Per j-plane, (kz, kx): read as doubles, entry j of the real or
      * imaginary part of mode m sits at j * 2 n_modes + 2 m (+ 1). */

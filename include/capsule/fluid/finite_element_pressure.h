@@ -43,8 +43,8 @@ namespace Capsule
     FiniteElementPressure(const dealii::DoFHandler<3>             &dofs,
                           const dealii::AffineConstraints<double> &constraints,
                           MPI_Comm                                 comm,
-                          Preconditioner preconditioner     = {},
-                          bool           weak_derivatives   = true);
+                          Preconditioner preconditioner   = {},
+                          bool           weak_derivatives = true);
 
     /** weak = sum_d B_d u_d (zero on constrained rows). */
     void

@@ -33,10 +33,10 @@ namespace Capsule
 
     /** @p walls: the boundary ids with prescribed velocity. */
     FiniteElementViscousStep(
-      const dealii::DoFHandler<3>             &dofs,
-      const dealii::AffineConstraints<double> &constraints,
+      const dealii::DoFHandler<3>                &dofs,
+      const dealii::AffineConstraints<double>    &constraints,
       const std::set<dealii::types::boundary_id> &walls,
-      MPI_Comm                                 comm);
+      MPI_Comm                                    comm);
 
     /** Sets the matrices for the DoF fields @p rho and @p mu (owned
      * vectors; interpolated to the quadrature points). Call again when
@@ -56,7 +56,7 @@ namespace Capsule
     const dealii::DoFHandler<3>             &dofs;
     const dealii::AffineConstraints<double> &constraints;
     /** constraints plus homogeneous lines on the wall DoFs. */
-    dealii::AffineConstraints<double>                     wall_constraints;
+    dealii::AffineConstraints<double> wall_constraints;
     /** K_c, and (rho/dt) M + K_c with the wall lines. */
     std::array<dealii::TrilinosWrappers::SparseMatrix, 3> stiffness, reduced;
     std::array<dealii::TrilinosWrappers::PreconditionJacobi, 3> jacobi;

@@ -1,6 +1,8 @@
 #ifndef capsule_fluid_fluid_parameters_h
 #define capsule_fluid_fluid_parameters_h
 
+#include <capsule/base/option.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
@@ -8,6 +10,126 @@
 
 namespace Capsule
 {
+  /** 'Imposed flow' (the entry's documentation says what each means). */
+  enum class ImposedFlow
+  {
+    simple_shear,
+    planar_extension,
+    channel,
+    periodic_box
+  };
+
+  inline const OptionNames<ImposedFlow> &
+  option_names(ImposedFlow)
+  {
+    static const OptionNames<ImposedFlow> names = {
+      {ImposedFlow::simple_shear, "simple shear"},
+      {ImposedFlow::planar_extension, "planar extension"},
+      {ImposedFlow::channel, "channel"},
+      {ImposedFlow::periodic_box, "periodic box"}};
+    return names;
+  }
+
+  /** 'Grid arrangement': where the unknowns live. */
+  enum class GridArrangement
+  {
+    collocated,
+    staggered
+  };
+
+  inline const OptionNames<GridArrangement> &
+  option_names(GridArrangement)
+  {
+    static const OptionNames<GridArrangement> names = {
+      {GridArrangement::collocated, "collocated"},
+      {GridArrangement::staggered, "staggered"}};
+    return names;
+  }
+
+  /** 'Viscous solver': the implicit part of the viscous term. */
+  enum class ViscousSolver
+  {
+    adi,
+    implicit,
+    implicit_finite_element
+  };
+
+  inline const OptionNames<ViscousSolver> &
+  option_names(ViscousSolver)
+  {
+    static const OptionNames<ViscousSolver> names = {
+      {ViscousSolver::adi, "ADI"},
+      {ViscousSolver::implicit, "implicit"},
+      {ViscousSolver::implicit_finite_element, "implicit finite element"}};
+    return names;
+  }
+
+  /** 'ADI form': what the sweeps solve for. */
+  enum class AdiForm
+  {
+    increment,
+    velocity
+  };
+
+  inline const OptionNames<AdiForm> &
+  option_names(AdiForm)
+  {
+    static const OptionNames<AdiForm> names = {{AdiForm::increment,
+                                                "increment"},
+                                               {AdiForm::velocity, "velocity"}};
+    return names;
+  }
+
+  /** 'Pressure solver': the projection's discretization and solve. */
+  enum class PressureSolver
+  {
+    finite_difference,
+    finite_difference_fft,
+    finite_element
+  };
+
+  inline const OptionNames<PressureSolver> &
+  option_names(PressureSolver)
+  {
+    static const OptionNames<PressureSolver> names = {
+      {PressureSolver::finite_difference, "finite difference"},
+      {PressureSolver::finite_difference_fft, "finite difference FFT"},
+      {PressureSolver::finite_element, "finite element"}};
+    return names;
+  }
+
+  /** 'Pressure preconditioner' of the finite element pressure CG. */
+  enum class PressurePreconditioner
+  {
+    amg,
+    fft
+  };
+
+  inline const OptionNames<PressurePreconditioner> &
+  option_names(PressurePreconditioner)
+  {
+    static const OptionNames<PressurePreconditioner> names = {
+      {PressurePreconditioner::amg, "AMG"},
+      {PressurePreconditioner::fft, "FFT"}};
+    return names;
+  }
+
+  /** 'Pressure form': whole pressure or its increment per step. */
+  enum class PressureForm
+  {
+    non_incremental,
+    incremental
+  };
+
+  inline const OptionNames<PressureForm> &
+  option_names(PressureForm)
+  {
+    static const OptionNames<PressureForm> names = {
+      {PressureForm::non_incremental, "non-incremental"},
+      {PressureForm::incremental, "incremental"}};
+    return names;
+  }
+
   /**
    * Parameters of subsection "Fluid": the box, the imposed flow, the
    * material constants of the outer fluid and the time step. Units as in
@@ -32,30 +154,22 @@ namespace Capsule
     /** Extent of the box [-L/2, L/2] per direction. */
     std::array<double, 3> extent = {{10., 10., 5.}};
     /** Cells per direction (at least 8). */
-    std::array<unsigned int, 3> n_cells = {{32, 32, 16}};
-    /** "simple shear", "planar extension", "channel" or "periodic box". */
-    std::string imposed_flow = "simple shear";
-    double      shear_rate   = 1.;
+    std::array<unsigned int, 3> n_cells      = {{32, 32, 16}};
+    Option<ImposedFlow>         imposed_flow = ImposedFlow::simple_shear;
+    double                      shear_rate   = 1.;
     /** Body force per volume (the "channel" drive). */
-    std::array<double, 3> body_force      = {{0., 0., 0.}};
-    double                reynolds_number = 0.1;
-    double                viscosity       = 1.;
-    double                time_step       = 5e-4;
-    double                end_time        = 1.;
-    /** "collocated" (every unknown on the vertices) or "staggered" (the
-     * paper's MAC grid). */
-    std::string grid_arrangement = "collocated";
-    /** "ADI", "implicit" or "implicit finite element". */
-    std::string viscous_solver = "ADI";
-    /** "increment" (delta form, exact steady state) or "velocity" (the
-     * paper's eq. 19). */
-    std::string adi_form = "increment";
-    /** "finite difference", "finite difference FFT" or "finite element". */
-    std::string pressure_solver = "finite difference";
-    /** "AMG" or "FFT" (finite element only). */
-    std::string pressure_preconditioner = "AMG";
-    /** "non-incremental" or "incremental" (doc/fluid.md). */
-    std::string pressure_form = "incremental";
+    std::array<double, 3>   body_force       = {{0., 0., 0.}};
+    double                  reynolds_number  = 0.1;
+    double                  viscosity        = 1.;
+    double                  time_step        = 5e-4;
+    double                  end_time         = 1.;
+    Option<GridArrangement> grid_arrangement = GridArrangement::collocated;
+    Option<ViscousSolver>   viscous_solver   = ViscousSolver::adi;
+    Option<AdiForm>         adi_form         = AdiForm::increment;
+    Option<PressureSolver>  pressure_solver = PressureSolver::finite_difference;
+    Option<PressurePreconditioner> pressure_preconditioner =
+      PressurePreconditioner::amg;
+    Option<PressureForm> pressure_form = PressureForm::incremental;
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;
 

@@ -54,10 +54,13 @@ namespace Capsule
     virtual ~FluidSolver() = default;
 
     /** The discretization the parameters name ('Grid arrangement':
-     * collocated ProjectionStepper or StaggeredStepper); throws InputError for
+     * collocated ProjectionStepper or StaggeredStepper), timing its
+     * sections into @p timer (see the constructor); throws InputError for
      * a time step above the imposed flow's convective limit. */
     static std::unique_ptr<FluidSolver>
-    create(MPI_Comm communicator, const FluidParameters &parameters);
+    create(MPI_Comm               communicator,
+           const FluidParameters &parameters,
+           dealii::TimerOutput   *timer = nullptr);
 
     /** The explicit-convection limit min(h / |u|, 2 mu / (rho |u|^2)) for
      * a speed @p u_max; unlimited for fluid at rest. */
@@ -140,9 +143,21 @@ namespace Capsule
     virtual void
     load(const Checkpoint &checkpoint) = 0;
 
-    /** Wall-time breakdown of the steps so far. */
-    virtual dealii::TimerOutput &
-    timer() = 0;
+    /** Where the sections of a step are timed. */
+    dealii::TimerOutput &
+    timer();
+
+  protected:
+    /** Sections of a step are timed into @p timer, the caller's (the
+     * simulation's, so that one breakdown covers the whole step), or into
+     * a TimerOutput of its own that never prints when it is null. */
+    FluidSolver(MPI_Comm communicator, dealii::TimerOutput *timer);
+
+  private:
+    std::unique_ptr<dealii::TimerOutput> own_timer;
+
+  protected:
+    dealii::TimerOutput &timer_output;
   };
 } // namespace Capsule
 

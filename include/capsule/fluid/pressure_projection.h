@@ -2,6 +2,7 @@
 #define capsule_fluid_pressure_projection_h
 
 #include <capsule/fluid/cartesian_grid.h>
+#include <capsule/fluid/fluid_parameters.h>
 #include <capsule/fluid/lattice_layout.h>
 
 #include <array>
@@ -62,15 +63,15 @@ namespace Capsule
     max_divergence(const std::array<std::vector<double>, 3> &u,
                    const std::vector<unsigned char>         &on_wall) = 0;
 
-    /** "finite difference", "finite difference FFT" or "finite element"
-     * (with @p fft_preconditioner: CG preconditioned by the FFT inverse
-     * instead of AMG). Add a discretization here (one file and one line). */
+    /** The projection of @p solver (finite element with
+     * @p fft_preconditioner: CG preconditioned by the FFT inverse instead of
+     * AMG). Add a discretization here (one file and one case). */
     static std::unique_ptr<PressureProjection>
-    create(const std::string   &name,
-           const CartesianGrid &grid,
-           const LatticeLayout &layout,
-           double               relative_tolerance,
-           bool                 fft_preconditioner = false);
+    create(const Option<PressureSolver> &solver,
+           const CartesianGrid          &grid,
+           const LatticeLayout          &layout,
+           double                        relative_tolerance,
+           bool                          fft_preconditioner = false);
 
   protected:
     /** max |values| over the points off the walls. */

@@ -52,7 +52,10 @@ namespace Capsule
     /** Builds grid and operators and sets the imposed flow as initial
      * state. Throws InputError, before building anything, if the time step
      * exceeds the explicit convective limits of the imposed flow. */
-    ProjectionStepper(MPI_Comm communicator, const FluidParameters &parameters);
+    /** @p timer: see FluidSolver's constructor. */
+    ProjectionStepper(MPI_Comm               communicator,
+                      const FluidParameters &parameters,
+                      dealii::TimerOutput   *timer = nullptr);
 
     /** To be called after changing #density or #viscosity: the viscous
      * solve's line factors or matrices are rebuilt. */
@@ -116,9 +119,6 @@ namespace Capsule
     void
     load(const Checkpoint &checkpoint) override;
 
-    /** Wall-time breakdown of the steps so far. */
-    dealii::TimerOutput &
-    timer() override;
 
     /** Velocity components, pressure, material fields and the body force
      * per volume, as lattice arrays. */
@@ -141,7 +141,6 @@ namespace Capsule
     LatticeSlabs                        slabs;
     std::unique_ptr<ViscousSolve>       viscous;
     std::unique_ptr<PressureProjection> projection;
-    dealii::TimerOutput                 timer_output;
     double                              current_time = 0;
 
     /** 1 on the wall (Dirichlet) points. */

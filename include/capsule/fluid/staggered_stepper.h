@@ -54,7 +54,10 @@ namespace Capsule
   public:
     /** Throws InputError if the time step exceeds the convective limit of
      * the imposed flow. */
-    StaggeredStepper(MPI_Comm communicator, const FluidParameters &parameters);
+    /** @p timer: see FluidSolver's constructor. */
+    StaggeredStepper(MPI_Comm               communicator,
+                     const FluidParameters &parameters,
+                     dealii::TimerOutput   *timer = nullptr);
 
     const CartesianGrid &
     grid() const override;
@@ -102,9 +105,6 @@ namespace Capsule
 
     void
     load(const Checkpoint &checkpoint) override;
-
-    dealii::TimerOutput &
-    timer() override;
 
     /** Position of point @p s of velocity_layout(@p c). */
     std::array<double, 3>
@@ -231,9 +231,8 @@ namespace Capsule
     std::array<std::vector<unsigned char>, 3> interior;
 
     std::unique_ptr<CellCentredPoisson> poisson;
-    TridiagonalSolver   tridiagonal;
-    dealii::TimerOutput timer_output;
-    double              current_time = 0;
+    TridiagonalSolver                   tridiagonal;
+    double                              current_time = 0;
 
     std::array<std::vector<double>, 3> force;
     /** Vertex material fields, and the derived ones: rho per face, and

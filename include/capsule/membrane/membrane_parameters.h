@@ -1,6 +1,8 @@
 #ifndef capsule_membrane_membrane_parameters_h
 #define capsule_membrane_membrane_parameters_h
 
+#include <capsule/base/option.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
@@ -8,6 +10,40 @@
 
 namespace Capsule
 {
+  /** 'Mesh': where the shell mesh comes from. */
+  enum class MeshSource
+  {
+    icosphere,
+    file
+  };
+
+  inline const OptionNames<MeshSource> &
+  option_names(MeshSource)
+  {
+    static const OptionNames<MeshSource> names = {{MeshSource::icosphere,
+                                                   "icosphere"},
+                                                  {MeshSource::file, "file"}};
+    return names;
+  }
+
+  /** 'Constitutive law' of the membrane. */
+  enum class LawType
+  {
+    neo_hookean,
+    skalak,
+    drop
+  };
+
+  inline const OptionNames<LawType> &
+  option_names(LawType)
+  {
+    static const OptionNames<LawType> names = {{LawType::neo_hookean,
+                                                "neo-hookean"},
+                                               {LawType::skalak, "skalak"},
+                                               {LawType::drop, "drop"}};
+    return names;
+  }
+
   /**
    * Parameters of subsection "Membrane": the shell mesh and its
    * constitutive law. Units are those of the paper: lengths in units of the
@@ -29,8 +65,7 @@ namespace Capsule
     void
     check() const;
 
-    /** "icosphere" or "file". */
-    std::string mesh_source = "icosphere";
+    Option<MeshSource> mesh_source = MeshSource::icosphere;
     /** Icosphere subdivision level n: 10 4^n + 2 nodes. */
     unsigned int icosphere_level = 3;
     /** Radius R of the undeformed capsule. */
@@ -40,8 +75,7 @@ namespace Capsule
     /** Where the capsule centre is placed (the mesh is translated). */
     std::array<double, 3> center = {{0., 0., 0.}};
 
-    /** "neo-hookean", "skalak" or "drop". */
-    std::string law = "neo-hookean";
+    Option<LawType> law = LawType::neo_hookean;
     /** epsilon = mu_c R gamma_dot / G_s (capsules) or Ca = mu_c R
      * gamma_dot / sigma (drop). */
     double capillary_number = 0.3;

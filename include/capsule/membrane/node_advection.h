@@ -2,6 +2,7 @@
 #define capsule_membrane_node_advection_h
 
 #include <capsule/base/checkpoint.h>
+#include <capsule/base/option.h>
 
 #include <Eigen/Dense>
 
@@ -9,6 +10,22 @@
 
 namespace Capsule
 {
+  /** 'Node advection': the time integrator of the membrane nodes. */
+  enum class NodeAdvectionScheme
+  {
+    forward_euler,
+    adams_bashforth_2
+  };
+
+  inline const OptionNames<NodeAdvectionScheme> &
+  option_names(NodeAdvectionScheme)
+  {
+    static const OptionNames<NodeAdvectionScheme> names = {
+      {NodeAdvectionScheme::forward_euler, "forward Euler"},
+      {NodeAdvectionScheme::adams_bashforth_2, "Adams-Bashforth 2"}};
+    return names;
+  }
+
   /**
    * Moves the membrane nodes with the interpolated fluid velocity:
    * forward Euler as in the paper, or the second-order Adams-Bashforth
@@ -19,8 +36,7 @@ namespace Capsule
   class NodeAdvection
   {
   public:
-    /** @p scheme: "forward Euler" or "Adams-Bashforth 2". */
-    explicit NodeAdvection(const std::string &scheme);
+    explicit NodeAdvection(const Option<NodeAdvectionScheme> &scheme);
 
     /** X += dt * (scheme's combination of @p velocity and the last one). */
     void

@@ -1,6 +1,9 @@
 #ifndef capsule_simulation_front_tracking_parameters_h
 #define capsule_simulation_front_tracking_parameters_h
 
+#include <capsule/coupling/kernel.h>
+#include <capsule/membrane/node_advection.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
@@ -17,10 +20,10 @@ namespace Capsule
     void
     add_parameters(dealii::ParameterHandler &prm);
 
-    /** "cosine", "peskin 4-point" or "linear". */
-    std::string kernel = "cosine";
-    /** "forward Euler" (the paper) or "Adams-Bashforth 2". */
-    std::string node_advection = "forward Euler";
+    Option<KernelType> kernel = KernelType::cosine;
+    /** Forward Euler as the paper, or Adams-Bashforth 2. */
+    Option<NodeAdvectionScheme> node_advection =
+      NodeAdvectionScheme::forward_euler;
     /** lambda = mu_d / mu_c, the viscosity ratio of the inner fluid. */
     double viscosity_ratio = 1.;
     /** rho_d / rho_c, the density ratio of the inner fluid. */

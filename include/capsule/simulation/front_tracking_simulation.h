@@ -2,17 +2,12 @@
 #define capsule_simulation_front_tracking_simulation_h
 
 #include <capsule/base/checkpoint.h>
-#include <capsule/coupling/indicator_function.h>
-#include <capsule/coupling/kernel.h>
-#include <capsule/coupling/marker_coupling.h>
-#include <capsule/coupling/velocity_coupling.h>
 #include <capsule/fluid/fluid_solver.h>
-#include <capsule/fluid/material_model.h>
-#include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/elastic_force.h>
-#include <capsule/membrane/node_advection.h>
 #include <capsule/membrane/shell_mesh.h>
+#include <capsule/simulation/capsule_series.h>
 #include <capsule/simulation/fluid_writer.h>
+#include <capsule/simulation/front_tracking_coupling.h>
 #include <capsule/simulation/membrane_writer.h>
 #include <capsule/simulation/run_parameters.h>
 #include <capsule/simulation/tank_treading_tracker.h>
@@ -27,31 +22,27 @@ namespace Capsule
 {
   /**
    * The front-tracking simulation (paper §3–4): a capsule in the imposed
-   * flow. One step, in the order of ARCHITECTURE.md:
+   * flow. One step, in the order of doc/architecture.md, each part timed
+   * in the simulation's TimerOutput (the fluid times its own sections
+   * into the same one):
    * 1. membrane: elastic nodal forces from the current positions;
    * 2. coupling: kernel weights once, spread the forces onto the grid;
    *    material: with a viscosity or density ratio, the indicator
    *    function I and mu = mu_c (1 + (lambda - 1) I), rho = rho_c (1 +
    *    (rho_d / rho_c - 1) I) on its cadence;
-   * 3. fluid: one projection step with that body force;
+   * 3. fluid: one step of the FluidSolver with that body force;
    * 4. coupling: interpolate the new velocity with the same weights;
    * 5. membrane: advance the nodes (forward Euler, as the paper, or
    *    Adams-Bashforth 2) and record the tracked node's turn;
    * 6. diagnostics and output on their own cadence.
+   * Steps 1, 2, 4 and 5 are FrontTrackingCoupling's; the time series is
+   * a CapsuleSeries; this class orders them, samples, writes and
+   * checkpoints.
    */
   class FrontTrackingSimulation
   {
   public:
-    /** One row of the time series. */
-    struct Sample
-    {
-      double          time, taylor_deformation, theta;
-      double          L, B, W, volume_ratio, area_ratio;
-      Eigen::Vector3d centroid, tracked_node;
-      double          tau_min, tau_max, compressive_fraction;
-      /** ShapeDiagnostics::profile_deformation. */
-      double profile_deformation;
-    };
+    using Sample = CapsuleSeries::Sample;
 
     /** The fluid is distributed over @p communicator; the membrane is
      * replicated on each of its ranks. */
@@ -135,10 +126,6 @@ namespace Capsule
     void
     record_tracked_node();
 
-    /** Appends the current state to the time series. */
-    void
-    record_sample();
-
     /** capsule.csv from the time series (root rank). */
     void
     write_csv() const;
@@ -155,29 +142,22 @@ namespace Capsule
     void
     write_summary(std::ostream &log);
 
-    const RunParameters             &parameters;
-    const bool                       root;
-    ShellMesh                        mesh;
-    std::unique_ptr<ConstitutiveLaw> law;
-    ElasticForce                     elastic;
-    std::unique_ptr<FluidSolver>     fluid_solver;
-    const MaterialModel              material;
-    std::unique_ptr<Kernel>          kernel;
-    VelocityCoupling                 coupling;
-    NodeAdvection                    advection;
-    TankTreadingTracker              tank_treading;
-    MembraneWriter                   membrane_writer;
-    FluidWriter                      fluid_writer;
-    /** With a material contrast or fluid output. */
-    std::unique_ptr<IndicatorFunction>      indicator;
-    std::vector<double>                     indicator_values;
+    const RunParameters &parameters;
+    const bool           root;
+    /** The whole step's breakdown: the coupling's sections and the
+     * fluid's. */
+    dealii::TimerOutput                     timer;
+    ShellMesh                               mesh;
+    std::unique_ptr<FluidSolver>            fluid_solver;
+    FrontTrackingCoupling                   coupling;
+    TankTreadingTracker                     tank_treading;
+    MembraneWriter                          membrane_writer;
+    FluidWriter                             fluid_writer;
     unsigned int                            n_steps_done = 0;
     double                                  reference_volume, reference_area;
     unsigned int                            tracked_node;
-    Eigen::Matrix3Xd                        forces, node_velocity;
     std::vector<ElasticForce::ElementState> states;
-    /** The time series, one sample every 'Log every' steps. */
-    std::vector<Sample> samples;
+    CapsuleSeries                           series;
     /** Wall time and steps of the run's segments before a resume. */
     double       earlier_wall_time = 0;
     unsigned int earlier_steps     = 0;

@@ -13,6 +13,42 @@
 
 namespace Capsule
 {
+  /** 'Problem': what a run computes. */
+  enum class ProblemType
+  {
+    capsule_in_flow,
+    membrane_demonstration,
+    fluid_only
+  };
+
+  inline const OptionNames<ProblemType> &
+  option_names(ProblemType)
+  {
+    static const OptionNames<ProblemType> names = {
+      {ProblemType::capsule_in_flow, "capsule in flow"},
+      {ProblemType::membrane_demonstration, "membrane demonstration"},
+      {ProblemType::fluid_only, "fluid only"}};
+    return names;
+  }
+
+  /** 'Map' of subsection "Prescribed deformation". */
+  enum class DeformationMap
+  {
+    simple_shear,
+    planar_extension,
+    uniaxial
+  };
+
+  inline const OptionNames<DeformationMap> &
+  option_names(DeformationMap)
+  {
+    static const OptionNames<DeformationMap> names = {
+      {DeformationMap::simple_shear, "simple shear"},
+      {DeformationMap::planar_extension, "planar extension"},
+      {DeformationMap::uniaxial, "uniaxial"}};
+    return names;
+  }
+
   /**
    * All parameters of one run: the top-level entries (what to run, where to
    * write) and one struct per module. add_parameters() declares the
@@ -31,7 +67,7 @@ namespace Capsule
     /** "capsule in flow": the front-tracking simulation; "membrane
      * demonstration": a prescribed deformation of the capsule, no fluid;
      * "fluid only": the fluid solver on the imposed flow. */
-    std::string problem = "capsule in flow";
+    Option<ProblemType> problem = ProblemType::capsule_in_flow;
     /** Folder for every output file; created if missing. */
     std::string output_folder = "results";
     /** Write ParaView files of the membrane (membrane demonstration). */
@@ -55,8 +91,8 @@ namespace Capsule
     {
       /** "simple shear" (x += a y), "planar extension" (x *= e^a, y *=
        * e^-a) or "uniaxial" (x *= 1 + a). */
-      std::string         map        = "simple shear";
-      std::vector<double> amplitudes = {0., 0.1, 0.2, 0.4, 0.8};
+      Option<DeformationMap> map        = DeformationMap::simple_shear;
+      std::vector<double>    amplitudes = {0., 0.1, 0.2, 0.4, 0.8};
     } deformation;
   };
 } // namespace Capsule

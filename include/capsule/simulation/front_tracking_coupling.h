@@ -1,0 +1,108 @@
+#ifndef capsule_simulation_front_tracking_coupling_h
+#define capsule_simulation_front_tracking_coupling_h
+
+#include <capsule/base/checkpoint.h>
+#include <capsule/coupling/indicator_function.h>
+#include <capsule/coupling/kernel.h>
+#include <capsule/coupling/velocity_coupling.h>
+#include <capsule/fluid/fluid_solver.h>
+#include <capsule/fluid/material_model.h>
+#include <capsule/membrane/constitutive_law.h>
+#include <capsule/membrane/elastic_force.h>
+#include <capsule/membrane/node_advection.h>
+#include <capsule/membrane/shell_mesh.h>
+#include <capsule/simulation/run_parameters.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * What couples the membrane to the fluid in one step (IBAMR's
+   * IBStrategy): the elastic force, its spreading onto the fluid, the
+   * material fields mu, rho from the indicator, the interpolation of the
+   * fluid velocity and the advance of the nodes. FrontTrackingSimulation
+   * calls these in the order of a step and times them; a new membrane
+   * model or coupling (a different force, a divergence-free interpolation,
+   * the cells an adaptive mesh refines) is a change here, not there.
+   *
+   * The kernel weights are computed once per step by spread_force() and
+   * reused by update_material() and interpolate_velocity(): the nodes do
+   * not move in between.
+   */
+  class FrontTrackingCoupling
+  {
+  public:
+    /** Couples @p mesh to @p fluid; both must outlive this object. */
+    FrontTrackingCoupling(const RunParameters &parameters,
+                          const ShellMesh     &mesh,
+                          FluidSolver         &fluid);
+
+    /** The elastic nodal forces of the current positions; throws
+     * std::runtime_error if they are not finite. */
+    void
+    compute_force();
+
+    /** Kernel weights at the current positions (throws if a support
+     * reaches a wall), then the forces spread onto the fluid's force. */
+    void
+    spread_force();
+
+    /** Whether step @p step updates mu and rho: with a material contrast,
+     * on the cadence of 'Indicator update interval'. */
+    bool
+    material_due(unsigned int step) const;
+
+    /** The indicator of the current positions, then mu(I), rho(I) handed
+     * to the fluid. */
+    void
+    update_material();
+
+    /** The fluid velocity at the nodes, with the weights of this step;
+     * false if it is not finite (the run has become unstable). */
+    bool
+    interpolate_velocity();
+
+    /** Moves the nodes over @p time_step with the interpolated velocity. */
+    void
+    advance(Eigen::Matrix3Xd &positions, double time_step);
+
+    /** The indicator function of the current positions on the fluid's
+     * vertices (collective: its Poisson solve), e.g. for output. */
+    const std::vector<double> &
+    indicator();
+
+    const ElasticForce &
+    elastic_force() const;
+
+    const ConstitutiveLaw &
+    law() const;
+
+    /** The integrator's history as "advection.*" entries. */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    void
+    load(const Checkpoint &checkpoint);
+
+  private:
+    const RunParameters             &parameters;
+    const ShellMesh                 &mesh;
+    FluidSolver                     &fluid;
+    std::unique_ptr<ConstitutiveLaw> constitutive_law;
+    ElasticForce                     elastic;
+    const MaterialModel              material;
+    std::unique_ptr<Kernel>          kernel;
+    VelocityCoupling                 coupling;
+    NodeAdvection                    advection;
+    /** With a material contrast or fluid output. */
+    std::unique_ptr<IndicatorFunction> indicator_function;
+    std::vector<double>                indicator_values;
+    Eigen::Matrix3Xd                   forces, node_velocity;
+  };
+} // namespace Capsule
+
+#endif

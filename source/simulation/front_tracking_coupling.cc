@@ -1,0 +1,129 @@
+#include <capsule/simulation/front_tracking_coupling.h>
+
+#include <stdexcept>
+
+namespace Capsule
+{
+  FrontTrackingCoupling::FrontTrackingCoupling(const RunParameters &parameters,
+                                               const ShellMesh     &mesh,
+                                               FluidSolver         &fluid)
+    : parameters(parameters)
+    , mesh(mesh)
+    , fluid(fluid)
+    , constitutive_law(ConstitutiveLaw::create(parameters.membrane))
+    , elastic(mesh, *constitutive_law)
+    , material(parameters.fluid.viscosity,
+               parameters.fluid.density(),
+               parameters.front_tracking.viscosity_ratio,
+               parameters.front_tracking.density_ratio)
+    , kernel(Kernel::create(parameters.front_tracking.kernel))
+    , coupling(fluid, *kernel)
+    , advection(parameters.front_tracking.node_advection)
+  {
+    // The indicator serves the viscosity field and the fluid output.
+    if (parameters.front_tracking.has_material_contrast() ||
+        parameters.front_tracking.fluid_output_interval > 0.)
+      indicator_function =
+        std::make_unique<IndicatorFunction>(fluid.grid(), fluid.layout());
+    coupling.update(mesh.current_positions);
+  }
+
+
+
+  void
+  FrontTrackingCoupling::compute_force()
+  {
+    elastic.compute(mesh.current_positions, forces);
+    if (!forces.allFinite())
+      throw std::runtime_error(
+        "the membrane force is not finite (NaN or Inf): the membrane "
+        "has become unstable; try a smaller time step.");
+  }
+
+
+
+  void
+  FrontTrackingCoupling::spread_force()
+  {
+    coupling.update(mesh.current_positions);
+    coupling.spread(forces, fluid.reset_force());
+  }
+
+
+
+  bool
+  FrontTrackingCoupling::material_due(const unsigned int step) const
+  {
+    return parameters.front_tracking.has_material_contrast() &&
+           step % parameters.front_tracking.indicator_interval == 0;
+  }
+
+
+
+  void
+  FrontTrackingCoupling::update_material()
+  {
+    indicator_function->compute(mesh, coupling.vertices(), indicator_values);
+    fluid.set_material(material, indicator_values);
+  }
+
+
+
+  bool
+  FrontTrackingCoupling::interpolate_velocity()
+  {
+    coupling.interpolate(fluid.velocity_field(), node_velocity);
+    return node_velocity.allFinite();
+  }
+
+
+
+  void
+  FrontTrackingCoupling::advance(Eigen::Matrix3Xd &positions,
+                                 const double      time_step)
+  {
+    advection.advance(positions, node_velocity, time_step);
+  }
+
+
+
+  const std::vector<double> &
+  FrontTrackingCoupling::indicator()
+  {
+    coupling.update(mesh.current_positions);
+    indicator_function->compute(mesh, coupling.vertices(), indicator_values);
+    return indicator_values;
+  }
+
+
+
+  const ElasticForce &
+  FrontTrackingCoupling::elastic_force() const
+  {
+    return elastic;
+  }
+
+
+
+  const ConstitutiveLaw &
+  FrontTrackingCoupling::law() const
+  {
+    return *constitutive_law;
+  }
+
+
+
+  void
+  FrontTrackingCoupling::save(Checkpoint &checkpoint) const
+  {
+    advection.save(checkpoint);
+  }
+
+
+
+  void
+  FrontTrackingCoupling::load(const Checkpoint &checkpoint)
+  {
+    advection.load(checkpoint);
+  }
+} // namespace Capsule
