@@ -42,7 +42,7 @@ for case in "${cases[@]}"; do
     | grep -E "^step|^steady|^tank|^volume|stopped" || status=$?
   if [ -f "$work/$case/summary.txt" ]; then
     cp "$work/$case/capsule.csv" "$store/$case.csv.partial" && mv "$store/$case.csv.partial" "$store/$case.csv"
-    { grep -E "^\s*set (Time step|End time|Cells|Capillary number|Viscosity ratio|Constitutive law|Skalak C|Imposed flow)" "$work/$case.prm" | sed 's/^ *//'
+    { grep -E "^\s*set (Time step|End time|Cells|Capillary number|Viscosity ratio|Constitutive law|Skalak C|Imposed flow|Grid arrangement)" "$work/$case.prm" | sed 's/^ *//'
       cat "$work/$case/summary.txt"; echo "ranks                  $np"; } > "$store/$case.summary.partial"
     mv "$store/$case.summary.partial" "$store/$case.summary"
   fi

@@ -68,7 +68,8 @@ def main(store, table, plot):
         "",
         f"Written by `benchmarks/paper_cases.sh` (last on {datetime.date.today()}); "
         "each row is one run on the ranks given, its settings as listed "
-        "(96 x 96 x 48 and 2562 nodes unless the cells say otherwise). Steady "
+        "(96 x 96 x 48 and 2562 nodes unless the cells say otherwise; grid: the "
+        "fluid's `Grid arrangement`, finite difference FFT pressure). Steady "
         "values are means over the last quarter of the run (window in the "
         "run's summary). Small-deformation theory, first order (Barthes-Biesel "
         "and Rallison; independent of lambda): NH D_xy = 25 eps/12, Skalak "
@@ -80,8 +81,8 @@ def main(store, table, plot):
         "machine (doc/benchmarks/capsule_step.md has quiet timings). Per-run "
         "data: `doc/benchmarks/paper_cases/`.",
         "",
-        "| case | law | eps | lambda | dt | t_end | cells | D_xy | peak D_xy | theory | theta/pi | TTP | V/V0 - 1 | ranks | s/step |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| case | law | eps | lambda | grid | dt | t_end | cells | D_xy | peak D_xy | theory | theta/pi | TTP | V/V0 - 1 | ranks | s/step |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for c, v in rows:
         t = theory(v)
@@ -90,6 +91,8 @@ def main(store, table, plot):
             law += f" C={v.get('Skalak C', '')}"
         out.append("| " + " | ".join([
             c, law, v.get("Capillary number", ""), v.get("Viscosity ratio", "1"),
+            # Runs from before the staggered grid have no such line.
+            v.get("Grid arrangement", "collocated"),
             v.get("Time step", ""), v.get("End time", ""),
             v.get("Cells", "").replace(",", " x").replace("  ", " "),
             v.get("D", ""), v.get("peak", "-"), f"{t:.4f}" if t else "-",
@@ -106,19 +109,23 @@ def main(store, table, plot):
         plt = None
     if plt is not None and rows:
         fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
-        nh = [(float(v["Capillary number"]), float(v["D"]), float(v["theta"]))
-              for c, v in rows
-              if v.get("Constitutive law") == "neo-hookean"
-              and v.get("Viscosity ratio", "1") == "1"
-              and v.get("Imposed flow") == "simple shear" and v.get("D")]
-        nh.sort()
-        if nh:
-            e = [r[0] for r in nh]
-            ax[0].plot(e, [r[1] for r in nh], "o-", label="CapsuleFT, NH")
-            top = min(max(e), 0.3)
+        # One line per grid arrangement: the series may mix runs of both.
+        nh_all = [(float(v["Capillary number"]), float(v["D"]),
+                   float(v["theta"]), v.get("Grid arrangement", "collocated"))
+                  for c, v in rows
+                  if v.get("Constitutive law") == "neo-hookean"
+                  and v.get("Viscosity ratio", "1") == "1"
+                  and v.get("Imposed flow") == "simple shear" and v.get("D")]
+        for grid, marker in (("staggered", "o-"), ("collocated", "s:")):
+            nh = sorted(r for r in nh_all if r[3] == grid)
+            if nh:
+                e = [r[0] for r in nh]
+                ax[0].plot(e, [r[1] for r in nh], marker, label=f"NH, {grid}")
+                ax[1].plot(e, [r[2] for r in nh], marker, label=f"NH, {grid}")
+        if nh_all:
+            top = min(max(r[0] for r in nh_all), 0.3)
             ax[0].plot([0, top], [0, 25 * top / 12], "k--",
                        label="25 eps/12 (small deformation)")
-            ax[1].plot(e, [r[2] for r in nh], "o-", label="CapsuleFT, NH")
             ax[1].axhline(0.25, color="k", ls="--", label="pi/4 (eps -> 0)")
         # The other shear cases as single points.
         for c, v in rows:
