@@ -15,7 +15,9 @@ namespace
 {
   const std::vector<std::string> kernels = {"cosine",
                                             "peskin 4-point",
-                                            "linear"};
+                                            "linear",
+                                            "cubic B-spline",
+                                            "divergence-conforming B-spline"};
 
   /** Random positions in the box, some within a kernel width of the
    * periodic x and z faces, all clear of the y walls. */
@@ -51,6 +53,33 @@ TEST(Kernel, PartitionOfUnity)
         }
       EXPECT_EQ(kernel->weight(kernel->support()), 0.);
     }
+}
+
+TEST(Kernel, DivergenceConformingPairDifferentiatesIntoItsCompanion)
+{
+  // phi'(r) = psi(r + 1/2) - psi(r - 1/2), psi a partition of unity too:
+  // what makes the staggered interpolation divergence-free.
+  const auto    kernel = Kernel::create("divergence-conforming B-spline");
+  const Kernel &psi    = kernel->transverse();
+  ASSERT_NE(&psi, kernel.get());
+  std::mt19937                           rng(11);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  const double                           delta = 1e-5;
+  for (unsigned int n = 0; n < 200; ++n)
+    {
+      const double r = u(rng);
+      const double derivative =
+        (kernel->weight(r + delta) - kernel->weight(r - delta)) / (2 * delta);
+      EXPECT_NEAR(derivative, psi.weight(r + 0.5) - psi.weight(r - 0.5), 1e-9)
+        << "r = " << r;
+      double sum = 0;
+      for (int i = -10; i <= 10; ++i)
+        sum += psi.weight(r - i);
+      EXPECT_NEAR(sum, 1., 1e-14) << "r = " << r;
+    }
+  EXPECT_EQ(psi.weight(1.5), 0.);
+  const auto cubic = Kernel::create("cubic B-spline");
+  EXPECT_EQ(&cubic->transverse(), cubic.get());
 }
 
 TEST(MarkerCoupling, ConservationAdjointnessAndUniformFlow)

@@ -1,3 +1,4 @@
+#include <capsule/coupling/b_spline_kernel.h>
 #include <capsule/coupling/cosine_kernel.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/linear_kernel.h>
@@ -18,8 +19,20 @@ namespace Capsule
           return std::make_unique<PeskinKernel>();
         case KernelType::linear:
           return std::make_unique<LinearKernel>();
+        case KernelType::cubic_b_spline:
+          return std::make_unique<BSplineKernel>(3);
+        case KernelType::divergence_conforming_b_spline:
+          return std::make_unique<BSplineKernel>(3, true);
       }
     throw std::logic_error("Kernel::create: no kernel for <" + type.name() +
                            ">.");
+  }
+
+
+
+  const Kernel &
+  Kernel::transverse() const
+  {
+    return *this;
   }
 } // namespace Capsule

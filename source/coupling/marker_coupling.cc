@@ -2,6 +2,7 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -11,10 +12,20 @@ namespace Capsule
   MarkerCoupling::MarkerCoupling(const LatticeLayout         &layout,
                                  const std::array<double, 3> &lower,
                                  const Kernel                &kernel)
+    : MarkerCoupling(layout, lower, {{&kernel, &kernel, &kernel}})
+  {}
+
+
+
+  MarkerCoupling::MarkerCoupling(const LatticeLayout                 &layout,
+                                 const std::array<double, 3>         &lower,
+                                 const std::array<const Kernel *, 3> &kernels)
     : layout(layout)
     , lower(lower)
-    , kernel(kernel)
-    , width(2 * kernel.support())
+    , kernels(kernels)
+    , half_width(std::max(
+        {kernels[0]->support(), kernels[1]->support(), kernels[2]->support()}))
+    , width(2 * half_width)
   {}
 
 
@@ -25,7 +36,7 @@ namespace Capsule
     const unsigned int n = x.cols();
     first.resize(n);
     weights.resize(std::size_t(n) * 3 * width);
-    const int half = kernel.support();
+    const int half = half_width;
     for (unsigned int j = 0; j < n; ++j)
       for (unsigned int d = 0; d < 3; ++d)
         {
@@ -46,7 +57,7 @@ namespace Capsule
           first[j][d] = i0;
           for (unsigned int m = 0; m < width; ++m)
             weights[(std::size_t(j) * 3 + d) * width + m] =
-              kernel.weight(s - (i0 + int(m)));
+              kernels[d]->weight(s - (i0 + int(m)));
         }
   }
 

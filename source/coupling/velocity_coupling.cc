@@ -13,9 +13,14 @@ namespace Capsule
       return;
     component_couplings.reserve(3);
     for (unsigned int c = 0; c < 3; ++c)
-      component_couplings.emplace_back(fluid.velocity_layout(c),
-                                       fluid.velocity_origin(c),
-                                       kernel);
+      {
+        std::array<const Kernel *, 3> kernels;
+        for (unsigned int d = 0; d < 3; ++d)
+          kernels[d] = d == c ? &kernel : &kernel.transverse();
+        component_couplings.emplace_back(fluid.velocity_layout(c),
+                                         fluid.velocity_origin(c),
+                                         kernels);
+      }
   }
 
 

@@ -12,7 +12,12 @@ namespace Capsule
                       kernel,
                       "Regularized delta function for spreading and "
                       "interpolation: cosine (paper eq. 9, support 4h), "
-                      "peskin 4-point (support 4h), linear (support 2h).");
+                      "peskin 4-point (support 4h), linear (support 2h), cubic "
+                      "B-spline (support 4h), divergence-conforming B-spline "
+                      "(the cubic B-spline; on the staggered grid each "
+                      "velocity component uses the quadratic one across its "
+                      "direction, so the interpolated velocity is "
+                      "divergence-free where the grid's is).");
     prm.add_parameter("Node advection",
                       node_advection,
                       "Time integration of the membrane nodes: forward Euler "

@@ -13,7 +13,9 @@ namespace Capsule
   {
     cosine,
     peskin_4_point,
-    linear
+    linear,
+    cubic_b_spline,
+    divergence_conforming_b_spline
   };
 
   inline const OptionNames<KernelType> &
@@ -22,7 +24,10 @@ namespace Capsule
     static const OptionNames<KernelType> names = {
       {KernelType::cosine, "cosine"},
       {KernelType::peskin_4_point, "peskin 4-point"},
-      {KernelType::linear, "linear"}};
+      {KernelType::linear, "linear"},
+      {KernelType::cubic_b_spline, "cubic B-spline"},
+      {KernelType::divergence_conforming_b_spline,
+       "divergence-conforming B-spline"}};
     return names;
   }
 
@@ -45,6 +50,12 @@ namespace Capsule
      * has 2 support() points per direction. */
     virtual unsigned int
     support() const = 0;
+
+    /** The kernel across the direction of a staggered velocity component
+     * (for component c: this one along c, transverse() along the others).
+     * This kernel itself, except for a divergence-conforming pair. */
+    virtual const Kernel &
+    transverse() const;
 
     /** The kernel of @p type (or of its parameter name). Add a kernel here
      * (one file, one enum value and one case). */

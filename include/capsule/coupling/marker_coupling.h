@@ -32,6 +32,12 @@ namespace Capsule
                    const std::array<double, 3> &lower,
                    const Kernel                &kernel);
 
+    /** The same with kernel @p kernels[d] along direction d (a staggered
+     * component's divergence-conforming pair). */
+    MarkerCoupling(const LatticeLayout                 &layout,
+                   const std::array<double, 3>         &lower,
+                   const std::array<const Kernel *, 3> &kernels);
+
     /** Stencils and weights for @p positions; throws std::runtime_error
      * naming the node if a stencil reaches a wall or leaves the box. */
     void
@@ -82,10 +88,12 @@ namespace Capsule
                            unsigned int                         c_begin,
                            unsigned int                         c_end) const;
 
-    const LatticeLayout  &layout;
-    std::array<double, 3> lower;
-    const Kernel         &kernel;
-    const unsigned int    width; ///< stencil points per direction
+    const LatticeLayout                &layout;
+    std::array<double, 3>               lower;
+    const std::array<const Kernel *, 3> kernels;
+    /** Half the stencil points per direction, the largest support(). */
+    const unsigned int half_width;
+    const unsigned int width; ///< stencil points per direction
     /** Per node and direction: the first stencil index (unwrapped). */
     std::vector<std::array<int, 3>> first;
     /** Per node: width weights for x, then y, then z. */

@@ -17,7 +17,8 @@ namespace Capsule
    * lattice per velocity component (paper eq. 10 at each component's own
    * points): on the collocated grid every component and the indicator
    * share the vertex weights; on the staggered grid each component has its
-   * own stencils and weights, and the vertex ones serve the indicator.
+   * own stencils and weights (the kernel along its direction, the kernel's
+   * transverse() across it), and the vertex ones serve the indicator.
    */
   class VelocityCoupling
   {
