@@ -76,6 +76,15 @@ namespace Capsule
     const auto  periodic = parameters.periodic();
     const auto  h        = parameters.spacing();
     const auto &lower    = cartesian_grid.lower_corner();
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        const int n = vertices.n_points(d);
+        for (int i = -2; i <= n + 2; ++i)
+          vertex_axis[d].push_back(std::size_t(periodic[d] ?
+                                                 (i % n + n) % n :
+                                                 std::clamp(i, 0, n - 1)) *
+                                   vertices.stride(d));
+      }
     slabs.reserve(3);
     for (unsigned int c = 0; c < 3; ++c)
       slabs.emplace_back(faces[c], communicator);
@@ -211,17 +220,17 @@ namespace Capsule
                                 const std::array<int, 3>  &first,
                                 const std::array<int, 3>  &count) const
   {
-    const auto at = [this](const unsigned int d, const int i) {
-      const int n = vertices.n_points(d);
-      return vertices.is_periodic(d) ? (i % n + n) % n :
-                                       std::clamp(i, 0, n - 1);
-    };
     double sum = 0;
     for (int c = 0; c < count[2]; ++c)
-      for (int b = 0; b < count[1]; ++b)
-        for (int a = 0; a < count[0]; ++a)
-          sum += v[vertices.index(
-            at(0, first[0] + a), at(1, first[1] + b), at(2, first[2] + c))];
+      {
+        const std::size_t z = vertex_axis[2][first[2] + c + 2];
+        for (int b = 0; b < count[1]; ++b)
+          {
+            const std::size_t zy = z + vertex_axis[1][first[1] + b + 2];
+            for (int a = 0; a < count[0]; ++a)
+              sum += v[zy + vertex_axis[0][first[0] + a + 2]];
+          }
+      }
     return sum / (count[0] * count[1] * count[2]);
   }
 

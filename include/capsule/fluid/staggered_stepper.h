@@ -246,6 +246,10 @@ namespace Capsule
     std::vector<double>                               vertex_viscosity;
     std::array<std::vector<double>, 3>                face_density;
     std::array<std::array<std::vector<double>, 3>, 3> mu_flux;
+    /** Per direction d, the offset in the vertex arrays of vertex
+     * coordinate i - 2 (wrapped where periodic, clamped elsewhere): the
+     * material averages without modulo arithmetic. */
+    std::array<std::vector<std::size_t>, 3> vertex_axis;
 
     std::array<std::vector<double>, 3> increment;
     std::vector<double>                divergence, phi;
