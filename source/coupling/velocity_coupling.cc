@@ -26,9 +26,11 @@ namespace Capsule
 
 
   void
-  VelocityCoupling::update(const Eigen::Matrix3Xd &positions)
+  VelocityCoupling::update(const Eigen::Matrix3Xd &positions,
+                           const bool              with_vertices)
   {
-    vertex_coupling.update(positions);
+    if (with_vertices || component_couplings.empty())
+      vertex_coupling.update(positions);
     for (MarkerCoupling &coupling : component_couplings)
       coupling.update(positions);
   }

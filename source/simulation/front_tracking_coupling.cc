@@ -43,9 +43,9 @@ namespace Capsule
 
 
   void
-  FrontTrackingCoupling::spread_force()
+  FrontTrackingCoupling::spread_force(const bool for_material)
   {
-    coupling.update(mesh.current_positions);
+    coupling.update(mesh.current_positions, for_material);
     coupling.spread(forces, fluid.reset_force());
   }
 

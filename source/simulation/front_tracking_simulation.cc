@@ -199,11 +199,12 @@ namespace Capsule
       dealii::TimerOutput::Scope scope(timer, "membrane force");
       coupling.compute_force();
     }
+    const bool material_due = coupling.material_due(n_steps_done);
     {
       dealii::TimerOutput::Scope scope(timer, "kernel weights, spreading");
-      coupling.spread_force();
+      coupling.spread_force(material_due);
     }
-    if (coupling.material_due(n_steps_done))
+    if (material_due)
       {
         dealii::TimerOutput::Scope scope(timer, "indicator, material");
         coupling.update_material();

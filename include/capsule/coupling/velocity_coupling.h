@@ -26,9 +26,11 @@ namespace Capsule
     VelocityCoupling(const FluidSolver &fluid, const Kernel &kernel);
 
     /** Stencils and weights for @p positions; throws std::runtime_error
-     * naming the node if a stencil reaches a wall. */
+     * naming the node if a stencil reaches a wall. @p with_vertices: also
+     * the vertex weights of vertices() where they are separate (the
+     * staggered grid; the y faces refuse a wall as the vertices do). */
     void
-    update(const Eigen::Matrix3Xd &positions);
+    update(const Eigen::Matrix3Xd &positions, bool with_vertices = true);
 
     /** Adds the spread nodal forces to @p density (per component on its
      * points). */

@@ -47,9 +47,12 @@ namespace Capsule
     compute_force();
 
     /** Kernel weights at the current positions (throws if a support
-     * reaches a wall), then the forces spread onto the fluid's force. */
+     * reaches a wall), then the forces spread onto the fluid's force.
+     * @p for_material: update_material() follows in this step, so the
+     * vertex weights are needed too (on the staggered grid they are not
+     * otherwise). */
     void
-    spread_force();
+    spread_force(bool for_material);
 
     /** Whether step @p step updates mu and rho: with a material contrast,
      * on the cadence of 'Indicator update interval'. */
