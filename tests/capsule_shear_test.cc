@@ -73,9 +73,14 @@ namespace
   /** D_xy / epsilon of the Stokes-limit case (epsilon = 0.02, Re = 0.01,
    * finite element pressure, delta-form ADI) on n x n x n/2 cells: the mean
    * of the samples every 50 steps over t in [0.55, 0.8], after the
-   * membrane's relaxation (about 10 epsilon per e-fold). */
+   * membrane's relaxation (about 10 epsilon per e-fold). @p staggered: the
+   * staggered grid with the FFT pressure and the divergence-conforming
+   * kernel instead; @p volume_ratio receives V/V0 at the end. */
   double
-  stokes_limit_run(const unsigned int n, const unsigned int level)
+  stokes_limit_run(const unsigned int n,
+                   const unsigned int level,
+                   const bool         staggered    = false,
+                   double            *volume_ratio = nullptr)
   {
     RunParameters p;
     p.output_folder =
@@ -89,6 +94,12 @@ namespace
     p.fluid.time_step               = 1e-3;
     p.fluid.pressure_solver         = "finite element";
     p.fluid.pressure_preconditioner = "FFT";
+    if (staggered)
+      {
+        p.fluid.grid_arrangement = "staggered";
+        p.fluid.pressure_solver  = "finite difference FFT";
+        p.front_tracking.kernel  = "divergence-conforming B-spline";
+      }
     FrontTrackingSimulation simulation(p);
     double                  sum     = 0;
     unsigned int            samples = 0;
@@ -102,6 +113,8 @@ namespace
             ++samples;
           }
       }
+    if (volume_ratio)
+      *volume_ratio = simulation.sample().volume_ratio;
     return sum / samples / 0.02;
   }
 } // namespace
@@ -130,4 +143,32 @@ TEST(CapsuleShear, StokesLimitExtrapolatesToTheFirstOrderTheory)
   EXPECT_GT(coarse, fine);
   EXPECT_GT(fine, theory);
   EXPECT_LT(std::abs(limit / theory - 1.), 0.06);
+}
+
+TEST(CapsuleShear, StaggeredStokesLimitWithTheDivergenceConformingKernel)
+{
+  // The same limit on the staggered grid with the divergence-conforming
+  // kernel, membrane edge near h (level 2 at 32 cells, 3 at 64). Its
+  // three-grid order is 1.30 to 1.46 (32/64/128, 64/96/128 cells;
+  // doc/validation_small_deformation.md), so the first-order limit of two
+  // grids undershoots the Richardson one by 2.4% (2.051 against 2.101 from
+  // the drift-free fits); the box raises D_xy/eps by 1.1%, the second-order
+  // term and the window change it by 0.1% and 0.3%: 3.9%, hence 4%.
+  // Measured: 2.362 (32), 2.208 (64), limit 2.053 (-1.4%). The capsule
+  // keeps its volume (the interpolated velocity is divergence-free):
+  // |V/V0 - 1| < 1e-3 (measured 1.4e-4 and 1.8e-4 at t = 0.8).
+  double       coarse_volume = 0, fine_volume = 0;
+  const double coarse = stokes_limit_run(32, 2, true, &coarse_volume);
+  const double fine   = stokes_limit_run(64, 3, true, &fine_volume);
+  const double limit  = 2. * fine - coarse;
+  const double theory = 25. / 12.;
+  std::cout << "D_xy/eps " << coarse << " (32), " << fine
+            << " (64); first-order limit " << limit << "; theory " << theory
+            << "; V/V0 - 1 " << coarse_volume - 1 << ", " << fine_volume - 1
+            << std::endl;
+  EXPECT_GT(coarse, fine);
+  EXPECT_GT(fine, theory);
+  EXPECT_LT(std::abs(limit / theory - 1.), 0.04);
+  EXPECT_LT(std::abs(coarse_volume - 1.), 1e-3);
+  EXPECT_LT(std::abs(fine_volume - 1.), 1e-3);
 }
