@@ -28,7 +28,8 @@ namespace Capsule
     /** Stencils and weights for @p positions; throws std::runtime_error
      * naming the node if a stencil reaches a wall. @p with_vertices: also
      * the vertex weights of vertices() where they are separate (the
-     * staggered grid; the y faces refuse a wall as the vertices do). */
+     * staggered grid, where the faces normal to a wall refuse it as the
+     * vertices do). */
     void
     update(const Eigen::Matrix3Xd &positions, bool with_vertices = true);
 
