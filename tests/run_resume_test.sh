@@ -98,3 +98,17 @@ for a, b in zip(rows[0][1:], rows[1][1:]):
 print(f"capsule.csv: {len(rows[0]) - 1} rows, largest relative difference {worst:.3g}")
 assert worst < 1e-9
 PY
+
+# --overwrite replaces the earlier run's results: after a shorter run no
+# file of the longer one remains (a stale snapshot, its summary), and a
+# file that is not a result stays.
+touch "$work/reference/membrane_9999.vtu" "$work/reference/fluid_9999.h5" \
+      "$work/reference/notes.txt"
+run --overwrite --steps 2 "$work/reference.prm" > "$work/overwrite.log"
+if ls "$work/reference" | grep -q 9999; then
+  echo "--overwrite left a snapshot of the earlier run"; exit 1
+fi
+test -f "$work/reference/notes.txt" || { echo "--overwrite removed notes.txt"; exit 1; }
+grep -q "^steps  *2$" "$work/reference/summary.txt" ||
+  { echo "summary.txt is not the new run's"; exit 1; }
+echo "--overwrite: earlier results replaced, other files kept"

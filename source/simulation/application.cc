@@ -11,6 +11,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -50,6 +52,29 @@ namespace Capsule
                                                    "fluid.csv",
                                                    "deformation.csv",
                                                    "membrane.pvd"};
+
+    /** A file a run writes: one of #result_files, the fluid output, the
+     * plot, or a numbered snapshot (membrane_NNNN.vtu, fluid_NNNN.h5). */
+    bool
+    is_result_file(const std::string &name)
+    {
+      if (std::find(result_files.begin(), result_files.end(), name) !=
+            result_files.end() ||
+          name == "fluid.xdmf" || name == "capsule.png" ||
+          name == "profile.csv")
+        return true;
+      for (const std::string prefix : {"membrane_", "fluid_"})
+        for (const std::string suffix : {".vtu", ".h5"})
+          if (name.size() > prefix.size() + suffix.size() &&
+              name.compare(0, prefix.size(), prefix) == 0 &&
+              name.compare(name.size() - suffix.size(), suffix.size(), suffix) ==
+                0 &&
+              std::all_of(name.begin() + prefix.size(),
+                          name.end() - suffix.size(),
+                          [](const char c) { return std::isdigit(c); }))
+            return true;
+      return false;
+    }
 
 
 
@@ -235,6 +260,13 @@ namespace Capsule
           parameters.fluid.end_time =
             std::min(parameters.fluid.end_time,
                      max_steps * parameters.fluid.time_step);
+        // Everything is checked: --overwrite now removes the earlier run's
+        // results, so that none of its files (a summary, numbered
+        // snapshots beyond this run's last) outlives it in the folder.
+        if (overwrite && root)
+          for (const auto &file : std::filesystem::directory_iterator(folder))
+            if (is_result_file(file.path().filename().string()))
+              std::filesystem::remove(file.path(), ec);
         if (root)
           {
             AtomicOutputFile used(parameters.output_folder + "/parameters.prm");
