@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 
 namespace Capsule
 {
@@ -393,90 +394,93 @@ namespace Capsule
     for (unsigned int d = 0; d < 3; ++d)
       inv_h[d] = 1. / cells.spacing(d);
 
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        const LatticeLayout &f  = faces[c];
-        const auto          &uc = u[c];
-        auto                &r  = increment[c];
-        // The other two directions, and per row (j, k) the row's part of
-        // every index map, so that the loop along x only adds axis[0][i].
-        const std::array<unsigned int, 2> across = {{(c + 1) % 3, (c + 2) % 3}};
-        for (unsigned int k = slabs[c].k_begin; k < slabs[c].k_end; ++k)
-          for (unsigned int j = 0; j < f.n_points(1); ++j)
-            {
-              std::array<std::array<long, 4>, 2> edge_row;
-              for (unsigned int e = 0; e < 2; ++e)
+    // Component c and direction d as compile-time constants: the loop over
+    // d unrolls and its branches fold.
+    const auto component = [&](auto c_constant) {
+      constexpr unsigned int c  = decltype(c_constant)::value;
+      const LatticeLayout   &f  = faces[c];
+      const double          *uc = u[c].data();
+      double                *r  = increment[c].data();
+      for (unsigned int k = slabs[c].k_begin; k < slabs[c].k_end; ++k)
+        for (unsigned int j = 0; j < f.n_points(1); ++j)
+          {
+            // Per row (j, k): the row's part of every index map and the
+            // neighbour offsets along y and z.
+            std::array<std::array<long, 4>, 3> edge_row;
+            for (unsigned int d = 0; d < 3; ++d)
+              if (d != c)
                 for (unsigned int m = 0; m < 4; ++m)
+                  edge_row[d][m] =
+                    cross[c][d][m].axis[1][j] + cross[c][d][m].axis[2][k];
+            const long cell_plus_row =
+              face_to_cell[c][0].axis[1][j] + face_to_cell[c][0].axis[2][k];
+            const long cell_minus_row =
+              face_to_cell[c][1].axis[1][j] + face_to_cell[c][1].axis[2][k];
+            const std::array<unsigned int, 3> row = {{0, j, k}};
+            for (unsigned int i = 0; i < f.n_points(0); ++i)
+              {
+                const std::size_t p = f.index(i, j, k);
+                if (!interior[c][p])
                   {
-                    const AxisMap &map = cross[c][across[e]][m];
-                    edge_row[e][m]     = map.axis[1][j] + map.axis[2][k];
+                    r[p] = 0.;
+                    continue;
                   }
-              const long cell_plus_row =
-                face_to_cell[c][0].axis[1][j] + face_to_cell[c][0].axis[2][k];
-              const long cell_minus_row =
-                face_to_cell[c][1].axis[1][j] + face_to_cell[c][1].axis[2][k];
-              for (unsigned int i = 0; i < f.n_points(0); ++i)
-                {
-                  const std::size_t p = f.index(i, j, k);
-                  if (!interior[c][p])
+                double     rate = force[c][p], convection = 0;
+                const auto term = [&](auto d_constant) {
+                  constexpr unsigned int d     = decltype(d_constant)::value;
+                  const unsigned int     s     = d == 0 ? i : row[d];
+                  const std::size_t      a     = p + f.plus_offset(d, s);
+                  const std::size_t      b     = p + f.minus_offset(d, s);
+                  const double          *mu    = mu_flux[c][d].data();
+                  const double           upper = 0.5 * (uc[p] + uc[a]);
+                  const double           lower = 0.5 * (uc[b] + uc[p]);
+                  // d/dx_d (mu (1 + delta_cd) du_c/dx_d): the part the ADI
+                  // sweeps treat implicitly, here at t^n (delta form).
+                  rate += (d == c ? 2. : 1.) * inv_h[d] * inv_h[d] *
+                          (mu[p] * (uc[a] - uc[p]) - mu[b] * (uc[p] - uc[b]));
+                  if constexpr (d == c)
+                    convection += inv_h[d] * (upper * upper - lower * lower);
+                  else
                     {
-                      r[p] = 0.;
-                      continue;
-                    }
-                  const std::array<unsigned int, 3> s = {{i, j, k}};
-                  double rate = force[c][p], convection = 0;
-                  for (unsigned int d = 0; d < 3; ++d)
-                    {
-                      const std::size_t a     = p + f.plus_offset(d, s[d]);
-                      const std::size_t b     = p + f.minus_offset(d, s[d]);
-                      const double      upper = 0.5 * (uc[p] + uc[a]);
-                      const double      lower = 0.5 * (uc[b] + uc[p]);
-                      // d/dx_d (mu (1 + delta_cd) du_c/dx_d): the part the
-                      // ADI sweeps treat implicitly, here at t^n (delta
-                      // form).
-                      rate += (d == c ? 2. : 1.) * inv_h[d] * inv_h[d] *
-                              (mu_flux[c][d][p] * (uc[a] - uc[p]) -
-                               mu_flux[c][d][b] * (uc[p] - uc[b]));
-                      if (d == c)
-                        {
-                          convection +=
-                            inv_h[d] * (upper * upper - lower * lower);
-                          continue;
-                        }
                       // u_d on the edges above and below along d, on the
                       // cells after (+) and before (-) the face along c.
-                      const unsigned int e     = d == across[0] ? 0 : 1;
-                      const auto        &edges = cross[c][d];
-                      const auto        &ud    = u[d];
-                      const double       up_plus =
-                        ud[edge_row[e][0] + edges[0].axis[0][i]];
+                      const auto   &edges = cross[c][d];
+                      const double *ud    = u[d].data();
+                      const double  up_plus =
+                        ud[edge_row[d][0] + edges[0].axis[0][i]];
                       const double up_minus =
-                        ud[edge_row[e][1] + edges[1].axis[0][i]];
+                        ud[edge_row[d][1] + edges[1].axis[0][i]];
                       const double down_plus =
-                        ud[edge_row[e][2] + edges[2].axis[0][i]];
+                        ud[edge_row[d][2] + edges[2].axis[0][i]];
                       const double down_minus =
-                        ud[edge_row[e][3] + edges[3].axis[0][i]];
+                        ud[edge_row[d][3] + edges[3].axis[0][i]];
                       convection += 0.5 * inv_h[d] *
                                     ((up_plus + up_minus) * upper -
                                      (down_plus + down_minus) * lower);
                       // Mixed viscous term d/dx_d (mu du_d/dx_c) on the
                       // same edges.
                       rate += inv_h[c] * inv_h[d] *
-                              (mu_flux[c][d][p] * (up_plus - up_minus) -
-                               mu_flux[c][d][b] * (down_plus - down_minus));
+                              (mu[p] * (up_plus - up_minus) -
+                               mu[b] * (down_plus - down_minus));
                     }
-                  const double rho = face_density[c][p];
-                  rate -= rho * convection;
-                  if (incremental)
-                    rate -=
-                      inv_h[c] *
-                      (pressure[cell_plus_row + face_to_cell[c][0].axis[0][i]] -
-                       pressure[cell_minus_row +
-                                face_to_cell[c][1].axis[0][i]]);
-                  r[p] = dt * rate / rho;
-                }
-            }
-      }
+                };
+                term(std::integral_constant<unsigned int, 0>());
+                term(std::integral_constant<unsigned int, 1>());
+                term(std::integral_constant<unsigned int, 2>());
+                const double rho = face_density[c][p];
+                rate -= rho * convection;
+                if (incremental)
+                  rate -=
+                    inv_h[c] *
+                    (pressure[cell_plus_row + face_to_cell[c][0].axis[0][i]] -
+                     pressure[cell_minus_row + face_to_cell[c][1].axis[0][i]]);
+                r[p] = dt * rate / rho;
+              }
+          }
+    };
+    component(std::integral_constant<unsigned int, 0>());
+    component(std::integral_constant<unsigned int, 1>());
+    component(std::integral_constant<unsigned int, 2>());
   }
 
 
