@@ -3,8 +3,8 @@
 Usage (ParaView's Python, Debian packages paraview and python3-paraview):
     pvbatch scripts/check_paraview_output.py RESULTS_FOLDER
 
-Reads fluid.xdmf with both XDMF readers (point count, times, arrays and
-their ranges at the last time, the velocity probed at two points at the
+Reads fluid.xdmf with both XDMF readers (point count, times, point and
+cell arrays and their ranges at the last time, the velocity probed at two points at the
 first time) and membrane.pvd (cell count and arrays).
 """
 import os
@@ -24,6 +24,8 @@ for name, reader in (("Xdmf3ReaderT", Xdmf3ReaderT(FileName=fluid)),
           f"{info.GetNumberOfCells()} cells, times {times}")
     for array in reader.PointData.keys():
         print(f"  {array}: range {reader.PointData[array].GetRange(-1)}")
+    for array in reader.CellData.keys():
+        print(f"  {array} (cells): range {reader.CellData[array].GetRange(-1)}")
 for point in ([0.0, 4.0, 0.0], [3.0, -2.0, 1.0]):
     probe = ProbeLocation(Input=Xdmf3ReaderT(FileName=fluid),
                           ProbeType="Fixed Radius Point Source")

@@ -97,3 +97,46 @@ TEST(FluidWriter, FieldsOnAllVerticesAndTheCollection)
   for (const auto &entry : std::filesystem::directory_iterator(folder))
     EXPECT_NE(entry.path().extension(), ".partial") << entry.path();
 }
+
+TEST(FluidWriter, CellFieldsOfTheStaggeredGridAsCellData)
+{
+  const std::string folder =
+    (std::filesystem::temp_directory_path() / "capsule_fluid_writer_cells")
+      .string();
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  // 4 x 3 x 2 cells, y walls: 4 x 4 x 2 vertex points, 4 x 3 x 2 cells.
+  const LatticeLayout layout({{4, 3, 2}}, {{true, false, true}}, {{1, 2, 3}});
+  const LatticeLayout cells =
+    LatticeLayout::with_points({{4, 3, 2}}, {{true, false, true}}, {{1, 2, 3}});
+  std::array<std::vector<double>, 3> velocity;
+  for (auto &v : velocity)
+    v.assign(layout.size(), 1.);
+  const std::vector<double> vertex(layout.size(), 0.);
+  std::vector<double>       pressure(cells.size()), divergence(cells.size());
+  for (std::size_t q = 0; q < cells.size(); ++q)
+    {
+      pressure[q]   = q;
+      divergence[q] = -1e-3 * q;
+    }
+  FluidWriter writer(folder, "fluid", layout, {{0., 0., 0.}}, &cells);
+  EXPECT_THROW(writer.write(0., velocity, vertex, vertex, {}),
+               std::logic_error);
+  writer.write(0., velocity, vertex, vertex, {}, &pressure, &divergence);
+
+  const auto [pdims, p] = read(folder + "/fluid_0000.h5", "cell_pressure");
+  EXPECT_EQ(pdims, (std::vector<hsize_t>{2, 3, 4}));
+  EXPECT_EQ(p, pressure); // x fastest, as the lattice
+  const auto [ddims, d] = read(folder + "/fluid_0000.h5", "divergence");
+  EXPECT_EQ(d, divergence);
+
+  std::ifstream      xdmf(folder + "/fluid.xdmf");
+  std::ostringstream text;
+  text << xdmf.rdbuf();
+  const std::string s = text.str();
+  // The mesh has 3 x 4 x 5 vertices (z y x), so 2 x 3 x 4 cells.
+  EXPECT_NE(s.find("Dimensions=\"3 4 5\""), std::string::npos);
+  EXPECT_NE(s.find("Center=\"Cell\">\n     <DataItem Dimensions=\"2 3 4\""),
+            std::string::npos);
+  EXPECT_NE(s.find("fluid_0000.h5:/divergence"), std::string::npos);
+}

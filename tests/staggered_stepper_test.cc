@@ -238,6 +238,15 @@ TEST(StaggeredStepper, ProjectionOfAnArbitraryForceIsDivergenceFree)
           fluid.step();
           EXPECT_LT(fluid.max_divergence(), 1e-11) << flow << ", step " << n;
         }
+      // The output's cell divergence is the same discrete divergence, and
+      // its cell pressure the unknowns.
+      const auto fields = fluid.output_fields();
+      ASSERT_NE(fields.cell_divergence, nullptr);
+      EXPECT_EQ(fields.cell_pressure, &fluid.pressure);
+      double output_divergence = 0;
+      for (const double d : *fields.cell_divergence)
+        output_divergence = std::max(output_divergence, std::abs(d));
+      EXPECT_EQ(output_divergence, fluid.max_divergence()) << flow;
       for (const double u : fluid.velocity[2])
         moved = std::max(moved, std::abs(u));
       EXPECT_GT(moved, 1e-4) << flow; // the force did drive a flow

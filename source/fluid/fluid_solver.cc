@@ -83,6 +83,14 @@ namespace Capsule
 
 
 
+  const LatticeLayout *
+  FluidSolver::cell_layout() const
+  {
+    return nullptr;
+  }
+
+
+
   const LatticeLayout &
   FluidSolver::velocity_layout(unsigned int) const
   {

@@ -582,7 +582,8 @@ namespace Capsule
 
   void
   StaggeredStepper::compute_divergence(
-    const std::array<std::vector<double>, 3> &u)
+    const std::array<std::vector<double>, 3> &u,
+    std::vector<double>                      &out) const
   {
     std::array<double, 3> inv_h;
     for (unsigned int d = 0; d < 3; ++d)
@@ -595,7 +596,7 @@ namespace Capsule
             for (unsigned int c = 0; c < 3; ++c)
               div += inv_h[c] * (u[c][cell_to_face[c][1](i, j, k)] -
                                  u[c][cell_to_face[c][0](i, j, k)]);
-            divergence[cells.index(i, j, k)] = div;
+            out[cells.index(i, j, k)] = div;
           }
   }
 
@@ -631,7 +632,7 @@ namespace Capsule
     }
     {
       TimerOutput::Scope scope(timer_output, "pressure and correction");
-      compute_divergence(increment);
+      compute_divergence(increment, divergence);
       const double scale = -reference_density / dt;
       for (std::size_t q = 0; q < phi.size(); ++q)
         phi[q] = scale * divergence[q];
@@ -690,7 +691,7 @@ namespace Capsule
   double
   StaggeredStepper::max_divergence()
   {
-    compute_divergence(velocity);
+    compute_divergence(velocity, divergence);
     double m = 0;
     for (const double d : divergence)
       m = std::max(m, std::abs(d));
@@ -769,7 +770,13 @@ namespace Capsule
                 vertex_velocity[c][q] = 0.25 * sum;
               }
           }
-    return {vertex_velocity, vertex_pressure, vertex_viscosity};
+    cell_divergence.resize(cells.size());
+    compute_divergence(velocity, cell_divergence);
+    return {vertex_velocity,
+            vertex_pressure,
+            vertex_viscosity,
+            &pressure,
+            &cell_divergence};
   }
 
 
@@ -851,6 +858,14 @@ namespace Capsule
   StaggeredStepper::layout() const
   {
     return vertices;
+  }
+
+
+
+  const LatticeLayout *
+  StaggeredStepper::cell_layout() const
+  {
+    return &cells;
   }
 
 

@@ -48,10 +48,12 @@ namespace Capsule
   FluidWriter::FluidWriter(const std::string           &folder,
                            const std::string           &basename,
                            const LatticeLayout         &layout,
-                           const std::array<double, 3> &lower_corner)
+                           const std::array<double, 3> &lower_corner,
+                           const LatticeLayout         *cells)
     : folder(folder)
     , basename(basename)
     , layout(layout)
+    , cells(cells)
     , origin(lower_corner)
   {
     std::size_t n = 1;
@@ -89,8 +91,16 @@ namespace Capsule
                      const std::array<std::vector<double>, 3> &velocity,
                      const std::vector<double>                &pressure,
                      const std::vector<double>                &viscosity,
-                     const std::vector<double>                &indicator)
+                     const std::vector<double>                &indicator,
+                     const std::vector<double> *const          cell_pressure,
+                     const std::vector<double> *const          cell_divergence)
   {
+    if (cells != nullptr &&
+        (cell_pressure == nullptr || cell_pressure->size() != cells->size() ||
+         cell_divergence == nullptr ||
+         cell_divergence->size() != cells->size()))
+      throw std::logic_error(
+        "FluidWriter::write: the cell fields do not fit the cell lattice.");
     const std::string name      = file_name(written.size());
     const std::string filename  = folder + "/" + name;
     const std::string temporary = filename + ".partial";
@@ -121,6 +131,16 @@ namespace Capsule
             expand(indicator, 1, 0, scalar_buffer);
             write_dataset(file, filename, "indicator", scalar, scalar_buffer);
           }
+        if (cells != nullptr)
+          {
+            // The lattice order (x fastest) is the dataset's: no copy.
+            const std::vector<hsize_t> cell{cells->n_points(2),
+                                            cells->n_points(1),
+                                            cells->n_points(0)};
+            write_dataset(
+              file, filename, "cell_pressure", cell, *cell_pressure);
+            write_dataset(file, filename, "divergence", cell, *cell_divergence);
+          }
       }
     catch (...)
       {
@@ -145,6 +165,9 @@ namespace Capsule
     const std::string dims = std::to_string(n_vertices[2]) + " " +
                              std::to_string(n_vertices[1]) + " " +
                              std::to_string(n_vertices[0]);
+    const std::string cell_dims = std::to_string(n_vertices[2] - 1) + " " +
+                                  std::to_string(n_vertices[1] - 1) + " " +
+                                  std::to_string(n_vertices[0] - 1);
     out << std::setprecision(12)
         << "<?xml version=\"1.0\" ?>\n"
            "<Xdmf Version=\"2.0\">\n <Domain>\n"
@@ -166,10 +189,14 @@ namespace Capsule
             << layout.spacing(2) << ' ' << layout.spacing(1) << ' '
             << layout.spacing(0) << "</DataItem>\n"
             << "    </Geometry>\n";
-        const auto attribute = [&](const std::string &field, const bool vec) {
+        const auto attribute = [&](const std::string &field,
+                                   const bool         vec,
+                                   const bool         on_cells = false) {
           out << "    <Attribute Name=\"" << field << "\" AttributeType=\""
-              << (vec ? "Vector" : "Scalar") << "\" Center=\"Node\">\n"
-              << "     <DataItem Dimensions=\"" << dims << (vec ? " 3" : "")
+              << (vec ? "Vector" : "Scalar") << "\" Center=\""
+              << (on_cells ? "Cell" : "Node") << "\">\n"
+              << "     <DataItem Dimensions=\"" << (on_cells ? cell_dims : dims)
+              << (vec ? " 3" : "")
               << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
               << name << ":/" << field << "</DataItem>\n    </Attribute>\n";
         };
@@ -178,6 +205,11 @@ namespace Capsule
         attribute("viscosity", false);
         if (has_indicator)
           attribute("indicator", false);
+        if (cells != nullptr)
+          {
+            attribute("cell_pressure", false, true);
+            attribute("divergence", false, true);
+          }
         out << "   </Grid>\n";
       }
     out << "  </Grid>\n </Domain>\n</Xdmf>\n";

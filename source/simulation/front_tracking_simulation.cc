@@ -143,7 +143,8 @@ namespace Capsule
     , fluid_writer(parameters.output_folder,
                    "fluid",
                    fluid_solver->layout(),
-                   fluid_solver->grid().lower_corner())
+                   fluid_solver->grid().lower_corner(),
+                   fluid_solver->cell_layout())
   {
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     reference_volume = shape.volume;
@@ -293,7 +294,9 @@ namespace Capsule
                            fields.velocity,
                            fields.pressure,
                            fields.viscosity,
-                           indicator);
+                           indicator,
+                           fields.cell_pressure,
+                           fields.cell_divergence);
       }
   }
 

@@ -49,6 +49,11 @@ namespace Capsule
       const std::array<std::vector<double>, 3> &velocity;
       const std::vector<double>                &pressure;
       const std::vector<double>                &viscosity;
+      /** On the points of cell_layout() when it exists: the pressure where
+       * it is computed and the discrete divergence (net face flux per
+       * volume), so that the output shows the unknowns, not averages. */
+      const std::vector<double> *cell_pressure   = nullptr;
+      const std::vector<double> *cell_divergence = nullptr;
     };
 
     virtual ~FluidSolver() = default;
@@ -81,6 +86,11 @@ namespace Capsule
      * there. */
     virtual const LatticeLayout &
     layout() const = 0;
+
+    /** The cell centres where the pressure lives, or null if it lives on
+     * layout() (the collocated grid). */
+    virtual const LatticeLayout *
+    cell_layout() const;
 
     /** The points of velocity (and force) component @p c: layout() on a
      * collocated grid, the faces normal to e_c on the staggered one. */

@@ -66,6 +66,9 @@ namespace Capsule
     const LatticeLayout &
     layout() const override;
 
+    const LatticeLayout *
+    cell_layout() const override;
+
     const LatticeLayout &
     velocity_layout(unsigned int c) const override;
 
@@ -86,7 +89,7 @@ namespace Capsule
     velocity_field() const override;
 
     /** Velocity and pressure averaged to the vertices (the imposed values
-     * on the walls). */
+     * on the walls), and the cell pressure and divergence. */
     OutputFields
     output_fields() const override;
 
@@ -175,10 +178,10 @@ namespace Capsule
     void
     sweep(unsigned int c, unsigned int d, double dt);
 
-    /** Net face flux of @p u out of every cell, per volume, into
-     * #divergence. */
+    /** Net face flux of @p u out of every cell, per volume, into @p out. */
     void
-    compute_divergence(const std::array<std::vector<double>, 3> &u);
+    compute_divergence(const std::array<std::vector<double>, 3> &u,
+                       std::vector<double>                      &out) const;
 
     /** rho on the faces and mu on the cells and edges from the vertex
      * fields; the line factors if they are uniform. */
@@ -260,6 +263,7 @@ namespace Capsule
     /** Output on the vertices, filled by output_fields(). */
     mutable std::array<std::vector<double>, 3> vertex_velocity;
     mutable std::vector<double>                vertex_pressure;
+    mutable std::vector<double>                cell_divergence;
   };
 } // namespace Capsule
 

@@ -17,7 +17,11 @@ namespace Capsule
    * (n_z x n_y x n_x x 3), pressure, viscosity and, when given, indicator
    * (n_z x n_y x n_x) on all grid vertices, periodic copies included, and
    * basename.xdmf, a temporal collection of 3DCoRectMesh grids (origin and
-   * spacing only: the uniform grid needs no coordinate arrays). Open the
+   * spacing only: the uniform grid needs no coordinate arrays). Given the
+   * cell lattice of a staggered grid, every file also holds cell_pressure
+   * and divergence (n_z x n_y x n_x cells), cell data of the same mesh:
+   * the pressure unknowns and the projection's divergence, where the
+   * vertex pressure is an average. Open the
    * .xdmf in ParaView ("Xdmf3 Reader"). Every file is written to a
    * temporary name and renamed when complete.
    */
@@ -27,17 +31,21 @@ namespace Capsule
     FluidWriter(const std::string           &folder,
                 const std::string           &basename,
                 const LatticeLayout         &layout,
-                const std::array<double, 3> &lower_corner);
+                const std::array<double, 3> &lower_corner,
+                const LatticeLayout         *cells = nullptr);
 
     /** Writes one output at @p time and rewrites the collection;
-     * @p indicator may be empty. Throws std::runtime_error if a file cannot
-     * be written. */
+     * @p indicator may be empty; @p cell_pressure and @p cell_divergence
+     * are required with a cell lattice and ignored without. Throws
+     * std::runtime_error if a file cannot be written. */
     void
     write(double                                    time,
           const std::array<std::vector<double>, 3> &velocity,
           const std::vector<double>                &pressure,
           const std::vector<double>                &viscosity,
-          const std::vector<double>                &indicator);
+          const std::vector<double>                &indicator,
+          const std::vector<double>                *cell_pressure   = nullptr,
+          const std::vector<double>                *cell_divergence = nullptr);
 
     /** Puts the state into @p checkpoint (entries named "fluid_writer.*"). */
     void
@@ -65,6 +73,7 @@ namespace Capsule
 
     std::string           folder, basename;
     const LatticeLayout  &layout;
+    const LatticeLayout  *cells;
     std::array<double, 3> origin;
     /** Vertices per direction: the stored points plus a periodic copy. */
     std::array<unsigned int, 3> n_vertices;
