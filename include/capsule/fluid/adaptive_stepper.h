@@ -1,0 +1,111 @@
+#ifndef capsule_fluid_adaptive_stepper_h
+#define capsule_fluid_adaptive_stepper_h
+
+#include <capsule/fluid/adaptive_grid.h>
+#include <capsule/fluid/fluid_parameters.h>
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace Capsule
+{
+  class FiniteElementPressure;
+  class FiniteElementViscousStep;
+
+  /**
+   * The projection step with Q1 velocity and pressure on an AdaptiveGrid,
+   * whose hanging nodes the lattice steppers cannot take:
+   * 1. predictor, explicit: u**** = u^n + (dt/rho) M^-1 [ -(phi_i, rho
+   *    u.grad u_c) - sum_{d != c} (d_d phi_i, mu d_c u_d) - B_c p^n +
+   *    M_L f_c ], the mixed viscous derivatives of div(mu (grad u +
+   *    grad u^T)) in weak form, M the consistent mass (the lumped one M_L
+   *    is first order where a node's patch mixes two levels), f a nodal
+   *    force density;
+   * 2. the rest of the viscous term implicit and unsplit
+   *    (FiniteElementViscousStep: (1 + delta_cd) weights, wall values
+   *    kept);
+   * 3. the finite-element projection (FiniteElementPressure: weak
+   *    divergence, CG + ML AMG, lumped-mass gradient), p += phi.
+   * The matrices are built by setup(), after every re-mesh, not per step.
+   * Uniform rho and mu so far (a capsule with lambda = 1).
+   */
+  class AdaptiveStepper
+  {
+  public:
+    using Vector = dealii::TrilinosWrappers::MPI::Vector;
+
+    /** The velocity starts as the imposed flow; @p grid must outlive this. */
+    AdaptiveStepper(const AdaptiveGrid    &grid,
+                    const FluidParameters &parameters);
+
+    ~AdaptiveStepper();
+
+    /** Operators, wall values and vectors for the grid's current mesh;
+     * @p carried: the velocity and pressure already transferred to it (the
+     * state restarts from the imposed flow otherwise). */
+    void
+    setup(bool carried = false);
+
+    /** One step of the parameters' time step under #force. */
+    void
+    step();
+
+    /** max over the DoFs off the walls of |sum_d B_d u_d| / M_i: the weak
+     * divergence per volume (the projection is approximate: K is not
+     * B M^-1 B^T, so this is small, not zero). */
+    double
+    max_divergence() const;
+
+    double
+    time() const;
+
+    /** Velocity components and pressure (owned DoFs), and the force
+     * density per volume on the DoFs, reset by the caller. */
+    std::array<Vector, 3> velocity;
+    Vector                pressure;
+    std::array<Vector, 3> force;
+
+  private:
+    void
+    predictor();
+
+    /** x = M^-1 b with the walls fixed. */
+    void
+    solve_mass(const Vector &b, Vector &x);
+
+    /** target += scale B_d p off the walls and constraints: the weak
+     * gradient, for the consistent mass (the lumped gradient is first
+     * order where a patch mixes two levels). */
+    void
+    add_weak_gradient(unsigned int  d,
+                      const Vector &p,
+                      double        scale,
+                      Vector       &target);
+
+    const AdaptiveGrid   &grid;
+    const FluidParameters parameters;
+    const double          density;
+    double                current_time = 0;
+
+    std::unique_ptr<FiniteElementPressure>    pressure_operators;
+    std::unique_ptr<FiniteElementViscousStep> viscous;
+    /** The DoFs on the walls (velocity fixed). */
+    dealii::IndexSet      wall_dofs;
+    std::array<Vector, 3> ghosted_velocity, rhs;
+    Vector                phi, work, acceleration, divergence_rhs;
+    /** The grid's constraints with the wall DoFs fixed, and the
+     * consistent mass they condense. */
+    dealii::AffineConstraints<double>            mass_constraints;
+    dealii::TrilinosWrappers::SparseMatrix       mass;
+    dealii::TrilinosWrappers::PreconditionJacobi mass_preconditioner;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,314 @@
+#include <capsule/fluid/adaptive_stepper.h>
+#include <capsule/fluid/finite_element_pressure.h>
+#include <capsule/fluid/finite_element_viscous_step.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+
+#include <set>
+
+namespace Capsule
+{
+  using namespace dealii;
+
+  AdaptiveStepper::AdaptiveStepper(const AdaptiveGrid    &grid,
+                                   const FluidParameters &parameters)
+    : grid(grid)
+    , parameters(parameters)
+    , density(parameters.density())
+  {
+    setup();
+  }
+
+
+
+  AdaptiveStepper::~AdaptiveStepper() = default;
+
+
+
+  void
+  AdaptiveStepper::setup(const bool carried)
+  {
+    const MPI_Comm               comm = grid.triangulation().get_communicator();
+    const IndexSet              &owned    = grid.locally_owned_dofs();
+    const IndexSet              &relevant = grid.locally_relevant_dofs();
+    const auto                  &dofs     = grid.dof_handler();
+    const auto                   periodic = parameters.periodic();
+    std::set<types::boundary_id> walls;
+    for (unsigned int d = 0; d < 3; ++d)
+      if (!periodic[d])
+        walls.insert(
+          {types::boundary_id(2 * d), types::boundary_id(2 * d + 1)});
+
+    pressure_operators =
+      std::make_unique<FiniteElementPressure>(dofs, grid.constraints(), comm);
+    viscous = std::make_unique<FiniteElementViscousStep>(dofs,
+                                                         grid.constraints(),
+                                                         walls,
+                                                         comm);
+    Vector rho(owned, comm), mu(owned, comm);
+    rho = density;
+    mu  = parameters.viscosity;
+    viscous->assemble(parameters.time_step, rho, mu);
+
+    // The wall DoFs (locally relevant), which keep the imposed flow's
+    // values it starts with.
+    wall_dofs = IndexSet(dofs.n_dofs());
+    if (!carried)
+      for (unsigned int c = 0; c < 3; ++c)
+        velocity[c].reinit(owned, comm);
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (!cell->is_artificial())
+        {
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              const types::global_dof_index dof = cell->vertex_dof_index(v, 0);
+              if (!carried && owned.is_element(dof))
+                {
+                  const Point<3> &x = cell->vertex(v);
+                  const auto      u =
+                    parameters.imposed_velocity({{x[0], x[1], x[2]}});
+                  for (unsigned int c = 0; c < 3; ++c)
+                    velocity[c][dof] = u[c];
+                }
+            }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                walls.count(cell->face(f)->boundary_id()) != 0)
+              for (unsigned int v = 0; v < cell->face(f)->n_vertices(); ++v)
+                wall_dofs.add_index(cell->face(f)->vertex_dof_index(v, 0));
+        }
+    wall_dofs.compress();
+
+    // The consistent mass with the wall DoFs fixed: on a mesh with hanging
+    // nodes the lumped one is only first-order consistent at the nodes
+    // whose patch mixes two levels.
+    mass_constraints.clear();
+    mass_constraints.reinit(relevant);
+    for (const auto dof : wall_dofs)
+      mass_constraints.add_line(dof);
+    mass_constraints.merge(grid.constraints(),
+                           AffineConstraints<double>::left_object_wins);
+    mass_constraints.close();
+    DynamicSparsityPattern pattern(relevant);
+    DoFTools::make_sparsity_pattern(dofs, pattern, mass_constraints, false);
+    SparsityTools::distribute_sparsity_pattern(pattern, owned, comm, relevant);
+    mass.reinit(owned, owned, pattern, comm);
+    {
+      const QGauss<3>                      quadrature(2);
+      FEValues<3>                          fe_values(dofs.get_fe(),
+                            quadrature,
+                            update_values | update_JxW_values);
+      FullMatrix<double>                   cell_mass(8, 8);
+      std::vector<types::global_dof_index> local(8);
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell_mass = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < 8; ++i)
+                for (unsigned int j = 0; j < 8; ++j)
+                  cell_mass(i, j) += fe_values.shape_value(i, q) *
+                                     fe_values.shape_value(j, q) *
+                                     fe_values.JxW(q);
+            cell->get_dof_indices(local);
+            mass_constraints.distribute_local_to_global(cell_mass, local, mass);
+          }
+      mass.compress(VectorOperation::add);
+    }
+    mass_preconditioner.initialize(mass);
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        if (!carried)
+          velocity[c].compress(VectorOperation::insert);
+        ghosted_velocity[c].reinit(owned, relevant, comm);
+        rhs[c].reinit(owned, comm);
+        force[c].reinit(owned, comm);
+      }
+    if (!carried)
+      pressure.reinit(owned, comm);
+    phi.reinit(owned, comm);
+    work.reinit(owned, comm);
+    acceleration.reinit(owned, comm);
+    divergence_rhs.reinit(owned, comm);
+  }
+
+
+
+  void
+  AdaptiveStepper::predictor()
+  {
+    const auto                      &dofs        = grid.dof_handler();
+    const AffineConstraints<double> &constraints = grid.constraints();
+    const double                     mu          = parameters.viscosity;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        ghosted_velocity[c] = velocity[c];
+        rhs[c]              = 0;
+      }
+    const QGauss<3>                          quadrature(2);
+    FEValues<3>                              fe_values(dofs.get_fe(),
+                          quadrature,
+                          update_values | update_gradients | update_JxW_values);
+    const unsigned int                       n_q = quadrature.size(), n_v = 8;
+    std::array<std::vector<double>, 3>       values;
+    std::array<std::vector<Tensor<1, 3>>, 3> gradients;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        values[c].resize(n_q);
+        gradients[c].resize(n_q);
+      }
+    std::array<dealii::Vector<double>, 3> cell_rhs;
+    std::vector<types::global_dof_index>  local(n_v);
+    for (auto &r : cell_rhs)
+      r.reinit(n_v);
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              fe_values.get_function_values(ghosted_velocity[c], values[c]);
+              fe_values.get_function_gradients(ghosted_velocity[c],
+                                               gradients[c]);
+              cell_rhs[c] = 0;
+            }
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const double w = fe_values.JxW(q);
+              for (unsigned int c = 0; c < 3; ++c)
+                {
+                  double convection = 0;
+                  for (unsigned int d = 0; d < 3; ++d)
+                    convection += values[d][q] * gradients[c][q][d];
+                  for (unsigned int i = 0; i < n_v; ++i)
+                    {
+                      const Tensor<1, 3> grad_phi = fe_values.shape_grad(i, q);
+                      double             mixed    = 0;
+                      for (unsigned int d = 0; d < 3; ++d)
+                        if (d != c)
+                          mixed += grad_phi[d] * gradients[d][q][c];
+                      cell_rhs[c](i) -= w * (density * convection *
+                                               fe_values.shape_value(i, q) +
+                                             mu * mixed);
+                    }
+                }
+            }
+          cell->get_dof_indices(local);
+          for (unsigned int c = 0; c < 3; ++c)
+            mass_constraints.distribute_local_to_global(cell_rhs[c],
+                                                        local,
+                                                        rhs[c]);
+        }
+    const Vector &inverse_mass = pressure_operators->inverse_lumped_mass();
+    const double  dt           = parameters.time_step;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        rhs[c].compress(VectorOperation::add);
+        // - B_c p^n and the nodal force density as M_L f.
+        for (const auto dof : grid.locally_owned_dofs())
+          if (!mass_constraints.is_constrained(dof) && inverse_mass[dof] != 0.)
+            rhs[c][dof] += force[c][dof] / inverse_mass[dof];
+        rhs[c].compress(VectorOperation::insert);
+        add_weak_gradient(c, pressure, -1., rhs[c]);
+        solve_mass(rhs[c], acceleration);
+        velocity[c].add(dt / density, acceleration);
+        constraints.distribute(velocity[c]);
+      }
+  }
+
+
+
+  void
+  AdaptiveStepper::solve_mass(const Vector &b, Vector &x)
+  {
+    x = 0;
+    SolverControl    control(200, 1e-12 * b.l2_norm());
+    SolverCG<Vector> cg(control);
+    if (b.l2_norm() > 0)
+      cg.solve(mass, x, b, mass_preconditioner);
+    mass_constraints.distribute(x);
+  }
+
+
+
+  void
+  AdaptiveStepper::add_weak_gradient(const unsigned int d,
+                                     const Vector      &p,
+                                     const double       scale,
+                                     Vector            &target)
+  {
+    // B_d p from the lumped gradient M_L^-1 B_d p.
+    const Vector &inverse_mass = pressure_operators->inverse_lumped_mass();
+    pressure_operators->gradient(d, p, work);
+    for (const auto dof : grid.locally_owned_dofs())
+      if (!mass_constraints.is_constrained(dof) && inverse_mass[dof] != 0.)
+        target[dof] += scale * work[dof] / inverse_mass[dof];
+    target.compress(VectorOperation::insert);
+  }
+
+
+
+  void
+  AdaptiveStepper::step()
+  {
+    predictor();
+    for (unsigned int c = 0; c < 3; ++c)
+      viscous->apply(c, velocity[c], 1e-10);
+    // The projection: K phi = -(rho/dt) sum_d B_d u_d, then the gradient
+    // with the consistent mass, u_d -= (dt/rho) M^-1 B_d phi.
+    const double dt = parameters.time_step;
+    pressure_operators->weak_divergence(
+      {{&velocity[0], &velocity[1], &velocity[2]}}, divergence_rhs);
+    divergence_rhs *= -density / dt;
+    phi = 0;
+    pressure_operators->solve(divergence_rhs,
+                              phi,
+                              parameters.pressure_tolerance);
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        rhs[d] = 0;
+        add_weak_gradient(d, phi, 1., rhs[d]);
+        solve_mass(rhs[d], acceleration);
+        velocity[d].add(-dt / density, acceleration);
+        grid.constraints().distribute(velocity[d]);
+      }
+    pressure.add(1., phi);
+    current_time += parameters.time_step;
+  }
+
+
+
+  double
+  AdaptiveStepper::max_divergence() const
+  {
+    Vector weak(grid.locally_owned_dofs(),
+                grid.triangulation().get_communicator());
+    pressure_operators->weak_divergence(
+      {{&velocity[0], &velocity[1], &velocity[2]}}, weak);
+    const Vector &inverse_mass = pressure_operators->inverse_lumped_mass();
+    double        m            = 0;
+    for (const auto dof : grid.locally_owned_dofs())
+      if (!wall_dofs.is_element(dof))
+        m = std::max(m, std::abs(weak[dof] * inverse_mass[dof]));
+    return Utilities::MPI::max(m, grid.triangulation().get_communicator());
+  }
+
+
+
+  double
+  AdaptiveStepper::time() const
+  {
+    return current_time;
+  }
+} // namespace Capsule
