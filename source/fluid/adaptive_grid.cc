@@ -446,6 +446,14 @@ namespace Capsule
 
 
 
+  const std::array<double, 3> &
+  AdaptiveGrid::lower_corner() const
+  {
+    return lower;
+  }
+
+
+
   double
   AdaptiveGrid::finest_spacing(const unsigned int d) const
   {

@@ -219,7 +219,7 @@ namespace Capsule
         for (const auto dof : grid.locally_owned_dofs())
           if (!mass_constraints.is_constrained(dof) && inverse_mass[dof] != 0.)
             rhs[c][dof] += force[c][dof] / inverse_mass[dof];
-        rhs[c].compress(VectorOperation::insert);
+        rhs[c].compress(VectorOperation::add);
         add_weak_gradient(c, pressure, -1., rhs[c]);
         solve_mass(rhs[c], acceleration);
         velocity[c].add(dt / density, acceleration);
@@ -254,7 +254,7 @@ namespace Capsule
     for (const auto dof : grid.locally_owned_dofs())
       if (!mass_constraints.is_constrained(dof) && inverse_mass[dof] != 0.)
         target[dof] += scale * work[dof] / inverse_mass[dof];
-    target.compress(VectorOperation::insert);
+    target.compress(VectorOperation::add);
   }
 
 

@@ -124,6 +124,10 @@ namespace Capsule
     unsigned int
     finest_level() const;
 
+    /** The box's lower corner: finest-lattice vertex (0, 0, 0). */
+    const std::array<double, 3> &
+    lower_corner() const;
+
     /** Cell size at the finest level in direction @p d. */
     double
     finest_spacing(unsigned int d) const;
