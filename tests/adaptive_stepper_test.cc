@@ -57,7 +57,8 @@ namespace
   }
 } // namespace
 
-TEST(AdaptiveStepper, SteadyCouetteIsKeptToRoundOffOnABandedMesh)
+TEST(AdaptiveStepper,
+     SteadyCouetteIsKeptToRoundOffOnABandedMeshAndAcrossReMeshes)
 {
   FluidParameters p;
   p.extent          = {{10., 10., 5.}};
@@ -72,6 +73,22 @@ TEST(AdaptiveStepper, SteadyCouetteIsKeptToRoundOffOnABandedMesh)
     fluid.step();
   const auto shear = [](const dealii::Point<3> &x) { return x[1]; };
   const auto zero  = [](const dealii::Point<3> &) { return 0.; };
+  EXPECT_LT(max_error(grid, fluid.velocity[0], shear), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity[1], zero), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity[2], zero), 1e-11);
+  EXPECT_LT(fluid.max_divergence(), 1e-11);
+
+  // The band moves on, re-meshing five times: the flow is carried over
+  // and stays exact.
+  Eigen::Matrix3Xd x        = sphere(300, 1.2, Eigen::Vector3d(4.2, 0.5, 2.));
+  unsigned int     remeshes = 0;
+  for (unsigned int n = 0; n < 50; ++n)
+    {
+      x.row(0).array() += 0.15;
+      remeshes += fluid.refine(x) ? 1 : 0;
+      fluid.step();
+    }
+  EXPECT_GE(remeshes, 5u);
   EXPECT_LT(max_error(grid, fluid.velocity[0], shear), 1e-11);
   EXPECT_LT(max_error(grid, fluid.velocity[1], zero), 1e-11);
   EXPECT_LT(max_error(grid, fluid.velocity[2], zero), 1e-11);

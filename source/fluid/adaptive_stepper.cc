@@ -20,7 +20,7 @@ namespace Capsule
 {
   using namespace dealii;
 
-  AdaptiveStepper::AdaptiveStepper(const AdaptiveGrid    &grid,
+  AdaptiveStepper::AdaptiveStepper(AdaptiveGrid          &grid,
                                    const FluidParameters &parameters)
     : grid(grid)
     , parameters(parameters)
@@ -225,6 +225,39 @@ namespace Capsule
         velocity[c].add(dt / density, acceleration);
         constraints.distribute(velocity[c]);
       }
+  }
+
+
+
+  bool
+  AdaptiveStepper::refine(const Eigen::Matrix3Xd &positions)
+  {
+    if (!grid.needs_adapting(positions))
+      return false;
+    // SolutionTransfer takes deal.II's own distributed vectors.
+    std::array<AdaptiveGrid::Vector, 4> carried;
+    std::vector<AdaptiveGrid::Vector *> fields;
+    for (unsigned int f = 0; f < 4; ++f)
+      {
+        const Vector &from = f < 3 ? velocity[f] : pressure;
+        grid.initialize(carried[f]);
+        for (const auto dof : grid.locally_owned_dofs())
+          carried[f][dof] = from[dof];
+        carried[f].update_ghost_values();
+        fields.push_back(&carried[f]);
+      }
+    grid.adapt(positions, fields);
+    const MPI_Comm comm = grid.triangulation().get_communicator();
+    for (unsigned int f = 0; f < 4; ++f)
+      {
+        Vector &to = f < 3 ? velocity[f] : pressure;
+        to.reinit(grid.locally_owned_dofs(), comm);
+        for (const auto dof : grid.locally_owned_dofs())
+          to[dof] = carried[f][dof];
+        to.compress(VectorOperation::insert);
+      }
+    setup(true);
+    return true;
   }
 
 

@@ -41,9 +41,9 @@ namespace Capsule
   public:
     using Vector = dealii::TrilinosWrappers::MPI::Vector;
 
-    /** The velocity starts as the imposed flow; @p grid must outlive this. */
-    AdaptiveStepper(const AdaptiveGrid    &grid,
-                    const FluidParameters &parameters);
+    /** The velocity starts as the imposed flow; @p grid must outlive this
+     * (refine() re-meshes it). */
+    AdaptiveStepper(AdaptiveGrid &grid, const FluidParameters &parameters);
 
     ~AdaptiveStepper();
 
@@ -52,6 +52,13 @@ namespace Capsule
      * state restarts from the imposed flow otherwise). */
     void
     setup(bool carried = false);
+
+    /** If a node of @p positions has moved more than the grid's margin
+     * since the last re-mesh: re-meshes around them, carries the velocity
+     * and pressure over (SolutionTransfer) and rebuilds the operators.
+     * Returns whether it did. The force must be spread again after it. */
+    bool
+    refine(const Eigen::Matrix3Xd &positions);
 
     /** One step of the parameters' time step under #force. */
     void
@@ -89,7 +96,7 @@ namespace Capsule
                       double        scale,
                       Vector       &target);
 
-    const AdaptiveGrid   &grid;
+    AdaptiveGrid         &grid;
     const FluidParameters parameters;
     const double          density;
     double                current_time = 0;
