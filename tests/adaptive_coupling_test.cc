@@ -14,26 +14,9 @@
 #include <cmath>
 #include <random>
 
-using namespace Capsule;
+#include "test_helpers.h"
 
-namespace
-{
-  Eigen::Matrix3Xd
-  sphere(const unsigned int n, const double r, const Eigen::Vector3d &c)
-  {
-    Eigen::Matrix3Xd x(3, n);
-    const double     golden = M_PI * (3. - std::sqrt(5.));
-    for (unsigned int j = 0; j < n; ++j)
-      {
-        const double z   = 1. - 2. * (j + 0.5) / n;
-        const double rho = std::sqrt(1. - z * z);
-        x.col(j)         = c + r * Eigen::Vector3d(rho * std::cos(golden * j),
-                                           rho * std::sin(golden * j),
-                                           z);
-      }
-    return x;
-  }
-} // namespace
+using namespace Capsule;
 
 TEST(AdaptiveCoupling, ConservesForceIsAdjointAndKeepsUniformFlow)
 {
@@ -45,7 +28,8 @@ TEST(AdaptiveCoupling, ConservesForceIsAdjointAndKeepsUniformFlow)
                     2,
                     2);
   // Across the periodic end in x.
-  const Eigen::Matrix3Xd x = sphere(642, 1., Eigen::Vector3d(4.6, -0.2, 0.1));
+  const Eigen::Matrix3Xd x =
+    CapsuleTest::sphere_points(642, 1., Eigen::Vector3d(4.6, -0.2, 0.1));
   grid.adapt(x);
   std::mt19937                           random(7);
   std::uniform_real_distribution<double> uniform(-1., 1.);

@@ -20,6 +20,8 @@
 #include <iostream>
 #include <unordered_map>
 
+#include "test_helpers.h"
+
 using namespace Capsule;
 using dealii::numbers::invalid_dof_index;
 
@@ -29,22 +31,6 @@ namespace
   // x and z periodic, walls in y, as in shear.
   const std::array<bool, 3> periodic = {{true, false, true}};
 
-  /** @p n nearly uniform points on the sphere of radius @p r about @p c. */
-  Eigen::Matrix3Xd
-  sphere(const unsigned int n, const double r, const Eigen::Vector3d &c)
-  {
-    Eigen::Matrix3Xd x(3, n);
-    const double     golden = M_PI * (3. - std::sqrt(5.));
-    for (unsigned int j = 0; j < n; ++j)
-      {
-        const double z   = 1. - 2. * (j + 0.5) / n;
-        const double rho = std::sqrt(1. - z * z);
-        x.col(j)         = c + r * Eigen::Vector3d(rho * std::cos(golden * j),
-                                           rho * std::sin(golden * j),
-                                           z);
-      }
-    return x;
-  }
 
   /**
    * Independently of the grid's own check: every vertex of every node's
@@ -107,7 +93,8 @@ TEST(AdaptiveGrid, KernelStencilsOfASphereAreOnUnconstrainedFinestVertices)
 {
   // Coarse spacing 1.25, finest 0.156 (a / h = 6.4).
   AdaptiveGrid grid(MPI_COMM_WORLD, extent, {{8, 8, 4}}, periodic, 3, 2, 2);
-  const Eigen::Matrix3Xd x = sphere(642, 1., Eigen::Vector3d(0.3, -0.2, 0.1));
+  const Eigen::Matrix3Xd x =
+    CapsuleTest::sphere_points(642, 1., Eigen::Vector3d(0.3, -0.2, 0.1));
   EXPECT_TRUE(grid.needs_adapting(x));
   grid.adapt(x);
   EXPECT_FALSE(grid.needs_adapting(x));
@@ -153,7 +140,8 @@ TEST(AdaptiveGrid, KernelStencilsOfASphereAreOnUnconstrainedFinestVertices)
 TEST(AdaptiveGrid, ACarriedCapsuleStaysResolvedAcrossReMeshes)
 {
   AdaptiveGrid     grid(MPI_COMM_WORLD, extent, {{8, 8, 4}}, periodic, 3, 2, 2);
-  Eigen::Matrix3Xd x = sphere(642, 1., Eigen::Vector3d(2.5, 0., 0.));
+  Eigen::Matrix3Xd x =
+    CapsuleTest::sphere_points(642, 1., Eigen::Vector3d(2.5, 0., 0.));
   grid.adapt(x);
   // A uniform stream carries it 6 to the right (across the periodic end at
   // x = 5) and 1.5 up: 38 finest cells, a re-mesh whenever a node has
@@ -199,7 +187,8 @@ TEST(AdaptiveGrid, SolutionTransferKeepsASmoothFieldAtSecondOrder)
       const unsigned int n = 16u << r;
       AdaptiveGrid       grid(
         MPI_COMM_WORLD, extent, {{n, n, n / 2}}, periodic, 1, 2, 1);
-      Eigen::Matrix3Xd x = sphere(200, 1.5, Eigen::Vector3d(-2., 0., 0.));
+      Eigen::Matrix3Xd x =
+        CapsuleTest::sphere_points(200, 1.5, Eigen::Vector3d(-2., 0., 0.));
       grid.adapt(x);
       AdaptiveGrid::Vector u;
       grid.initialize(u);

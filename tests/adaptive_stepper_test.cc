@@ -16,26 +16,12 @@
 #include <cmath>
 #include <iostream>
 
+#include "test_helpers.h"
+
 using namespace Capsule;
 
 namespace
 {
-  /** Points on the sphere of radius @p r about @p c: the band to refine. */
-  Eigen::Matrix3Xd
-  sphere(const unsigned int n, const double r, const Eigen::Vector3d &c)
-  {
-    Eigen::Matrix3Xd x(3, n);
-    const double     golden = M_PI * (3. - std::sqrt(5.));
-    for (unsigned int j = 0; j < n; ++j)
-      {
-        const double z   = 1. - 2. * (j + 0.5) / n;
-        const double rho = std::sqrt(1. - z * z);
-        x.col(j)         = c + r * Eigen::Vector3d(rho * std::cos(golden * j),
-                                           rho * std::sin(golden * j),
-                                           z);
-      }
-    return x;
-  }
 
   /** Max over owned DoFs of |v - f(vertex)|, over all ranks. */
   template <typename Function>
@@ -67,7 +53,8 @@ TEST(AdaptiveStepper,
   AdaptiveGrid grid(
     MPI_COMM_WORLD, p.extent, {{4, 4, 2}}, p.periodic(), 2, 2, 2);
   // The band crosses the periodic ends in x and z.
-  grid.adapt(sphere(300, 1.2, Eigen::Vector3d(4.2, 0.5, 2.)));
+  grid.adapt(
+    CapsuleTest::sphere_points(300, 1.2, Eigen::Vector3d(4.2, 0.5, 2.)));
   AdaptiveStepper fluid(grid, p);
   for (unsigned int n = 0; n < 50; ++n)
     fluid.step();
@@ -80,8 +67,9 @@ TEST(AdaptiveStepper,
 
   // The band moves on, re-meshing five times: the flow is carried over
   // and stays exact.
-  Eigen::Matrix3Xd x        = sphere(300, 1.2, Eigen::Vector3d(4.2, 0.5, 2.));
-  unsigned int     remeshes = 0;
+  Eigen::Matrix3Xd x =
+    CapsuleTest::sphere_points(300, 1.2, Eigen::Vector3d(4.2, 0.5, 2.));
+  unsigned int remeshes = 0;
   for (unsigned int n = 0; n < 50; ++n)
     {
       x.row(0).array() += 0.15;

@@ -53,6 +53,24 @@ namespace CapsuleTest
     return Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., -2., 0.5).normalized())
       .toRotationMatrix();
   }
+
+  /** @p n nearly uniform points (a Fibonacci lattice) on the sphere of
+   * radius @p r about @p c: nodes without a mesh, for the adaptive grid. */
+  inline Eigen::Matrix3Xd
+  sphere_points(const unsigned int n, const double r, const Eigen::Vector3d &c)
+  {
+    Eigen::Matrix3Xd x(3, n);
+    const double     golden = M_PI * (3. - std::sqrt(5.));
+    for (unsigned int j = 0; j < n; ++j)
+      {
+        const double z   = 1. - 2. * (j + 0.5) / n;
+        const double rho = std::sqrt(1. - z * z);
+        x.col(j)         = c + r * Eigen::Vector3d(rho * std::cos(golden * j),
+                                           rho * std::sin(golden * j),
+                                           z);
+      }
+    return x;
+  }
 } // namespace CapsuleTest
 
 #endif
