@@ -31,6 +31,34 @@ namespace Capsule
 
 
 
+  /** The predictor's cell loop state, built once. */
+  struct AdaptiveStepper::Scratch
+  {
+    Scratch(const FiniteElement<3> &fe)
+      : quadrature(2)
+      , fe_values(fe,
+                  quadrature,
+                  update_values | update_gradients | update_JxW_values)
+      , local(fe.n_dofs_per_cell())
+    {
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          values[c].resize(quadrature.size());
+          gradients[c].resize(quadrature.size());
+          cell_rhs[c].reinit(fe.n_dofs_per_cell());
+        }
+    }
+
+    const QGauss<3>                          quadrature;
+    FEValues<3>                              fe_values;
+    std::array<std::vector<double>, 3>       values;
+    std::array<std::vector<Tensor<1, 3>>, 3> gradients;
+    std::array<dealii::Vector<double>, 3>    cell_rhs;
+    std::vector<types::global_dof_index>     local;
+  };
+
+
+
   AdaptiveStepper::~AdaptiveStepper() = default;
 
 
@@ -89,9 +117,8 @@ namespace Capsule
         }
     wall_dofs.compress();
 
-    // The consistent mass with the wall DoFs fixed: on a mesh with hanging
-    // nodes the lumped one is only first-order consistent at the nodes
-    // whose patch mixes two levels.
+    // The consistent mass with the wall DoFs fixed (see the class
+    // documentation for why not the lumped one).
     mass_constraints.clear();
     mass_constraints.reinit(relevant);
     for (const auto dof : wall_dofs)
@@ -139,6 +166,8 @@ namespace Capsule
       pressure.reinit(owned, comm);
     phi.reinit(owned, comm);
     work.reinit(owned, comm);
+    if (!scratch)
+      scratch = std::make_unique<Scratch>(dofs.get_fe());
     acceleration.reinit(owned, comm);
     divergence_rhs.reinit(owned, comm);
   }
@@ -156,22 +185,12 @@ namespace Capsule
         ghosted_velocity[c] = velocity[c];
         rhs[c]              = 0;
       }
-    const QGauss<3>                          quadrature(2);
-    FEValues<3>                              fe_values(dofs.get_fe(),
-                          quadrature,
-                          update_values | update_gradients | update_JxW_values);
-    const unsigned int                       n_q = quadrature.size(), n_v = 8;
-    std::array<std::vector<double>, 3>       values;
-    std::array<std::vector<Tensor<1, 3>>, 3> gradients;
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        values[c].resize(n_q);
-        gradients[c].resize(n_q);
-      }
-    std::array<dealii::Vector<double>, 3> cell_rhs;
-    std::vector<types::global_dof_index>  local(n_v);
-    for (auto &r : cell_rhs)
-      r.reinit(n_v);
+    FEValues<3>       &fe_values = scratch->fe_values;
+    const unsigned int n_q = fe_values.n_quadrature_points, n_v = 8;
+    auto              &values    = scratch->values;
+    auto              &gradients = scratch->gradients;
+    auto              &cell_rhs  = scratch->cell_rhs;
+    auto              &local     = scratch->local;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {

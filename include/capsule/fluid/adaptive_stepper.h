@@ -25,14 +25,15 @@ namespace Capsule
    * 1. predictor, explicit: u**** = u^n + (dt/rho) M^-1 [ -(phi_i, rho
    *    u.grad u_c) - sum_{d != c} (d_d phi_i, mu d_c u_d) - B_c p^n +
    *    M_L f_c ], the mixed viscous derivatives of div(mu (grad u +
-   *    grad u^T)) in weak form, M the consistent mass (the lumped one M_L
-   *    is first order where a node's patch mixes two levels), f a nodal
-   *    force density;
+   *    grad u^T)) in weak form, f a nodal force density, M the consistent
+   *    mass: M_L^-1 (phi_i, g) is a patch average of g, only first-order
+   *    accurate where a node's patch mixes two levels (and a narrow band
+   *    converged more slowly with it, doc/adaptive.md);
    * 2. the rest of the viscous term implicit and unsplit
    *    (FiniteElementViscousStep: (1 + delta_cd) weights, wall values
    *    kept);
-   * 3. the finite-element projection (FiniteElementPressure: weak
-   *    divergence, CG + ML AMG, lumped-mass gradient), p += phi.
+   * 3. projection: K phi = -(rho/dt) sum_d B_d u_d (FiniteElementPressure,
+   *    CG + ML AMG), u_d -= (dt/rho) M^-1 B_d phi, p += phi.
    * The matrices are built by setup(), after every re-mesh, not per step.
    * Uniform rho and mu so far (a capsule with lambda = 1).
    */
@@ -96,6 +97,8 @@ namespace Capsule
                       double        scale,
                       Vector       &target);
 
+    struct Scratch;
+
     AdaptiveGrid         &grid;
     const FluidParameters parameters;
     const double          density;
@@ -112,6 +115,7 @@ namespace Capsule
     dealii::AffineConstraints<double>            mass_constraints;
     dealii::TrilinosWrappers::SparseMatrix       mass;
     dealii::TrilinosWrappers::PreconditionJacobi mass_preconditioner;
+    std::unique_ptr<Scratch>                     scratch;
   };
 } // namespace Capsule
 
