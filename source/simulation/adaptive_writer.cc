@@ -1,0 +1,65 @@
+#include <capsule/base/atomic_output_file.h>
+#include <capsule/simulation/adaptive_writer.h>
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/numerics/data_out.h>
+
+
+namespace Capsule
+{
+  using namespace dealii;
+
+  AdaptiveWriter::AdaptiveWriter(const std::string &folder,
+                                 const std::string &file_base)
+    : folder(folder)
+    , file_base(file_base)
+  {}
+
+
+
+  std::string
+  AdaptiveWriter::write(const AdaptiveStepper &fluid, const AdaptiveGrid &grid)
+  {
+    const auto                            &tria = grid.triangulation();
+    const MPI_Comm                         comm = tria.get_communicator();
+    std::array<AdaptiveStepper::Vector, 4> ghosted;
+    DataOut<3>                             data_out;
+    data_out.attach_dof_handler(grid.dof_handler());
+    for (unsigned int f = 0; f < 4; ++f)
+      {
+        ghosted[f].reinit(grid.locally_owned_dofs(),
+                          grid.locally_relevant_dofs(),
+                          comm);
+        ghosted[f] = f < 3 ? fluid.velocity[f] : fluid.pressure;
+      }
+    // DataOut takes a vector only from a vector-valued element: the
+    // components go as the scalars u, v, w.
+    data_out.add_data_vector(ghosted[0], "u");
+    data_out.add_data_vector(ghosted[1], "v");
+    data_out.add_data_vector(ghosted[2], "w");
+    data_out.add_data_vector(ghosted[3], "pressure");
+    dealii::Vector<float> level(tria.n_active_cells()),
+      rank(tria.n_active_cells());
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          level[cell->active_cell_index()] = cell->level();
+          rank[cell->active_cell_index()]  = cell->subdomain_id();
+        }
+    data_out.add_data_vector(level, "level");
+    data_out.add_data_vector(rank, "rank");
+    data_out.build_patches();
+    const std::string record = data_out.write_vtu_with_pvtu_record(
+      folder + "/", file_base, written.size(), comm, 4, 0);
+    written.emplace_back(fluid.time(), record);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        AtomicOutputFile pvd(folder + "/" + file_base + ".pvd");
+        DataOutBase::write_pvd_record(pvd.stream(), written);
+        pvd.commit();
+      }
+    return record;
+  }
+} // namespace Capsule
