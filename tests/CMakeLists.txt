@@ -52,6 +52,8 @@ capsule_add_test(adaptive_coupling_test unit)
 capsule_add_test(adaptive_coupling_test mpi NP 2)
 capsule_add_test(adaptive_writer_test unit)
 capsule_add_test(adaptive_writer_test mpi NP 2)
+capsule_add_test(adaptive_capsule_test unit)
+capsule_add_test(adaptive_capsule_test mpi NP 2)
 capsule_add_test(finite_difference_pressure_test unit)
 capsule_add_test(finite_difference_pressure_test mpi NP 2)
 capsule_add_test(fluid_parameters_test unit)
@@ -90,14 +92,18 @@ foreach(_case ${_cases})
     LABELS regression TIMEOUT 600 ENVIRONMENT "${_test_env}")
 endforeach()
 
-# The paper's cases (prm/paper) run at 96 x 96 x 48 for tens of minutes:
-# the tests check that each one parses, sets up and takes 10 steps.
-file(GLOB _paper_cases ${CMAKE_SOURCE_DIR}/prm/paper/*.prm)
+# The paper's cases (prm/paper) run at 96 x 96 x 48 for tens of minutes,
+# the adaptive ones (prm/adaptive) too: the tests check that each one
+# parses, sets up and takes 10 steps.
+file(GLOB _paper_cases ${CMAKE_SOURCE_DIR}/prm/paper/*.prm
+                       ${CMAKE_SOURCE_DIR}/prm/adaptive/*.prm)
 foreach(_case ${_paper_cases})
   get_filename_component(_name ${_case} NAME_WLE)
-  add_test(NAME paper_${_name} COMMAND capsule-ft --overwrite --steps 10 ${_case}
+  get_filename_component(_folder ${_case} DIRECTORY)
+  get_filename_component(_folder ${_folder} NAME)
+  add_test(NAME ${_folder}_${_name} COMMAND capsule-ft --overwrite --steps 10 ${_case}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(paper_${_name} PROPERTIES
+  set_tests_properties(${_folder}_${_name} PROPERTIES
     LABELS regression TIMEOUT 300 ENVIRONMENT "${_test_env}")
 endforeach()
 

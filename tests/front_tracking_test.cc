@@ -46,7 +46,9 @@ TEST(FrontTracking, CapsuleAtRestStaysAtRest)
       for (unsigned int n = 0; n < 50; ++n)
         simulation.step();
       double speed = 0;
-      for (const auto &component : simulation.fluid().velocity_field())
+      for (const auto &component :
+           dynamic_cast<LatticeFluidSolver &>(simulation.fluid())
+             .velocity_field())
         for (const double u : component)
           speed = std::max(speed, std::abs(u));
       EXPECT_LT(speed, 1e-10) << arrangement;
@@ -105,8 +107,10 @@ TEST(FrontTracking, ViscousInteriorDeformsLess)
       if (lambda != 1.)
         {
           // The viscosity field: lambda mu_c at the centre, mu_c far away.
-          const auto &l  = simulation.fluid().layout();
-          const auto &mu = simulation.fluid().output_fields().viscosity;
+          const auto &fluid =
+            dynamic_cast<LatticeFluidSolver &>(simulation.fluid());
+          const auto &l  = fluid.layout();
+          const auto &mu = fluid.output_fields().viscosity;
           EXPECT_NEAR(mu[l.index(16, 16, 8)], lambda, 0.05 * lambda);
           EXPECT_NEAR(mu[l.index(0, 16, 0)], 1., 1e-12);
         }

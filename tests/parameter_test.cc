@@ -196,7 +196,8 @@ TEST(Parameters, EveryEntryReachesTheRun)
   EXPECT_TRUE(contains(result.out, "viscosity ratio 3, density ratio 2"))
     << result.out;
   EXPECT_TRUE(contains(result.out, "kernel linear")) << result.out;
-  EXPECT_TRUE(contains(result.out, "16 x 16 x 8 (staggered)")) << result.out;
+  EXPECT_TRUE(contains(result.out, "16 x 16 x 8 cells (staggered)"))
+    << result.out;
 }
 
 TEST(Parameters, PapersAdiFormWarnsAtLargeViscousNumber)

@@ -22,7 +22,7 @@ namespace Capsule
 
 
   void
-  AdaptiveCoupling::update(const Eigen::Matrix3Xd &positions)
+  AdaptiveCoupling::update(const Eigen::Matrix3Xd &positions, const bool prove)
   {
     n_nodes               = positions.cols();
     const unsigned int w3 = width * width * width;
@@ -32,7 +32,7 @@ namespace Capsule
     const IndexSet                  &owned       = grid.locally_owned_dofs();
     const AffineConstraints<double> &constraints = grid.constraints();
     // Per node, whether some rank holds each stencil vertex.
-    std::vector<unsigned int> found(std::size_t(n_nodes) * w3, 0);
+    found.assign(std::size_t(n_nodes) * w3, 0);
     for (unsigned int j = 0; j < n_nodes; ++j)
       {
         std::array<int, 3>                   first;
@@ -61,6 +61,8 @@ namespace Capsule
               phi[0][a] * phi[1][b] * phi[2][c];
           }
       }
+    if (!prove)
+      return;
     const MPI_Comm comm = grid.triangulation().get_communicator();
     Utilities::MPI::max(found, comm, found);
     for (unsigned int j = 0; j < n_nodes; ++j)

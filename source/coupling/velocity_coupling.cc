@@ -2,9 +2,10 @@
 
 namespace Capsule
 {
-  VelocityCoupling::VelocityCoupling(const FluidSolver &fluid,
-                                     const Kernel      &kernel)
-    : vertex_coupling(fluid.layout(), fluid.grid().lower_corner(), kernel)
+  VelocityCoupling::VelocityCoupling(LatticeFluidSolver &fluid,
+                                     const Kernel       &kernel)
+    : fluid(fluid)
+    , vertex_coupling(fluid.layout(), fluid.grid().lower_corner(), kernel)
   {
     bool collocated = true;
     for (unsigned int c = 0; c < 3; ++c)
@@ -66,9 +67,33 @@ namespace Capsule
 
 
 
+  void
+  VelocityCoupling::spread(const Eigen::Matrix3Xd &forces)
+  {
+    spread(forces, fluid.reset_force());
+  }
+
+
+
+  void
+  VelocityCoupling::interpolate(Eigen::Matrix3Xd &velocities) const
+  {
+    interpolate(fluid.velocity_field(), velocities);
+  }
+
+
+
   const MarkerCoupling &
   VelocityCoupling::vertices() const
   {
     return vertex_coupling;
+  }
+
+
+
+  const MarkerCoupling *
+  VelocityCoupling::lattice_vertices() const
+  {
+    return &vertex_coupling;
   }
 } // namespace Capsule

@@ -8,12 +8,8 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/full_matrix.h>
-#include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/sparsity_tools.h>
 
+#include <optional>
 #include <set>
 
 namespace Capsule
@@ -21,9 +17,11 @@ namespace Capsule
   using namespace dealii;
 
   AdaptiveStepper::AdaptiveStepper(AdaptiveGrid          &grid,
-                                   const FluidParameters &parameters)
+                                   const FluidParameters &parameters,
+                                   TimerOutput           *timer)
     : grid(grid)
     , parameters(parameters)
+    , timer(timer)
     , density(parameters.density())
   {
     setup();
@@ -117,43 +115,15 @@ namespace Capsule
         }
     wall_dofs.compress();
 
-    // The consistent mass with the wall DoFs fixed (see the class
-    // documentation for why not the lumped one).
-    mass_constraints.clear();
-    mass_constraints.reinit(relevant);
+    // The walls and the grid's constraints, which the predictor's
+    // assembly condenses.
+    predictor_constraints.clear();
+    predictor_constraints.reinit(relevant);
     for (const auto dof : wall_dofs)
-      mass_constraints.add_line(dof);
-    mass_constraints.merge(grid.constraints(),
-                           AffineConstraints<double>::left_object_wins);
-    mass_constraints.close();
-    DynamicSparsityPattern pattern(relevant);
-    DoFTools::make_sparsity_pattern(dofs, pattern, mass_constraints, false);
-    SparsityTools::distribute_sparsity_pattern(pattern, owned, comm, relevant);
-    mass.reinit(owned, owned, pattern, comm);
-    {
-      const QGauss<3>                      quadrature(2);
-      FEValues<3>                          fe_values(dofs.get_fe(),
-                            quadrature,
-                            update_values | update_JxW_values);
-      FullMatrix<double>                   cell_mass(8, 8);
-      std::vector<types::global_dof_index> local(8);
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            fe_values.reinit(cell);
-            cell_mass = 0;
-            for (unsigned int q = 0; q < quadrature.size(); ++q)
-              for (unsigned int i = 0; i < 8; ++i)
-                for (unsigned int j = 0; j < 8; ++j)
-                  cell_mass(i, j) += fe_values.shape_value(i, q) *
-                                     fe_values.shape_value(j, q) *
-                                     fe_values.JxW(q);
-            cell->get_dof_indices(local);
-            mass_constraints.distribute_local_to_global(cell_mass, local, mass);
-          }
-      mass.compress(VectorOperation::add);
-    }
-    mass_preconditioner.initialize(mass);
+      predictor_constraints.add_line(dof);
+    predictor_constraints.merge(grid.constraints(),
+                                AffineConstraints<double>::left_object_wins);
+    predictor_constraints.close();
     for (unsigned int c = 0; c < 3; ++c)
       {
         if (!carried)
@@ -165,7 +135,6 @@ namespace Capsule
     if (!carried)
       pressure.reinit(owned, comm);
     phi.reinit(owned, comm);
-    work.reinit(owned, comm);
     if (!scratch)
       scratch = std::make_unique<Scratch>(dofs.get_fe());
     acceleration.reinit(owned, comm);
@@ -225,23 +194,20 @@ namespace Capsule
             }
           cell->get_dof_indices(local);
           for (unsigned int c = 0; c < 3; ++c)
-            mass_constraints.distribute_local_to_global(cell_rhs[c],
-                                                        local,
-                                                        rhs[c]);
+            predictor_constraints.distribute_local_to_global(cell_rhs[c],
+                                                             local,
+                                                             rhs[c]);
         }
-    const Vector &inverse_mass = pressure_operators->inverse_lumped_mass();
-    const double  dt           = parameters.time_step;
+    const double dt = parameters.time_step;
     for (unsigned int c = 0; c < 3; ++c)
       {
         rhs[c].compress(VectorOperation::add);
-        // - B_c p^n and the nodal force density as M_L f.
-        for (const auto dof : grid.locally_owned_dofs())
-          if (!mass_constraints.is_constrained(dof) && inverse_mass[dof] != 0.)
-            rhs[c][dof] += force[c][dof] / inverse_mass[dof];
-        rhs[c].compress(VectorOperation::add);
-        add_weak_gradient(c, pressure, -1., rhs[c]);
-        solve_mass(rhs[c], acceleration);
-        velocity[c].add(dt / density, acceleration);
+        // M_L^-1 (rhs - B_c p^n) + f_c at the nodes.
+        pressure_operators->gradient(c, pressure, acceleration);
+        acceleration.sadd(-1., 1., force[c]);
+        rhs[c].scale(pressure_operators->inverse_lumped_mass());
+        acceleration.add(1., rhs[c]);
+        add_off_walls(dt / density, acceleration, velocity[c]);
         constraints.distribute(velocity[c]);
       }
   }
@@ -282,61 +248,54 @@ namespace Capsule
 
 
   void
-  AdaptiveStepper::solve_mass(const Vector &b, Vector &x)
+  AdaptiveStepper::add_off_walls(const double scale,
+                                 Vector      &increment,
+                                 Vector      &target) const
   {
-    x = 0;
-    SolverControl    control(200, 1e-12 * b.l2_norm());
-    SolverCG<Vector> cg(control);
-    if (b.l2_norm() > 0)
-      cg.solve(mass, x, b, mass_preconditioner);
-    mass_constraints.distribute(x);
+    for (const auto dof : wall_dofs)
+      if (increment.in_local_range(dof))
+        increment[dof] = 0.;
+    increment.compress(VectorOperation::insert);
+    target.add(scale, increment);
   }
 
 
 
-  void
-  AdaptiveStepper::add_weak_gradient(const unsigned int d,
-                                     const Vector      &p,
-                                     const double       scale,
-                                     Vector            &target)
-  {
-    // B_d p from the lumped gradient M_L^-1 B_d p.
-    const Vector &inverse_mass = pressure_operators->inverse_lumped_mass();
-    pressure_operators->gradient(d, p, work);
-    for (const auto dof : grid.locally_owned_dofs())
-      if (!mass_constraints.is_constrained(dof) && inverse_mass[dof] != 0.)
-        target[dof] += scale * work[dof] / inverse_mass[dof];
-    target.compress(VectorOperation::add);
-  }
-
-
-
-  void
+  SolveReport
   AdaptiveStepper::step()
   {
+    std::optional<TimerOutput::Scope> scope;
+    const auto                        section = [&](const char *name) {
+      scope.reset();
+      if (timer != nullptr)
+        scope.emplace(*timer, name);
+    };
+    section("predictor");
     predictor();
+    section("viscous solve");
     for (unsigned int c = 0; c < 3; ++c)
       viscous->apply(c, velocity[c], 1e-10);
+    section("pressure and correction");
     // The projection: K phi = -(rho/dt) sum_d B_d u_d, then the gradient
-    // with the consistent mass, u_d -= (dt/rho) M^-1 B_d phi.
+    // with the lumped mass, u_d -= (dt/rho) M_L^-1 B_d phi.
     const double dt = parameters.time_step;
     pressure_operators->weak_divergence(
       {{&velocity[0], &velocity[1], &velocity[2]}}, divergence_rhs);
     divergence_rhs *= -density / dt;
     phi = 0;
-    pressure_operators->solve(divergence_rhs,
-                              phi,
-                              parameters.pressure_tolerance);
+    const SolveReport report =
+      pressure_operators->solve(divergence_rhs,
+                                phi,
+                                parameters.pressure_tolerance);
     for (unsigned int d = 0; d < 3; ++d)
       {
-        rhs[d] = 0;
-        add_weak_gradient(d, phi, 1., rhs[d]);
-        solve_mass(rhs[d], acceleration);
-        velocity[d].add(-dt / density, acceleration);
+        pressure_operators->gradient(d, phi, acceleration);
+        add_off_walls(-dt / density, acceleration, velocity[d]);
         grid.constraints().distribute(velocity[d]);
       }
     pressure.add(1., phi);
     current_time += parameters.time_step;
+    return report;
   }
 
 

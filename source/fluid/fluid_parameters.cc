@@ -93,7 +93,27 @@ namespace Capsule
                       "and 'ADI form = increment'; its cell-centred Poisson "
                       "equation is solved by 'Pressure solver = finite "
                       "difference FFT' (FFT and cosine transforms, direct) "
-                      "or 'finite difference' (CG with ML AMG).");
+                      "or 'finite difference' (CG with ML AMG). adaptive: "
+                      "Q1 velocity and pressure on a p4est mesh with 'Cells' "
+                      "as its coarse cells, refined 'Finest level' times in "
+                      "a band that follows the membrane (the kernel support "
+                      "plus 'Band margin'), re-meshed when a node has moved "
+                      "farther than the margin; it needs 'Viscous solver = "
+                      "implicit finite element', 'Pressure solver = finite "
+                      "element' with AMG and 'Viscosity ratio = Density "
+                      "ratio = 1' (doc/adaptive.md).");
+    prm.add_parameter("Finest level",
+                      finest_level,
+                      "'Grid arrangement = adaptive': refinement levels of "
+                      "the band around the membrane above 'Cells'; the "
+                      "kernel sees the finest spacing, extent/(Cells 2^level).",
+                      Patterns::Integer(1, 6));
+    prm.add_parameter("Band margin",
+                      band_margin,
+                      "'Grid arrangement = adaptive': finest cells the band "
+                      "reaches beyond each node's kernel support; the mesh "
+                      "is adapted again when a node has moved that far.",
+                      Patterns::Integer(1, 16));
     prm.add_parameter("Viscous solver",
                       viscous_solver,
                       "Implicit part of the viscous term: ADI (three "
@@ -236,6 +256,40 @@ namespace Capsule
             "'finite difference FFT' (direct) or 'finite difference' (CG "
             "with ML AMG) for its cell-centred pressure."));
       }
+    if (grid_arrangement == GridArrangement::adaptive)
+      {
+        const auto needs = [](const char        *entry,
+                              const std::string &value,
+                              const char        *required,
+                              const char        *why) {
+          if (value != required)
+            throw InputError(ParameterReader::entry_error(
+              "Fluid",
+              entry,
+              "is '" + value + "'; 'Grid arrangement = adaptive' needs '" +
+                required + "': " + why));
+        };
+        const char *lattice =
+          "the other choices work on the uniform lattice, which an "
+          "adaptive mesh with hanging nodes is not.";
+        needs("Viscous solver",
+              viscous_solver.name(),
+              "implicit finite element",
+              lattice);
+        needs("Pressure solver",
+              pressure_solver.name(),
+              "finite element",
+              lattice);
+        needs("Pressure preconditioner",
+              pressure_preconditioner.name(),
+              "AMG",
+              "the FFT inverse is the uniform lattice's.");
+        needs("Pressure form",
+              pressure_form.name(),
+              "incremental",
+              "the adaptive step carries the pressure gradient in its "
+              "predictor.");
+      }
     if (pressure_preconditioner == PressurePreconditioner::fft && !p[2])
       throw InputError(ParameterReader::entry_error(
         "Fluid",
@@ -318,11 +372,21 @@ namespace Capsule
 
 
 
+  std::array<unsigned int, 3>
+  FluidParameters::finest_cells() const
+  {
+    const unsigned int scale =
+      grid_arrangement == GridArrangement::adaptive ? 1u << finest_level : 1u;
+    return {{n_cells[0] * scale, n_cells[1] * scale, n_cells[2] * scale}};
+  }
+
+
+
   std::array<double, 3>
   FluidParameters::spacing() const
   {
-    return {
-      {extent[0] / n_cells[0], extent[1] / n_cells[1], extent[2] / n_cells[2]}};
+    const auto n = finest_cells();
+    return {{extent[0] / n[0], extent[1] / n[1], extent[2] / n[2]}};
   }
 
 

@@ -1,5 +1,6 @@
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
+#include <capsule/fluid/adaptive_fluid_solver.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/projection_stepper.h>
 #include <capsule/fluid/staggered_stepper.h>
@@ -27,6 +28,10 @@ namespace Capsule
                       const FluidParameters &parameters,
                       dealii::TimerOutput   *timer)
   {
+    if (parameters.grid_arrangement == GridArrangement::adaptive)
+      return std::make_unique<AdaptiveFluidSolver>(communicator,
+                                                   parameters,
+                                                   timer);
     if (parameters.grid_arrangement == GridArrangement::staggered)
       return std::make_unique<StaggeredStepper>(communicator,
                                                 parameters,
@@ -83,26 +88,10 @@ namespace Capsule
 
 
 
-  const LatticeLayout *
-  FluidSolver::cell_layout() const
+  bool
+  FluidSolver::supports_checkpoints() const
   {
-    return nullptr;
-  }
-
-
-
-  const LatticeLayout &
-  FluidSolver::velocity_layout(unsigned int) const
-  {
-    return layout();
-  }
-
-
-
-  std::array<double, 3>
-  FluidSolver::velocity_origin(unsigned int) const
-  {
-    return grid().lower_corner();
+    return true;
   }
 
 

@@ -21,7 +21,7 @@ namespace Capsule
   ProjectionStepper::ProjectionStepper(MPI_Comm               communicator,
                                        const FluidParameters &parameters,
                                        dealii::TimerOutput   *timer)
-    : FluidSolver(communicator, timer)
+    : LatticeFluidSolver(communicator, timer)
     , communicator(communicator)
     , parameters(checked_time_step(parameters))
     , reference_density(parameters.density())
@@ -384,7 +384,7 @@ namespace Capsule
 
 
 
-  FluidSolver::OutputFields
+  LatticeFluidSolver::OutputFields
   ProjectionStepper::output_fields() const
   {
     return {velocity, pressure, viscosity};

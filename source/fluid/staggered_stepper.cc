@@ -53,7 +53,7 @@ namespace Capsule
   StaggeredStepper::StaggeredStepper(MPI_Comm               communicator,
                                      const FluidParameters &parameters,
                                      dealii::TimerOutput   *timer)
-    : FluidSolver(communicator, timer)
+    : LatticeFluidSolver(communicator, timer)
     , communicator(communicator)
     , parameters(checked_time_step(parameters))
     , reference_density(parameters.density())
@@ -721,7 +721,7 @@ namespace Capsule
 
 
 
-  FluidSolver::OutputFields
+  LatticeFluidSolver::OutputFields
   StaggeredStepper::output_fields() const
   {
     const auto &lower = cartesian_grid.lower_corner();

@@ -67,8 +67,9 @@ namespace Capsule
         for (const std::string suffix : {".vtu", ".h5"})
           if (name.size() > prefix.size() + suffix.size() &&
               name.compare(0, prefix.size(), prefix) == 0 &&
-              name.compare(name.size() - suffix.size(), suffix.size(), suffix) ==
-                0 &&
+              name.compare(name.size() - suffix.size(),
+                           suffix.size(),
+                           suffix) == 0 &&
               std::all_of(name.begin() + prefix.size(),
                           name.end() - suffix.size(),
                           [](const char c) { return std::isdigit(c); }))
@@ -171,6 +172,11 @@ namespace Capsule
           throw InputError(
             "--resume continues a 'capsule in flow' run; <" + filename +
             "> has Problem = " + parameters.problem.name() + ".");
+        if (resume &&
+            parameters.fluid.grid_arrangement == GridArrangement::adaptive)
+          throw InputError("--resume: 'Grid arrangement = adaptive' writes no "
+                           "checkpoints yet, so its runs cannot be resumed; "
+                           "start the run again without --resume.");
 
         const std::filesystem::path folder(parameters.output_folder);
         if (!resume && !overwrite)
@@ -292,8 +298,10 @@ namespace Capsule
                 status = 1;
                 break;
               case FrontTrackingSimulation::Outcome::interrupted:
-                log << "Continue with: capsule-ft --resume " << filename
-                    << "\n";
+                if (parameters.fluid.grid_arrangement !=
+                    GridArrangement::adaptive)
+                  log << "Continue with: capsule-ft --resume " << filename
+                      << "\n";
                 status = 3;
                 break;
             }

@@ -1,5 +1,5 @@
 #include <capsule/base/atomic_output_file.h>
-#include <capsule/fluid/fluid_solver.h>
+#include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/simulation/fluid_run.h>
 
 #include <deal.II/base/mpi.h>
@@ -27,9 +27,10 @@ namespace Capsule
     dealii::Timer                      setup;
     const std::unique_ptr<FluidSolver> solver =
       FluidSolver::create(MPI_COMM_WORLD, p);
-    FluidSolver &fluid = *solver;
-    const auto  &l     = fluid.layout();
-    const auto  &lower = fluid.grid().lower_corner();
+    // RunParameters::check() leaves only the lattices to a fluid-only run.
+    auto       &fluid = dynamic_cast<LatticeFluidSolver &>(*solver);
+    const auto &l     = fluid.layout();
+    const auto &lower = fluid.grid().lower_corner();
     log << "Fluid: " << p.n_cells[0] << " x " << p.n_cells[1] << " x "
         << p.n_cells[2] << " cells (" << p.grid_arrangement << "), "
         << p.imposed_flow << ", Re " << p.reynolds_number << ", rho "

@@ -1,3 +1,4 @@
+#include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/simulation/front_tracking_coupling.h>
 
 #include <stdexcept>
@@ -17,15 +18,17 @@ namespace Capsule
                parameters.front_tracking.viscosity_ratio,
                parameters.front_tracking.density_ratio)
     , kernel(Kernel::create(parameters.front_tracking.kernel))
-    , coupling(fluid, *kernel)
+    , coupling(NodeCoupling::create(fluid, *kernel))
     , advection(parameters.front_tracking.node_advection)
   {
     // The indicator serves the viscosity field and the fluid output.
-    if (parameters.front_tracking.has_material_contrast() ||
-        parameters.front_tracking.fluid_output_interval > 0.)
+    const auto *lattice = dynamic_cast<const LatticeFluidSolver *>(&fluid);
+    if (lattice != nullptr &&
+        (parameters.front_tracking.has_material_contrast() ||
+         parameters.front_tracking.fluid_output_interval > 0.))
       indicator_function =
-        std::make_unique<IndicatorFunction>(fluid.grid(), fluid.layout());
-    coupling.update(mesh.current_positions);
+        std::make_unique<IndicatorFunction>(lattice->grid(), lattice->layout());
+    coupling->update(mesh.current_positions, true);
   }
 
 
@@ -45,8 +48,8 @@ namespace Capsule
   void
   FrontTrackingCoupling::spread_force(const bool for_material)
   {
-    coupling.update(mesh.current_positions, for_material);
-    coupling.spread(forces, fluid.reset_force());
+    coupling->update(mesh.current_positions, for_material);
+    coupling->spread(forces);
   }
 
 
@@ -63,8 +66,11 @@ namespace Capsule
   void
   FrontTrackingCoupling::update_material()
   {
-    indicator_function->compute(mesh, coupling.vertices(), indicator_values);
-    fluid.set_material(material, indicator_values);
+    indicator_function->compute(mesh,
+                                *coupling->lattice_vertices(),
+                                indicator_values);
+    dynamic_cast<LatticeFluidSolver &>(fluid).set_material(material,
+                                                           indicator_values);
   }
 
 
@@ -72,7 +78,7 @@ namespace Capsule
   bool
   FrontTrackingCoupling::interpolate_velocity()
   {
-    coupling.interpolate(fluid.velocity_field(), node_velocity);
+    coupling->interpolate(node_velocity);
     return node_velocity.allFinite();
   }
 
@@ -90,8 +96,12 @@ namespace Capsule
   const std::vector<double> &
   FrontTrackingCoupling::indicator()
   {
-    coupling.update(mesh.current_positions);
-    indicator_function->compute(mesh, coupling.vertices(), indicator_values);
+    if (indicator_function == nullptr)
+      return indicator_values;
+    coupling->update(mesh.current_positions, true);
+    indicator_function->compute(mesh,
+                                *coupling->lattice_vertices(),
+                                indicator_values);
     return indicator_values;
   }
 

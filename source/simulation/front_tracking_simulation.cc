@@ -3,6 +3,8 @@
 #include <capsule/base/stop_request.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
+#include <capsule/fluid/adaptive_fluid_solver.h>
+#include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -87,20 +89,18 @@ namespace Capsule
       ShellMesh              mesh   = ShellMeshFactory::create(p.membrane);
       const FluidParameters &f      = p.fluid;
       const auto             kernel = Kernel::create(p.front_tracking.kernel);
-      std::array<double, 3>  h, lower;
+      // The lattice the kernel sees (the finest level of an adaptive mesh).
+      const std::array<unsigned int, 3> n = f.finest_cells();
+      const std::array<double, 3>       h = f.spacing();
+      std::array<double, 3>             lower;
       for (unsigned int d = 0; d < 3; ++d)
-        {
-          h[d]     = f.extent[d] / f.n_cells[d];
-          lower[d] = -0.5 * f.extent[d];
-        }
+        lower[d] = -0.5 * f.extent[d];
       const std::string advice =
         " Enlarge 'Box extent' or refine 'Cells' (subsection Fluid), or "
         "move 'Center' or reduce 'Radius' (subsection Membrane).";
       try
         {
-          MarkerCoupling(LatticeLayout(f.n_cells, f.periodic(), h),
-                         lower,
-                         *kernel)
+          MarkerCoupling(LatticeLayout(n, f.periodic(), h), lower, *kernel)
             .update(mesh.current_positions);
         }
       catch (const std::runtime_error &e)
@@ -123,6 +123,21 @@ namespace Capsule
         }
       return mesh;
     }
+
+
+
+    /** The fluid of @p p, its mesh adapted to @p mesh (the coupling's
+     * stencils must exist before the first spreading). */
+    std::unique_ptr<FluidSolver>
+    fluid_around(MPI_Comm             communicator,
+                 const RunParameters &p,
+                 const ShellMesh     &mesh,
+                 dealii::TimerOutput &timer)
+    {
+      auto fluid = FluidSolver::create(communicator, p.fluid, &timer);
+      fluid->refine(mesh.current_positions);
+      return fluid;
+    }
   } // namespace
 
 
@@ -137,15 +152,21 @@ namespace Capsule
             dealii::TimerOutput::never,
             dealii::TimerOutput::wall_times)
     , mesh(fitting_membrane(parameters))
-    , fluid_solver(FluidSolver::create(communicator, parameters.fluid, &timer))
+    , fluid_solver(fluid_around(communicator, parameters, mesh, timer))
     , coupling(parameters, mesh, *fluid_solver)
     , membrane_writer(parameters.output_folder, "membrane")
-    , fluid_writer(parameters.output_folder,
-                   "fluid",
-                   fluid_solver->layout(),
-                   fluid_solver->grid().lower_corner(),
-                   fluid_solver->cell_layout())
   {
+    if (const auto *lattice =
+          dynamic_cast<const LatticeFluidSolver *>(fluid_solver.get()))
+      fluid_writer =
+        std::make_unique<FluidWriter>(parameters.output_folder,
+                                      "fluid",
+                                      lattice->layout(),
+                                      lattice->grid().lower_corner(),
+                                      lattice->cell_layout());
+    else
+      adaptive_writer =
+        std::make_unique<AdaptiveWriter>(parameters.output_folder, "fluid");
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     reference_volume = shape.volume;
     reference_area   = shape.area;
@@ -285,18 +306,28 @@ namespace Capsule
   {
     if (parameters.front_tracking.fluid_output_interval <= 0.)
       return;
+    if (adaptive_writer != nullptr)
+      {
+        // Collective: every rank writes its part.
+        const auto &adaptive =
+          dynamic_cast<const AdaptiveFluidSolver &>(*fluid_solver);
+        adaptive_writer->write(adaptive.stepper(), adaptive.grid());
+        return;
+      }
     // Collective (the indicator's solve); only the root writes.
     const std::vector<double> &indicator = coupling.indicator();
     if (root)
       {
-        const auto fields = fluid_solver->output_fields();
-        fluid_writer.write(fluid_solver->time(),
-                           fields.velocity,
-                           fields.pressure,
-                           fields.viscosity,
-                           indicator,
-                           fields.cell_pressure,
-                           fields.cell_divergence);
+        const auto fields =
+          dynamic_cast<const LatticeFluidSolver &>(*fluid_solver)
+            .output_fields();
+        fluid_writer->write(fluid_solver->time(),
+                            fields.velocity,
+                            fields.pressure,
+                            fields.viscosity,
+                            indicator,
+                            fields.cell_pressure,
+                            fields.cell_divergence);
       }
   }
 
@@ -320,7 +351,7 @@ namespace Capsule
     coupling.save(checkpoint);
     tank_treading.save(checkpoint);
     membrane_writer.save(checkpoint);
-    fluid_writer.save(checkpoint);
+    fluid_writer->save(checkpoint);
   }
 
 
@@ -328,7 +359,7 @@ namespace Capsule
   void
   FrontTrackingSimulation::write_checkpoint() const
   {
-    if (!root)
+    if (!root || !fluid_solver->supports_checkpoints())
       return;
     Checkpoint checkpoint;
     save(checkpoint);
@@ -340,6 +371,11 @@ namespace Capsule
   void
   FrontTrackingSimulation::resume(const Checkpoint &checkpoint)
   {
+    if (!fluid_solver->supports_checkpoints())
+      throw InputError(
+        "'Grid arrangement = " + parameters.fluid.grid_arrangement.name() +
+        "' writes no checkpoints yet: the run cannot be "
+        "resumed; start it again without --resume.");
     // Settings first: a checkpoint of another case must not be half-loaded.
     if (!parameters.entries.empty())
       {
@@ -399,7 +435,7 @@ namespace Capsule
     if (root)
       {
         membrane_writer.load(checkpoint);
-        fluid_writer.load(checkpoint);
+        fluid_writer->load(checkpoint);
       }
     const std::size_t n_steps_planned =
       static_cast<std::size_t>(std::ceil(parameters.fluid.end_time / dt)) + 2;
@@ -413,7 +449,7 @@ namespace Capsule
   FrontTrackingSimulation::run(std::ostream &log)
   {
     const FluidParameters &f        = parameters.fluid;
-    const MPI_Comm         comm     = fluid_solver->grid().get_communicator();
+    const MPI_Comm         comm     = fluid_solver->get_communicator();
     const bool             resuming = !series.empty();
     StopRequest            stop;
     log << (resuming ?
@@ -424,10 +460,10 @@ namespace Capsule
         << coupling.law().name() << ", capillary number "
         << parameters.membrane.capillary_number << ", viscosity ratio "
         << parameters.front_tracking.viscosity_ratio << ", density ratio "
-        << parameters.front_tracking.density_ratio << "; fluid " << f.n_cells[0]
-        << " x " << f.n_cells[1] << " x " << f.n_cells[2] << " ("
-        << f.grid_arrangement << "), " << f.imposed_flow << ", Re "
-        << f.reynolds_number << ", dt " << f.time_step << " (convective limit "
+        << parameters.front_tracking.density_ratio << "; fluid "
+        << fluid_solver->mesh_summary() << " (" << f.grid_arrangement << "), "
+        << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
+        << f.time_step << " (convective limit "
         << fluid_solver->convective_time_step_limit()
         << ", viscous number nu dt/h^2 " << f.viscous_number() << "), pressure "
         << f.pressure_solver << ", viscous " << f.viscous_solver
@@ -484,7 +520,8 @@ namespace Capsule
             log << "The run stopped at step " << n
                 << " (t = " << fluid_solver->time() << "): " << e.what()
                 << "\n";
-            if (dynamic_cast<const StateLost *>(&e) == nullptr)
+            if (dynamic_cast<const StateLost *>(&e) == nullptr &&
+                fluid_solver->supports_checkpoints())
               {
                 write_checkpoint();
                 log << "The state before this step (step " << n_steps_done
@@ -551,7 +588,9 @@ namespace Capsule
           {
             log << "Stopped by " << StopRequest::name(flags[0])
                 << " after step " << n << " (t = " << fluid_solver->time()
-                << "); the state is in checkpoint.h5.\n";
+                << (fluid_solver->supports_checkpoints() ?
+                      "); the state is in checkpoint.h5.\n" :
+                      "); this mesh writes no checkpoint.\n");
             outcome = Outcome::interrupted;
             break;
           }

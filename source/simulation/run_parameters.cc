@@ -84,5 +84,33 @@ namespace Capsule
                                                     "must not be empty."));
     membrane.check();
     fluid.check();
+    if (fluid.grid_arrangement == GridArrangement::adaptive)
+      {
+        const auto refuse =
+          [](const char *section, const char *entry, const std::string &why) {
+            throw InputError(ParameterReader::entry_error(
+              section, entry, why + " on 'Grid arrangement = adaptive'."));
+          };
+        if (problem != ProblemType::capsule_in_flow)
+          refuse("(top level)",
+                 "Problem",
+                 "must be 'capsule in flow': the mesh is refined around the "
+                 "membrane");
+        if (front_tracking.viscosity_ratio != 1.)
+          refuse("Front tracking",
+                 "Viscosity ratio",
+                 "must be 1 (the indicator function is not computed on the "
+                 "adaptive mesh yet)");
+        if (front_tracking.density_ratio != 1.)
+          refuse("Front tracking",
+                 "Density ratio",
+                 "must be 1 (the indicator function is not computed on the "
+                 "adaptive mesh yet)");
+        if (checkpoint_interval > 0.)
+          refuse("(top level)",
+                 "Checkpoint interval",
+                 "must be 0: checkpoints of the adaptive mesh are not written "
+                 "yet");
+      }
   }
 } // namespace Capsule

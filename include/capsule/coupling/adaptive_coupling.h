@@ -37,11 +37,13 @@ namespace Capsule
     AdaptiveCoupling(const AdaptiveGrid &grid, const Kernel &kernel);
 
     /** Stencil DoFs and weights for @p positions, from the grid's current
-     * index: call after every re-mesh and every node move. Throws
-     * std::runtime_error naming the node if a stencil vertex is not an
-     * owned-or-ghost finest vertex anywhere (the grid must be adapted). */
+     * index: call after every re-mesh and every node move. @p prove (one
+     * reduction over the ranks): throw std::runtime_error naming the node if
+     * a stencil vertex is not an owned-or-ghost finest vertex anywhere (the
+     * grid must be adapted); needed once per mesh, as the band's margin
+     * covers the motion until the next re-mesh. */
     void
-    update(const Eigen::Matrix3Xd &positions);
+    update(const Eigen::Matrix3Xd &positions, bool prove = true);
 
     /** Adds the spread nodal forces to @p density (owned entries). */
     void
@@ -62,7 +64,9 @@ namespace Capsule
      * stencil vertex (x fastest) or invalid, and its weight. */
     std::vector<dealii::types::global_dof_index> dofs;
     std::vector<double>                          weights;
-    unsigned int                                 n_nodes = 0;
+    /** Per stencil vertex, whether this rank holds it (update()'s proof). */
+    std::vector<unsigned int> found;
+    unsigned int              n_nodes = 0;
   };
 } // namespace Capsule
 

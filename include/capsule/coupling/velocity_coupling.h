@@ -3,7 +3,8 @@
 
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
-#include <capsule/fluid/fluid_solver.h>
+#include <capsule/coupling/node_coupling.h>
+#include <capsule/fluid/lattice_fluid_solver.h>
 
 #include <Eigen/Core>
 
@@ -13,17 +14,19 @@
 namespace Capsule
 {
   /**
-   * The kernel coupling between the membrane nodes and a FluidSolver, one
+   * The kernel coupling between the membrane nodes and a
+   * LatticeFluidSolver, one
    * lattice per velocity component (paper eq. 10 at each component's own
    * points): on the collocated grid every component and the indicator
    * share the vertex weights; on the staggered grid each component has its
    * own stencils and weights (the kernel along its direction, the kernel's
    * transverse() across it), and the vertex ones serve the indicator.
    */
-  class VelocityCoupling
+  class VelocityCoupling : public NodeCoupling
   {
   public:
-    VelocityCoupling(const FluidSolver &fluid, const Kernel &kernel);
+    /** Couples to @p fluid, which must outlive this. */
+    VelocityCoupling(LatticeFluidSolver &fluid, const Kernel &kernel);
 
     /** Stencils and weights for @p positions; throws std::runtime_error
      * naming the node if a stencil reaches a wall. @p with_vertices: also
@@ -31,7 +34,16 @@ namespace Capsule
      * staggered grid, where the faces normal to a wall refuse it as the
      * vertices do). */
     void
-    update(const Eigen::Matrix3Xd &positions, bool with_vertices = true);
+    update(const Eigen::Matrix3Xd &positions,
+           bool                    with_vertices = true) override;
+
+    /** Into the fluid's reset_force(). */
+    void
+    spread(const Eigen::Matrix3Xd &forces) override;
+
+    /** From the fluid's velocity_field(). */
+    void
+    interpolate(Eigen::Matrix3Xd &velocities) const override;
 
     /** Adds the spread nodal forces to @p density (per component on its
      * points). */
@@ -49,8 +61,12 @@ namespace Capsule
     const MarkerCoupling &
     vertices() const;
 
+    const MarkerCoupling *
+    lattice_vertices() const override;
+
   private:
-    MarkerCoupling vertex_coupling;
+    LatticeFluidSolver &fluid;
+    MarkerCoupling      vertex_coupling;
     /** One per component on the staggered grid; empty when every component
      * lives on the vertices. */
     std::vector<MarkerCoupling> component_couplings;

@@ -3,11 +3,11 @@
 
 #include <capsule/fluid/adaptive_grid.h>
 #include <capsule/fluid/fluid_parameters.h>
+#include <capsule/fluid/pressure_projection.h>
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <array>
@@ -22,18 +22,19 @@ namespace Capsule
   /**
    * The projection step with Q1 velocity and pressure on an AdaptiveGrid,
    * whose hanging nodes the lattice steppers cannot take:
-   * 1. predictor, explicit: u**** = u^n + (dt/rho) M^-1 [ -(phi_i, rho
-   *    u.grad u_c) - sum_{d != c} (d_d phi_i, mu d_c u_d) - B_c p^n +
-   *    M_L f_c ], the mixed viscous derivatives of div(mu (grad u +
-   *    grad u^T)) in weak form, f a nodal force density, M the consistent
-   *    mass: M_L^-1 (phi_i, g) is a patch average of g, only first-order
-   *    accurate where a node's patch mixes two levels (and a narrow band
-   *    converged more slowly with it, doc/adaptive.md);
+   * 1. predictor, explicit: u**** = u^n + (dt/rho) { M_L^-1 [ -(phi_i,
+   *    rho u.grad u_c) - sum_{d != c} (d_d phi_i, mu d_c u_d) - B_c p^n ]
+   *    + f_c }, the mixed viscous derivatives of div(mu (grad u +
+   *    grad u^T)) in weak form, f the nodal force density, M_L the lumped
+   *    mass. Not the consistent mass M: its inverse amplifies oscillatory
+   *    modes (up to 27-fold in 3D), and the explicit terms with it grew
+   *    the divergence a membrane force seeds by about 10% per step at
+   *    nu dt/h^2 = 0.4-0.8 (doc/adaptive.md);
    * 2. the rest of the viscous term implicit and unsplit
    *    (FiniteElementViscousStep: (1 + delta_cd) weights, wall values
    *    kept);
    * 3. projection: K phi = -(rho/dt) sum_d B_d u_d (FiniteElementPressure,
-   *    CG + ML AMG), u_d -= (dt/rho) M^-1 B_d phi, p += phi.
+   *    CG + ML AMG), u_d -= (dt/rho) M_L^-1 B_d phi, p += phi.
    * The matrices are built by setup(), after every re-mesh, not per step.
    * Uniform rho and mu so far (a capsule with lambda = 1).
    */
@@ -43,8 +44,11 @@ namespace Capsule
     using Vector = dealii::TrilinosWrappers::MPI::Vector;
 
     /** The velocity starts as the imposed flow; @p grid must outlive this
-     * (refine() re-meshes it). */
-    AdaptiveStepper(AdaptiveGrid &grid, const FluidParameters &parameters);
+     * (refine() re-meshes it). The sections of a step are timed into
+     * @p timer when it is given. */
+    AdaptiveStepper(AdaptiveGrid          &grid,
+                    const FluidParameters &parameters,
+                    dealii::TimerOutput   *timer = nullptr);
 
     ~AdaptiveStepper();
 
@@ -61,8 +65,9 @@ namespace Capsule
     bool
     refine(const Eigen::Matrix3Xd &positions);
 
-    /** One step of the parameters' time step under #force. */
-    void
+    /** One step of the parameters' time step under #force; returns what
+     * the pressure solve did. */
+    SolveReport
     step();
 
     /** max over the DoFs off the walls of |sum_d B_d u_d| / M_i: the weak
@@ -84,23 +89,16 @@ namespace Capsule
     void
     predictor();
 
-    /** x = M^-1 b with the walls fixed. */
+    /** target += scale increment, the increment zeroed first on the
+     * walls (which keep the imposed flow). */
     void
-    solve_mass(const Vector &b, Vector &x);
-
-    /** target += scale B_d p off the walls and constraints: the weak
-     * gradient, for the consistent mass (the lumped gradient is first
-     * order where a patch mixes two levels). */
-    void
-    add_weak_gradient(unsigned int  d,
-                      const Vector &p,
-                      double        scale,
-                      Vector       &target);
+    add_off_walls(double scale, Vector &increment, Vector &target) const;
 
     struct Scratch;
 
     AdaptiveGrid         &grid;
     const FluidParameters parameters;
+    dealii::TimerOutput  *timer;
     const double          density;
     double                current_time = 0;
 
@@ -109,13 +107,10 @@ namespace Capsule
     /** The DoFs on the walls (velocity fixed). */
     dealii::IndexSet      wall_dofs;
     std::array<Vector, 3> ghosted_velocity, rhs;
-    Vector                phi, work, acceleration, divergence_rhs;
-    /** The grid's constraints with the wall DoFs fixed, and the
-     * consistent mass they condense. */
-    dealii::AffineConstraints<double>            mass_constraints;
-    dealii::TrilinosWrappers::SparseMatrix       mass;
-    dealii::TrilinosWrappers::PreconditionJacobi mass_preconditioner;
-    std::unique_ptr<Scratch>                     scratch;
+    Vector                phi, acceleration, divergence_rhs;
+    /** The grid's constraints with the wall DoFs fixed. */
+    dealii::AffineConstraints<double> predictor_constraints;
+    std::unique_ptr<Scratch>          scratch;
   };
 } // namespace Capsule
 

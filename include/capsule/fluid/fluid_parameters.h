@@ -34,7 +34,8 @@ namespace Capsule
   enum class GridArrangement
   {
     collocated,
-    staggered
+    staggered,
+    adaptive
   };
 
   inline const OptionNames<GridArrangement> &
@@ -42,7 +43,8 @@ namespace Capsule
   {
     static const OptionNames<GridArrangement> names = {
       {GridArrangement::collocated, "collocated"},
-      {GridArrangement::staggered, "staggered"}};
+      {GridArrangement::staggered, "staggered"},
+      {GridArrangement::adaptive, "adaptive"}};
     return names;
   }
 
@@ -173,6 +175,12 @@ namespace Capsule
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;
 
+    /** 'Grid arrangement = adaptive': refinement levels above 'Cells' in
+     * the band around the membrane, and the band's margin in finest cells
+     * beyond the kernel support (the motion allowed before a re-mesh). */
+    unsigned int finest_level = 2;
+    unsigned int band_margin  = 2;
+
     /** "auto" (from the imposed flow) or a list of x, y, z. */
     std::string periodic_directions = "auto";
 
@@ -195,7 +203,12 @@ namespace Capsule
     double
     viscous_number() const;
 
-    /** Cell size per direction. */
+    /** Cells per direction at the finest spacing: 'Cells', refined
+     * 'Finest level' times on the adaptive mesh. */
+    std::array<unsigned int, 3>
+    finest_cells() const;
+
+    /** Cell size per direction (the finest one on the adaptive mesh). */
     std::array<double, 3>
     spacing() const;
 

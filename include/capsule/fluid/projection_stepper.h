@@ -4,7 +4,7 @@
 #include <capsule/base/checkpoint.h>
 #include <capsule/fluid/cartesian_grid.h>
 #include <capsule/fluid/fluid_parameters.h>
-#include <capsule/fluid/fluid_solver.h>
+#include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/fluid/lattice_layout.h>
 #include <capsule/fluid/lattice_slabs.h>
 #include <capsule/fluid/pressure_projection.h>
@@ -46,7 +46,7 @@ namespace Capsule
    * uses the constant density rho_c (neutrally buoyant capsules, as in the
    * paper: a density ratio would need the operator re-assembled each step).
    */
-  class ProjectionStepper : public FluidSolver
+  class ProjectionStepper : public LatticeFluidSolver
   {
   public:
     /** Builds grid and operators and sets the imposed flow as initial

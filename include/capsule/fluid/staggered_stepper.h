@@ -5,7 +5,7 @@
 #include <capsule/fluid/cartesian_grid.h>
 #include <capsule/fluid/cell_centred_poisson.h>
 #include <capsule/fluid/fluid_parameters.h>
-#include <capsule/fluid/fluid_solver.h>
+#include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/fluid/lattice_layout.h>
 #include <capsule/fluid/lattice_slabs.h>
 #include <capsule/fluid/tridiagonal_solver.h>
@@ -49,7 +49,7 @@ namespace Capsule
    * arithmetic does not depend on the rank, so 2 ranks give the serial
    * result bit for bit.
    */
-  class StaggeredStepper : public FluidSolver
+  class StaggeredStepper : public LatticeFluidSolver
   {
   public:
     /** Throws InputError if the time step exceeds the convective limit of

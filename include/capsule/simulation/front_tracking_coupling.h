@@ -4,7 +4,7 @@
 #include <capsule/base/checkpoint.h>
 #include <capsule/coupling/indicator_function.h>
 #include <capsule/coupling/kernel.h>
-#include <capsule/coupling/velocity_coupling.h>
+#include <capsule/coupling/node_coupling.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/material_model.h>
 #include <capsule/membrane/constitutive_law.h>
@@ -74,7 +74,8 @@ namespace Capsule
     advance(Eigen::Matrix3Xd &positions, double time_step);
 
     /** The indicator function of the current positions on the fluid's
-     * vertices (collective: its Poisson solve), e.g. for output. */
+     * vertices (collective: its Poisson solve), e.g. for output; empty on
+     * an adaptive mesh (not computed there yet). */
     const std::vector<double> &
     indicator();
 
@@ -99,9 +100,9 @@ namespace Capsule
     ElasticForce                     elastic;
     const MaterialModel              material;
     std::unique_ptr<Kernel>          kernel;
-    VelocityCoupling                 coupling;
+    std::unique_ptr<NodeCoupling>    coupling;
     NodeAdvection                    advection;
-    /** With a material contrast or fluid output. */
+    /** With a material contrast or fluid output, on a lattice. */
     std::unique_ptr<IndicatorFunction> indicator_function;
     std::vector<double>                indicator_values;
     Eigen::Matrix3Xd                   forces, node_velocity;

@@ -5,6 +5,7 @@
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/shell_mesh.h>
+#include <capsule/simulation/adaptive_writer.h>
 #include <capsule/simulation/capsule_series.h>
 #include <capsule/simulation/fluid_writer.h>
 #include <capsule/simulation/front_tracking_coupling.h>
@@ -134,7 +135,7 @@ namespace Capsule
     void
     write_membrane();
 
-    /** The fluid XDMF/HDF5 of the current state (collective). */
+    /** The fluid output of the current state (collective). */
     void
     write_fluid();
 
@@ -146,13 +147,15 @@ namespace Capsule
     const bool           root;
     /** The whole step's breakdown: the coupling's sections and the
      * fluid's. */
-    dealii::TimerOutput                     timer;
-    ShellMesh                               mesh;
-    std::unique_ptr<FluidSolver>            fluid_solver;
-    FrontTrackingCoupling                   coupling;
-    TankTreadingTracker                     tank_treading;
-    MembraneWriter                          membrane_writer;
-    FluidWriter                             fluid_writer;
+    dealii::TimerOutput          timer;
+    ShellMesh                    mesh;
+    std::unique_ptr<FluidSolver> fluid_solver;
+    FrontTrackingCoupling        coupling;
+    TankTreadingTracker          tank_treading;
+    MembraneWriter               membrane_writer;
+    /** The fluid's output: XDMF on a lattice, PVTU on an adaptive mesh. */
+    std::unique_ptr<FluidWriter>            fluid_writer;
+    std::unique_ptr<AdaptiveWriter>         adaptive_writer;
     unsigned int                            n_steps_done = 0;
     double                                  reference_volume, reference_area;
     unsigned int                            tracked_node;

@@ -1,0 +1,94 @@
+#ifndef capsule_fluid_adaptive_fluid_solver_h
+#define capsule_fluid_adaptive_fluid_solver_h
+
+#include <capsule/fluid/adaptive_grid.h>
+#include <capsule/fluid/adaptive_stepper.h>
+#include <capsule/fluid/fluid_solver.h>
+
+#include <array>
+
+namespace Capsule
+{
+  /**
+   * 'Grid arrangement = adaptive': the FluidSolver of an AdaptiveStepper on
+   * an AdaptiveGrid whose coarse cells are 'Cells', refined 'Finest level'
+   * times in a band around the membrane ('Band margin' finest cells beyond
+   * the largest kernel support, 2). The first refine() builds the band; later
+   * ones re-mesh when a node has moved farther than the margin, carrying
+   * u and p. AdaptiveNodeCoupling spreads into reset_force() and
+   * interpolates the stepper's velocity on the finest vertices.
+   *
+   * Not yet: a material contrast (the indicator lives on the uniform
+   * lattice) and checkpoints (the mesh would have to be stored with the
+   * fields); RunParameters refuses both.
+   */
+  class AdaptiveFluidSolver : public FluidSolver
+  {
+  public:
+    using Vector = AdaptiveStepper::Vector;
+
+    /** @p timer: see FluidSolver's constructor. Throws InputError for a
+     * time step above the imposed flow's convective limit at the finest
+     * spacing. */
+    AdaptiveFluidSolver(MPI_Comm               communicator,
+                        const FluidParameters &parameters,
+                        dealii::TimerOutput   *timer = nullptr);
+
+    StepReport
+    step() override;
+
+    void
+    refine(const Eigen::Matrix3Xd &positions) override;
+
+    /** Cells, DoFs, re-meshes so far and the cells per rank. */
+    std::string
+    mesh_summary() const override;
+
+    MPI_Comm
+    get_communicator() const override;
+
+    bool
+    supports_checkpoints() const override;
+
+    double
+    time() const override;
+
+    double
+    convective_time_step_limit() const override;
+
+    double
+    max_divergence() override;
+
+    /** Throws: see the class documentation. */
+    void
+    save(Checkpoint &checkpoint) const override;
+
+    void
+    load(const Checkpoint &checkpoint) override;
+
+    /** The force density per volume on the DoFs, reset to the body force. */
+    std::array<Vector, 3> &
+    reset_force();
+
+    /** The step and its fields (velocity, pressure) on the owned DoFs. */
+    const AdaptiveStepper &
+    stepper() const;
+
+    const AdaptiveGrid &
+    grid() const;
+
+    /** Re-meshes after the first refinement: the coupling's weights must
+     * be checked again when it changes. */
+    unsigned int
+    n_remeshes() const;
+
+  private:
+    const FluidParameters parameters;
+    AdaptiveGrid          mesh;
+    AdaptiveStepper       adaptive_stepper;
+    bool                  refined  = false;
+    unsigned int          remeshes = 0;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,36 @@
+#include <capsule/coupling/adaptive_node_coupling.h>
+
+namespace Capsule
+{
+  AdaptiveNodeCoupling::AdaptiveNodeCoupling(AdaptiveFluidSolver &fluid,
+                                             const Kernel        &kernel)
+    : fluid(fluid)
+    , coupling(fluid.grid(), kernel)
+  {}
+
+
+
+  void
+  AdaptiveNodeCoupling::update(const Eigen::Matrix3Xd &positions, bool)
+  {
+    const bool prove = proven_mesh != fluid.n_remeshes();
+    coupling.update(positions, prove);
+    proven_mesh = fluid.n_remeshes();
+  }
+
+
+
+  void
+  AdaptiveNodeCoupling::spread(const Eigen::Matrix3Xd &forces)
+  {
+    coupling.spread(forces, fluid.reset_force());
+  }
+
+
+
+  void
+  AdaptiveNodeCoupling::interpolate(Eigen::Matrix3Xd &velocities) const
+  {
+    coupling.interpolate(fluid.stepper().velocity, velocities);
+  }
+} // namespace Capsule
