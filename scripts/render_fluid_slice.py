@@ -6,7 +6,10 @@ Usage (ParaView's Python, Debian packages paraview, python3-paraview, xvfb):
 
 FIELD defaults to cell_pressure (the staggered grid's pressure unknowns,
 one value per cell) where the output has it, else pressure; any point or
-cell array of fluid.xdmf works (velocity is shown by its magnitude).
+cell array of fluid.xdmf works (velocity is shown by its magnitude). On
+the adaptive mesh (fluid.pvd of PVTU files) FIELD defaults to level, the
+mesh's edges are drawn and the whole box is shown, so the band around the
+membrane shows.
 """
 import os
 import sys
@@ -15,12 +18,18 @@ from paraview.simple import (ColorBy, CreateRenderView, PVDReader,
                              SaveScreenshot, Show, Slice, Xdmf3ReaderS)
 
 folder, out = sys.argv[1], sys.argv[2]
-fluid = Xdmf3ReaderS(FileName=[os.path.join(folder, "fluid.xdmf")])
+adaptive = not os.path.exists(os.path.join(folder, "fluid.xdmf"))
+if adaptive:
+    fluid = PVDReader(FileName=os.path.join(folder, "fluid.pvd"))
+else:
+    fluid = Xdmf3ReaderS(FileName=[os.path.join(folder, "fluid.xdmf")])
 time = list(fluid.TimestepValues)[-1] if fluid.TimestepValues else 0.0
 fluid.UpdatePipeline(time)
 cells = list(fluid.CellData.keys())
+points = list(fluid.PointData.keys())
 field = sys.argv[3] if len(sys.argv) > 3 else (
-    "cell_pressure" if "cell_pressure" in cells else "pressure")
+    "cell_pressure" if "cell_pressure" in cells else
+    "level" if "level" in points else "pressure")
 where = "CELLS" if field in cells else "POINTS"
 
 view = CreateRenderView()
@@ -30,6 +39,8 @@ section = Slice(Input=fluid)
 section.SliceType.Normal = [0, 0, 1]
 section.SliceType.Origin = [0, 0, 0]
 shown = Show(section, view)
+if adaptive:
+    shown.SetRepresentationType("Surface With Edges")
 ColorBy(shown, (where, field))
 shown.RescaleTransferFunctionToDataRange(True, False)
 shown.SetScalarBarVisibility(view, True)
@@ -47,6 +58,6 @@ view.CameraPosition = [0, 0, 20]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 1, 0]
 view.CameraParallelProjection = 1
-view.CameraParallelScale = 2.5
+view.CameraParallelScale = 5.2 if adaptive else 2.5
 SaveScreenshot(out, view)
 print(f"{out}: {field} ({where.lower()}) at t = {time}")
