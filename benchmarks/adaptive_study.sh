@@ -57,7 +57,7 @@ for mesh in "$@"; do
     echo "  set Node advection           = Adams-Bashforth 2"
     echo "  set Membrane output interval = 0"
     echo "  set Fluid output interval    = 0"
-    echo "  set Averaging window         = 1"
+    echo "  set Averaging window         = 0.25"
     echo "end"
   } > "$work/$name.prm"
   echo "== $name"

@@ -68,17 +68,20 @@ def main(store, table, plot):
         print("matplotlib missing: no plot (python3-matplotlib)")
         return
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    common = min(rows[-1][0] for _, _, rows, _ in runs)
     for name, s, rows, total in runs:
         left.plot([r[0] for r in rows], [r[1] for r in rows], label=name)
-        right.plot(total, rows[-1][1], "o")
-        right.annotate(f"{name} (t = {rows[-1][0]:g})", (total, rows[-1][1]),
-                       fontsize=7, xytext=(4, 2), textcoords="offset points")
+        at = min(rows, key=lambda r: abs(r[0] - common))
+        wall = total * at[0] / rows[-1][0]
+        right.plot(wall, at[1], "o")
+        right.annotate(name, (wall, at[1]), fontsize=7, xytext=(4, 2),
+                       textcoords="offset points")
     left.set_xlabel("gamma_dot t")
     left.set_ylabel("D_xy")
     left.legend(fontsize=7)
-    right.set_xscale("log")
-    right.set_xlabel("total wall time [s]")
-    right.set_ylabel("D_xy at the end of the run")
+    right.set_xlim(left=0)
+    right.set_xlabel(f"wall time to gamma_dot t = {common:g} [s]")
+    right.set_ylabel(f"D_xy at gamma_dot t = {common:g}")
     right.set_title("accuracy against cost", fontsize=9)
     fig.tight_layout()
     fig.savefig(plot, dpi=110)

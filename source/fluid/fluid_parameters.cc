@@ -232,22 +232,24 @@ namespace Capsule
         "FFT serves 'Pressure solver = finite element'; for the finite "
         "difference operator choose 'finite difference FFT', its direct "
         "solve."));
+    // An entry whose value the grid arrangement cannot take, and why.
+    const auto needs = [this](const char        *entry,
+                              const std::string &value,
+                              const char        *required,
+                              const std::string &why) {
+      if (value != required)
+        throw InputError(ParameterReader::entry_error(
+          "Fluid",
+          entry,
+          "is '" + value + "'; 'Grid arrangement = " + grid_arrangement.name() +
+            "' needs '" + required + "'" + why));
+    };
     if (grid_arrangement == GridArrangement::staggered)
       {
-        const auto needs = [](const char        *entry,
-                              const std::string &value,
-                              const char        *required) {
-          if (value != required)
-            throw InputError(ParameterReader::entry_error(
-              "Fluid",
-              entry,
-              "is '" + value + "'; 'Grid arrangement = staggered' needs '" +
-                required +
-                "' (the other choices are the collocated grid's, kept for "
-                "comparison there)."));
-        };
-        needs("Viscous solver", viscous_solver.name(), "ADI");
-        needs("ADI form", adi_form.name(), "increment");
+        const char *collocated = " (the other choices are the collocated "
+                                 "grid's, kept for comparison there).";
+        needs("Viscous solver", viscous_solver.name(), "ADI", collocated);
+        needs("ADI form", adi_form.name(), "increment", collocated);
         if (pressure_solver == PressureSolver::finite_element)
           throw InputError(ParameterReader::entry_error(
             "Fluid",
@@ -258,20 +260,9 @@ namespace Capsule
       }
     if (grid_arrangement == GridArrangement::adaptive)
       {
-        const auto needs = [](const char        *entry,
-                              const std::string &value,
-                              const char        *required,
-                              const char        *why) {
-          if (value != required)
-            throw InputError(ParameterReader::entry_error(
-              "Fluid",
-              entry,
-              "is '" + value + "'; 'Grid arrangement = adaptive' needs '" +
-                required + "': " + why));
-        };
-        const char *lattice =
-          "the other choices work on the uniform lattice, which an "
-          "adaptive mesh with hanging nodes is not.";
+        const char *lattice = ": the other choices work on the uniform "
+                              "lattice, which an adaptive mesh with hanging "
+                              "nodes is not.";
         needs("Viscous solver",
               viscous_solver.name(),
               "implicit finite element",
@@ -283,11 +274,11 @@ namespace Capsule
         needs("Pressure preconditioner",
               pressure_preconditioner.name(),
               "AMG",
-              "the FFT inverse is the uniform lattice's.");
+              ": the FFT inverse is the uniform lattice's.");
         needs("Pressure form",
               pressure_form.name(),
               "incremental",
-              "the adaptive step carries the pressure gradient in its "
+              ": the adaptive step carries the pressure gradient in its "
               "predictor.");
       }
     if (pressure_preconditioner == PressurePreconditioner::fft && !p[2])

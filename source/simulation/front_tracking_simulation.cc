@@ -471,6 +471,9 @@ namespace Capsule
               " (" + f.adi_form.name() + " form)" :
               "")
         << ", kernel " << parameters.front_tracking.kernel << "\n";
+    if (!fluid_solver->supports_checkpoints())
+      log << "Note: 'Grid arrangement = " << f.grid_arrangement
+          << "' writes no checkpoints yet; this run cannot be resumed.\n";
     if (f.viscous_solver == ViscousSolver::adi &&
         f.adi_form == AdiForm::velocity && f.viscous_number() > 1.)
       log << "Warning: 'ADI form = velocity' (the paper's eq. 19) at nu dt/h^2 "
@@ -639,6 +642,7 @@ namespace Capsule
             << "\ngrid                   " << parameters.fluid.grid_arrangement
             << ", max |div u| " << fluid_solver->max_divergence()
             << " after the last projection"
+            << "\nmesh                   " << fluid_solver->mesh_summary()
             << "\nviscous number         " << parameters.fluid.viscous_number()
             << "   (nu dt / h^2; the ADI's time-step error grows with it)"
             << "\nsteps                  " << n_steps_done
