@@ -7,6 +7,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_cartesian.h>
 #include <deal.II/lac/affine_constraints.h>
 
 #include <optional>
@@ -29,12 +30,14 @@ namespace Capsule
 
 
 
-  /** The predictor's cell loop state, built once. */
+  /** The predictor's cell loop state, built once. The cells are boxes:
+   * MappingCartesian skips the general Jacobians of MappingQ1. */
   struct AdaptiveStepper::Scratch
   {
     Scratch(const FiniteElement<3> &fe)
       : quadrature(2)
-      , fe_values(fe,
+      , fe_values(mapping,
+                  fe,
                   quadrature,
                   update_values | update_gradients | update_JxW_values)
       , local(fe.n_dofs_per_cell())
@@ -47,11 +50,13 @@ namespace Capsule
         }
     }
 
+    const MappingCartesian<3>                mapping;
     const QGauss<3>                          quadrature;
     FEValues<3>                              fe_values;
     std::array<std::vector<double>, 3>       values;
     std::array<std::vector<Tensor<1, 3>>, 3> gradients;
     std::array<dealii::Vector<double>, 3>    cell_rhs;
+    std::array<std::array<double, 8>, 3>     nodal;
     std::vector<types::global_dof_index>     local;
   };
 
@@ -159,16 +164,31 @@ namespace Capsule
     auto              &values    = scratch->values;
     auto              &gradients = scratch->gradients;
     auto              &cell_rhs  = scratch->cell_rhs;
+    auto              &nodal     = scratch->nodal;
     auto              &local     = scratch->local;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
+          cell->get_dof_indices(local);
+          // One read of each nodal value (a Trilinos element access is a
+          // map lookup), then the values and gradients at the points.
           for (unsigned int c = 0; c < 3; ++c)
             {
-              fe_values.get_function_values(ghosted_velocity[c], values[c]);
-              fe_values.get_function_gradients(ghosted_velocity[c],
-                                               gradients[c]);
+              for (unsigned int i = 0; i < n_v; ++i)
+                nodal[c][i] = ghosted_velocity[c][local[i]];
+              for (unsigned int q = 0; q < n_q; ++q)
+                {
+                  double       value = 0;
+                  Tensor<1, 3> gradient;
+                  for (unsigned int i = 0; i < n_v; ++i)
+                    {
+                      value += nodal[c][i] * fe_values.shape_value(i, q);
+                      gradient += nodal[c][i] * fe_values.shape_grad(i, q);
+                    }
+                  values[c][q]    = value;
+                  gradients[c][q] = gradient;
+                }
               cell_rhs[c] = 0;
             }
           for (unsigned int q = 0; q < n_q; ++q)
@@ -192,7 +212,6 @@ namespace Capsule
                     }
                 }
             }
-          cell->get_dof_indices(local);
           for (unsigned int c = 0; c < 3; ++c)
             predictor_constraints.distribute_local_to_global(cell_rhs[c],
                                                              local,
@@ -274,7 +293,7 @@ namespace Capsule
     predictor();
     section("viscous solve");
     for (unsigned int c = 0; c < 3; ++c)
-      viscous->apply(c, velocity[c], 1e-10);
+      viscous->apply(c, velocity[c], viscous_tolerance);
     section("pressure and correction");
     // The projection: K phi = -(rho/dt) sum_d B_d u_d, then the gradient
     // with the lumped mass, u_d -= (dt/rho) M_L^-1 B_d phi.
@@ -282,7 +301,7 @@ namespace Capsule
     pressure_operators->weak_divergence(
       {{&velocity[0], &velocity[1], &velocity[2]}}, divergence_rhs);
     divergence_rhs *= -density / dt;
-    phi = 0;
+    // phi starts from the last step's increment (zero after a re-mesh).
     const SolveReport report =
       pressure_operators->solve(divergence_rhs,
                                 phi,

@@ -44,7 +44,8 @@ namespace Capsule
         reduced[c].reinit(owned, owned, pattern, comm);
       }
     residual.reinit(owned, comm);
-    change.reinit(owned, comm);
+    for (auto &c : change)
+      c.reinit(owned, comm);
     rho_ghosted.reinit(owned, relevant, comm);
     mu_ghosted.reinit(owned, relevant, comm);
   }
@@ -137,13 +138,16 @@ namespace Capsule
     stiffness[c].vmult(residual, u);
     residual *= -1.;
     wall_constraints.set_zero(residual);
-    change = 0;
+    Vector &du = change[c];
+    wall_constraints.set_zero(du);
     SolverControl    control(1000, tolerance * residual.l2_norm());
     SolverCG<Vector> cg(control);
     if (residual.l2_norm() > 0)
-      cg.solve(reduced[c], change, residual, jacobi[c]);
-    wall_constraints.distribute(change);
-    u += change;
+      cg.solve(reduced[c], du, residual, jacobi[c]);
+    else
+      du = 0;
+    wall_constraints.distribute(du);
+    u += du;
     constraints.distribute(u);
     return control.last_step();
   }

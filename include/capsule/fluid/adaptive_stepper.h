@@ -86,6 +86,13 @@ namespace Capsule
     std::array<Vector, 3> force;
 
   private:
+    /** The viscous CG's tolerance, relative to the residual of no change:
+     * the solve is for one step's change, so its error is 1e-6 of that
+     * change; D_xy moved by 2e-7 of itself from 1e-10 over 1000 steps of
+     * the adaptive quick start, with 37% fewer iterations
+     * (doc/adaptive.md). */
+    static constexpr double viscous_tolerance = 1e-6;
+
     void
     predictor();
 

@@ -24,7 +24,9 @@ namespace Capsule
    * values: the solve is for the change u_new - u_old, zero on the walls,
    * with right-hand side -K_c u_old, so no lifting is assembled.
    * Hanging-node and periodicity constraints are condensed.
-   * CG with Jacobi (the operator is mass dominated).
+   * CG with Jacobi (the operator is mass dominated), started from the
+   * component's previous change: it varies smoothly in time, and the
+   * warm start halves the iterations at viscous numbers of a few.
    */
   class FiniteElementViscousStep
   {
@@ -46,8 +48,8 @@ namespace Capsule
 
     /**
      * Component @p c of the velocity (in: the predicted field with its
-     * wall values, out: the result) to relative tolerance @p tolerance;
-     * returns the CG iteration count.
+     * wall values, out: the result) to @p tolerance relative to the
+     * residual of a zero change; returns the CG iteration count.
      */
     unsigned int
     apply(unsigned int c, Vector &u, double tolerance = 1e-10);
@@ -60,8 +62,10 @@ namespace Capsule
     /** K_c, and (rho/dt) M + K_c with the wall lines. */
     std::array<dealii::TrilinosWrappers::SparseMatrix, 3> stiffness, reduced;
     std::array<dealii::TrilinosWrappers::PreconditionJacobi, 3> jacobi;
-    Vector residual, change;
-    Vector rho_ghosted, mu_ghosted;
+    Vector                                                      residual;
+    /** The last change of each component, the next solve's start. */
+    std::array<Vector, 3> change;
+    Vector                rho_ghosted, mu_ghosted;
   };
 } // namespace Capsule
 
