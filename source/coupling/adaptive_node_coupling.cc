@@ -33,4 +33,12 @@ namespace Capsule
   {
     coupling.interpolate(fluid.stepper().velocity, velocities);
   }
+
+
+
+  const AdaptiveCoupling &
+  AdaptiveNodeCoupling::weights() const
+  {
+    return coupling;
+  }
 } // namespace Capsule

@@ -167,6 +167,27 @@ namespace Capsule
 
 
 
+  FiniteElementPressure &
+  AdaptiveFluidSolver::pressure_operators()
+  {
+    return adaptive_stepper.operators();
+  }
+
+
+
+  void
+  AdaptiveFluidSolver::set_material(const MaterialModel &material,
+                                    const Vector        &indicator)
+  {
+    viscosity.reinit(indicator, true);
+    for (const auto dof : mesh.locally_owned_dofs())
+      viscosity[dof] = material.viscosity(indicator[dof]);
+    viscosity.compress(dealii::VectorOperation::insert);
+    adaptive_stepper.set_viscosity(viscosity);
+  }
+
+
+
   const AdaptiveGrid &
   AdaptiveFluidSolver::grid() const
   {

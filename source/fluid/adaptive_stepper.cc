@@ -57,6 +57,7 @@ namespace Capsule
     std::array<std::vector<Tensor<1, 3>>, 3> gradients;
     std::array<dealii::Vector<double>, 3>    cell_rhs;
     std::array<std::array<double, 8>, 3>     nodal;
+    std::array<double, 8>                    nodal_mu;
     std::vector<types::global_dof_index>     local;
   };
 
@@ -86,10 +87,16 @@ namespace Capsule
                                                          grid.constraints(),
                                                          walls,
                                                          comm);
-    Vector rho(owned, comm), mu(owned, comm);
+    if (!carried)
+      {
+        viscosity.reinit(owned, comm);
+        viscosity = parameters.viscosity;
+      }
+    ghosted_viscosity.reinit(owned, relevant, comm);
+    ghosted_viscosity = viscosity;
+    Vector rho(owned, comm);
     rho = density;
-    mu  = parameters.viscosity;
-    viscous->assemble(parameters.time_step, rho, mu);
+    viscous->assemble(parameters.time_step, rho, viscosity);
 
     // The wall DoFs (locally relevant), which keep the imposed flow's
     // values it starts with.
@@ -153,7 +160,6 @@ namespace Capsule
   {
     const auto                      &dofs        = grid.dof_handler();
     const AffineConstraints<double> &constraints = grid.constraints();
-    const double                     mu          = parameters.viscosity;
     for (unsigned int c = 0; c < 3; ++c)
       {
         ghosted_velocity[c] = velocity[c];
@@ -165,6 +171,7 @@ namespace Capsule
     auto              &gradients = scratch->gradients;
     auto              &cell_rhs  = scratch->cell_rhs;
     auto              &nodal     = scratch->nodal;
+    auto              &nodal_mu  = scratch->nodal_mu;
     auto              &local     = scratch->local;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -191,9 +198,14 @@ namespace Capsule
                 }
               cell_rhs[c] = 0;
             }
+          for (unsigned int i = 0; i < n_v; ++i)
+            nodal_mu[i] = ghosted_viscosity[local[i]];
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              const double w = fe_values.JxW(q);
+              const double w  = fe_values.JxW(q);
+              double       mu = 0;
+              for (unsigned int i = 0; i < n_v; ++i)
+                mu += nodal_mu[i] * fe_values.shape_value(i, q);
               for (unsigned int c = 0; c < 3; ++c)
                 {
                   double convection = 0;
@@ -239,11 +251,13 @@ namespace Capsule
     if (!grid.needs_adapting(positions))
       return false;
     // SolutionTransfer takes deal.II's own distributed vectors.
-    std::array<AdaptiveGrid::Vector, 4> carried;
+    const std::array<Vector *, 5> state = {
+      {&velocity[0], &velocity[1], &velocity[2], &pressure, &viscosity}};
+    std::array<AdaptiveGrid::Vector, 5> carried;
     std::vector<AdaptiveGrid::Vector *> fields;
-    for (unsigned int f = 0; f < 4; ++f)
+    for (unsigned int f = 0; f < state.size(); ++f)
       {
-        const Vector &from = f < 3 ? velocity[f] : pressure;
+        const Vector &from = *state[f];
         grid.initialize(carried[f]);
         for (const auto dof : grid.locally_owned_dofs())
           carried[f][dof] = from[dof];
@@ -252,9 +266,9 @@ namespace Capsule
       }
     grid.adapt(positions, fields);
     const MPI_Comm comm = grid.triangulation().get_communicator();
-    for (unsigned int f = 0; f < 4; ++f)
+    for (unsigned int f = 0; f < state.size(); ++f)
       {
-        Vector &to = f < 3 ? velocity[f] : pressure;
+        Vector &to = *state[f];
         to.reinit(grid.locally_owned_dofs(), comm);
         for (const auto dof : grid.locally_owned_dofs())
           to[dof] = carried[f][dof];
@@ -340,5 +354,23 @@ namespace Capsule
   AdaptiveStepper::time() const
   {
     return current_time;
+  }
+
+
+
+  void
+  AdaptiveStepper::set_viscosity(const Vector &mu)
+  {
+    viscosity         = mu;
+    ghosted_viscosity = viscosity;
+    viscous->update_viscosity(viscosity);
+  }
+
+
+
+  FiniteElementPressure &
+  AdaptiveStepper::operators()
+  {
+    return *pressure_operators;
   }
 } // namespace Capsule

@@ -3,11 +3,15 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_cartesian.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace Capsule
 {
@@ -48,6 +52,8 @@ namespace Capsule
       c.reinit(owned, comm);
     rho_ghosted.reinit(owned, relevant, comm);
     mu_ghosted.reinit(owned, relevant, comm);
+    assembled_mu.reinit(owned, comm);
+    change_of_mu.reinit(owned, comm);
   }
 
 
@@ -64,9 +70,41 @@ namespace Capsule
         stiffness[c] = 0;
         reduced[c]   = 0;
       }
+    add_cells(1. / dt, false);
+    assembled_mu = mu;
+  }
 
+
+
+  void
+  FiniteElementViscousStep::update_viscosity(const Vector &mu)
+  {
+    // K_c is linear in mu: add K_c(mu - mu_assembled) on the cells where
+    // it changed (the capsule's, not the far field's). Changes below
+    // 1e-8 of |mu| are left for later (the indicator's far field carries
+    // solver noise): the matrices' mu stays within that of @p mu.
+    change_of_mu = mu;
+    change_of_mu.add(-1., assembled_mu);
+    const double floor = 1e-8 * mu.linfty_norm();
+    for (const auto dof : change_of_mu.locally_owned_elements())
+      if (std::abs(change_of_mu[dof]) <= floor)
+        change_of_mu[dof] = 0.;
+    change_of_mu.compress(VectorOperation::insert);
+    mu_ghosted = change_of_mu;
+    add_cells(0., true);
+    assembled_mu.add(1., change_of_mu);
+  }
+
+
+
+  void
+  FiniteElementViscousStep::add_cells(const double mass_scale,
+                                      const bool   changed_only)
+  {
     const QGauss<3>                   quadrature(2);
-    FEValues<3>                       fe_values(dofs.get_fe(),
+    const MappingCartesian<3>         mapping;
+    FEValues<3>                       fe_values(mapping,
+                          dofs.get_fe(),
                           quadrature,
                           update_values | update_gradients | update_JxW_values);
     const unsigned int                n = dofs.get_fe().n_dofs_per_cell();
@@ -81,8 +119,15 @@ namespace Capsule
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
+          cell->get_dof_indices(indices);
+          if (changed_only &&
+              std::all_of(indices.begin(), indices.end(), [&](const auto i) {
+                return mu_ghosted[i] == 0.;
+              }))
+            continue;
           fe_values.reinit(cell);
-          fe_values.get_function_values(rho_ghosted, rho_q);
+          if (mass_scale != 0.)
+            fe_values.get_function_values(rho_ghosted, rho_q);
           fe_values.get_function_values(mu_ghosted, mu_q);
           for (auto &a : cell_a)
             a = 0;
@@ -93,9 +138,13 @@ namespace Capsule
               const double w = fe_values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)
                 {
-                  const double m = rho_q[q] * fe_values.shape_value(i, q) * w;
-                  for (unsigned int c = 0; c < 3; ++c)
-                    cell_a[c](i, i) += m / dt;
+                  if (mass_scale != 0.)
+                    {
+                      const double m =
+                        rho_q[q] * fe_values.shape_value(i, q) * w;
+                      for (unsigned int c = 0; c < 3; ++c)
+                        cell_a[c](i, i) += m * mass_scale;
+                    }
                   for (unsigned int j = 0; j < n; ++j)
                     {
                       const auto  &gi = fe_values.shape_grad(i, q);
@@ -106,7 +155,6 @@ namespace Capsule
                     }
                 }
             }
-          cell->get_dof_indices(indices);
           for (unsigned int c = 0; c < 3; ++c)
             {
               constraints.distribute_local_to_global(cell_k[c],

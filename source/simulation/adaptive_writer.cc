@@ -20,26 +20,34 @@ namespace Capsule
 
 
   std::string
-  AdaptiveWriter::write(const AdaptiveStepper &fluid, const AdaptiveGrid &grid)
+  AdaptiveWriter::write(const AdaptiveStepper         &fluid,
+                        const AdaptiveGrid            &grid,
+                        const AdaptiveStepper::Vector *indicator)
   {
     const auto                            &tria = grid.triangulation();
     const MPI_Comm                         comm = tria.get_communicator();
-    std::array<AdaptiveStepper::Vector, 4> ghosted;
-    DataOut<3>                             data_out;
-    data_out.attach_dof_handler(grid.dof_handler());
-    for (unsigned int f = 0; f < 4; ++f)
-      {
-        ghosted[f].reinit(grid.locally_owned_dofs(),
-                          grid.locally_relevant_dofs(),
-                          comm);
-        ghosted[f] = f < 3 ? fluid.velocity[f] : fluid.pressure;
-      }
+    std::array<AdaptiveStepper::Vector, 5> ghosted;
+    const std::array<const AdaptiveStepper::Vector *, 5> fields = {
+      {&fluid.velocity[0],
+       &fluid.velocity[1],
+       &fluid.velocity[2],
+       &fluid.pressure,
+       indicator}};
     // DataOut takes a vector only from a vector-valued element: the
     // components go as the scalars u, v, w.
-    data_out.add_data_vector(ghosted[0], "u");
-    data_out.add_data_vector(ghosted[1], "v");
-    data_out.add_data_vector(ghosted[2], "w");
-    data_out.add_data_vector(ghosted[3], "pressure");
+    const std::array<const char *, 5> names = {
+      {"u", "v", "w", "pressure", "indicator"}};
+    DataOut<3> data_out;
+    data_out.attach_dof_handler(grid.dof_handler());
+    for (unsigned int f = 0; f < fields.size(); ++f)
+      if (fields[f] != nullptr)
+        {
+          ghosted[f].reinit(grid.locally_owned_dofs(),
+                            grid.locally_relevant_dofs(),
+                            comm);
+          ghosted[f] = *fields[f];
+          data_out.add_data_vector(ghosted[f], names[f]);
+        }
     dealii::Vector<float> level(tria.n_active_cells()),
       rank(tria.n_active_cells());
     for (const auto &cell : tria.active_cell_iterators())

@@ -1,3 +1,4 @@
+#include <capsule/coupling/adaptive_node_coupling.h>
 #include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/simulation/front_tracking_coupling.h>
 
@@ -22,12 +23,17 @@ namespace Capsule
     , advection(parameters.front_tracking.node_advection)
   {
     // The indicator serves the viscosity field and the fluid output.
-    const auto *lattice = dynamic_cast<const LatticeFluidSolver *>(&fluid);
-    if (lattice != nullptr &&
-        (parameters.front_tracking.has_material_contrast() ||
-         parameters.front_tracking.fluid_output_interval > 0.))
-      indicator_function =
-        std::make_unique<IndicatorFunction>(lattice->grid(), lattice->layout());
+    if (parameters.front_tracking.has_material_contrast() ||
+        parameters.front_tracking.fluid_output_interval > 0.)
+      {
+        if (auto *lattice = dynamic_cast<const LatticeFluidSolver *>(&fluid))
+          indicator_function =
+            std::make_unique<IndicatorFunction>(lattice->grid(),
+                                                lattice->layout());
+        else
+          adaptive_indicator_function = std::make_unique<AdaptiveIndicator>(
+            dynamic_cast<AdaptiveFluidSolver &>(fluid));
+      }
     coupling->update(mesh.current_positions, true);
   }
 
@@ -66,11 +72,26 @@ namespace Capsule
   void
   FrontTrackingCoupling::update_material()
   {
+    if (adaptive_indicator_function != nullptr)
+      {
+        dynamic_cast<AdaptiveFluidSolver &>(fluid).set_material(
+          material, compute_adaptive_indicator());
+        return;
+      }
     indicator_function->compute(mesh,
                                 *coupling->lattice_vertices(),
                                 indicator_values);
     dynamic_cast<LatticeFluidSolver &>(fluid).set_material(material,
                                                            indicator_values);
+  }
+
+
+
+  const AdaptiveIndicator::Vector &
+  FrontTrackingCoupling::compute_adaptive_indicator()
+  {
+    return adaptive_indicator_function->compute(
+      mesh, dynamic_cast<const AdaptiveNodeCoupling &>(*coupling).weights());
   }
 
 
@@ -103,6 +124,17 @@ namespace Capsule
                                 *coupling->lattice_vertices(),
                                 indicator_values);
     return indicator_values;
+  }
+
+
+
+  const AdaptiveIndicator::Vector *
+  FrontTrackingCoupling::adaptive_indicator()
+  {
+    if (adaptive_indicator_function == nullptr)
+      return nullptr;
+    coupling->update(mesh.current_positions, true);
+    return &compute_adaptive_indicator();
   }
 
 

@@ -311,7 +311,9 @@ namespace Capsule
         // Collective: every rank writes its part.
         const auto &adaptive =
           dynamic_cast<const AdaptiveFluidSolver &>(*fluid_solver);
-        adaptive_writer->write(adaptive.stepper(), adaptive.grid());
+        adaptive_writer->write(adaptive.stepper(),
+                               adaptive.grid(),
+                               coupling.adaptive_indicator());
         return;
       }
     // Collective (the indicator's solve); only the root writes.

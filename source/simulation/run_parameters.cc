@@ -96,16 +96,10 @@ namespace Capsule
                  "Problem",
                  "must be 'capsule in flow': the mesh is refined around the "
                  "membrane");
-        if (front_tracking.viscosity_ratio != 1.)
-          refuse("Front tracking",
-                 "Viscosity ratio",
-                 "must be 1 (the indicator function is not computed on the "
-                 "adaptive mesh yet)");
         if (front_tracking.density_ratio != 1.)
           refuse("Front tracking",
                  "Density ratio",
-                 "must be 1 (the indicator function is not computed on the "
-                 "adaptive mesh yet)");
+                 "must be 1 (the adaptive step's density is uniform)");
         if (checkpoint_interval > 0.)
           refuse("(top level)",
                  "Checkpoint interval",

@@ -29,6 +29,11 @@ namespace Capsule
     void
     interpolate(Eigen::Matrix3Xd &velocities) const override;
 
+    /** The weights of the last update(), which the indicator spreads
+     * with. */
+    const AdaptiveCoupling &
+    weights() const;
+
   private:
     AdaptiveFluidSolver &fluid;
     AdaptiveCoupling     coupling;

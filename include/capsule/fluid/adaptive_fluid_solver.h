@@ -4,6 +4,7 @@
 #include <capsule/fluid/adaptive_grid.h>
 #include <capsule/fluid/adaptive_stepper.h>
 #include <capsule/fluid/fluid_solver.h>
+#include <capsule/fluid/material_model.h>
 
 #include <array>
 
@@ -18,9 +19,10 @@ namespace Capsule
    * u and p. AdaptiveNodeCoupling spreads into reset_force() and
    * interpolates the stepper's velocity on the finest vertices.
    *
-   * Not yet: a material contrast (the indicator lives on the uniform
-   * lattice) and checkpoints (the mesh would have to be stored with the
-   * fields); RunParameters refuses both.
+   * A viscosity contrast comes through set_material() with the indicator
+   * of AdaptiveIndicator. Not yet: a density contrast and checkpoints (the
+   * mesh would have to be stored with the fields); RunParameters refuses
+   * both.
    */
   class AdaptiveFluidSolver : public FluidSolver
   {
@@ -74,6 +76,15 @@ namespace Capsule
     const AdaptiveStepper &
     stepper() const;
 
+    /** The projection's operators, for the indicator's Poisson solve. */
+    FiniteElementPressure &
+    pressure_operators();
+
+    /** mu(I) at the DoFs from the indicator @p indicator (owned entries);
+     * the density must be uniform (RunParameters checks). */
+    void
+    set_material(const MaterialModel &material, const Vector &indicator);
+
     const AdaptiveGrid &
     grid() const;
 
@@ -86,8 +97,10 @@ namespace Capsule
     const FluidParameters parameters;
     AdaptiveGrid          mesh;
     AdaptiveStepper       adaptive_stepper;
-    bool                  refined  = false;
-    unsigned int          remeshes = 0;
+    /** set_material()'s mu(I), kept for the time loop. */
+    Vector       viscosity;
+    bool         refined  = false;
+    unsigned int remeshes = 0;
   };
 } // namespace Capsule
 

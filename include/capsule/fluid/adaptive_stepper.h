@@ -35,8 +35,10 @@ namespace Capsule
    *    kept);
    * 3. projection: K phi = -(rho/dt) sum_d B_d u_d (FiniteElementPressure,
    *    CG + ML AMG), u_d -= (dt/rho) M_L^-1 B_d phi, p += phi.
-   * The matrices are built by setup(), after every re-mesh, not per step.
-   * Uniform rho and mu so far (a capsule with lambda = 1).
+   * The matrices are built by setup(), after every re-mesh, and the
+   * viscous one again by set_viscosity(), not per step. mu is a DoF field
+   * (mu(I) of a capsule with lambda != 1), carried through re-meshes with
+   * u and p; rho is uniform.
    */
   class AdaptiveStepper
   {
@@ -59,8 +61,9 @@ namespace Capsule
     setup(bool carried = false);
 
     /** If a node of @p positions has moved more than the grid's margin
-     * since the last re-mesh: re-meshes around them, carries the velocity
-     * and pressure over (SolutionTransfer) and rebuilds the operators.
+     * since the last re-mesh: re-meshes around them, carries the velocity,
+     * pressure and viscosity over (SolutionTransfer) and rebuilds the
+     * operators.
      * Returns whether it did. The force must be spread again after it. */
     bool
     refine(const Eigen::Matrix3Xd &positions);
@@ -78,6 +81,16 @@ namespace Capsule
 
     double
     time() const;
+
+    /** The viscosity at the owned DoFs; re-assembles the viscous
+     * operator. */
+    void
+    set_viscosity(const Vector &mu);
+
+    /** The projection's Q1 operators on the current mesh, which the
+     * indicator's Poisson equation shares. */
+    FiniteElementPressure &
+    operators();
 
     /** Velocity components and pressure (owned DoFs), and the force
      * density per volume on the DoFs, reset by the caller. */
@@ -115,6 +128,8 @@ namespace Capsule
     dealii::IndexSet      wall_dofs;
     std::array<Vector, 3> ghosted_velocity, rhs;
     Vector                phi, acceleration, divergence_rhs;
+    /** mu at the DoFs, and with ghosts for the predictor. */
+    Vector viscosity, ghosted_viscosity;
     /** The grid's constraints with the wall DoFs fixed. */
     dealii::AffineConstraints<double> predictor_constraints;
     std::unique_ptr<Scratch>          scratch;

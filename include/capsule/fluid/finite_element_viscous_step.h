@@ -46,6 +46,13 @@ namespace Capsule
     void
     assemble(double dt, const Vector &rho, const Vector &mu);
 
+    /** The matrices for the viscosity @p mu, rho and dt unchanged: adds
+     * the change of K_c on the cells where mu changed by more than 1e-8
+     * of max |mu|, so a capsule's moving viscosity field costs its cells,
+     * not the mesh's. */
+    void
+    update_viscosity(const Vector &mu);
+
     /**
      * Component @p c of the velocity (in: the predicted field with its
      * wall values, out: the result) to @p tolerance relative to the
@@ -55,6 +62,12 @@ namespace Capsule
     apply(unsigned int c, Vector &u, double tolerance = 1e-10);
 
   private:
+    /** Adds the cells' (mass_scale rho) M + K_c(mu) with the ghosted
+     * fields; @p changed_only: skips cells whose mu values are all zero
+     * (update_viscosity()'s change). */
+    void
+    add_cells(double mass_scale, bool changed_only);
+
     const dealii::DoFHandler<3>             &dofs;
     const dealii::AffineConstraints<double> &constraints;
     /** constraints plus homogeneous lines on the wall DoFs. */
@@ -66,6 +79,8 @@ namespace Capsule
     /** The last change of each component, the next solve's start. */
     std::array<Vector, 3> change;
     Vector                rho_ghosted, mu_ghosted;
+    /** mu of the matrices, and a work vector for its change. */
+    Vector assembled_mu, change_of_mu;
   };
 } // namespace Capsule
 

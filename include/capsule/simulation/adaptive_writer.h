@@ -12,18 +12,21 @@ namespace Capsule
   /**
    * Writes the fluid on an adaptive mesh for ParaView through deal.II's
    * DataOut: per output one VTU per rank and a PVTU record, with the
-   * velocity and pressure at the vertices and, per cell, its refinement
-   * level and owning rank, so the band that follows the membrane shows;
-   * FILE_BASE.pvd collects the outputs with their times. Collective.
+   * velocity, pressure (and the indicator) at the vertices and, per cell, its
+   * refinement level and owning rank, so the band that follows the membrane
+   * shows; FILE_BASE.pvd collects the outputs with their times. Collective.
    */
   class AdaptiveWriter
   {
   public:
     AdaptiveWriter(const std::string &folder, const std::string &file_base);
 
-    /** One output of @p fluid at its time; returns the PVTU file name. */
+    /** One output of @p fluid at its time, with the @p indicator when
+     * given; returns the PVTU file name. */
     std::string
-    write(const AdaptiveStepper &fluid, const AdaptiveGrid &grid);
+    write(const AdaptiveStepper         &fluid,
+          const AdaptiveGrid            &grid,
+          const AdaptiveStepper::Vector *indicator = nullptr);
 
   private:
     std::string                                 folder, file_base;

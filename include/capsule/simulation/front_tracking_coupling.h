@@ -2,6 +2,7 @@
 #define capsule_simulation_front_tracking_coupling_h
 
 #include <capsule/base/checkpoint.h>
+#include <capsule/coupling/adaptive_indicator.h>
 #include <capsule/coupling/indicator_function.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/node_coupling.h>
@@ -73,11 +74,17 @@ namespace Capsule
     void
     advance(Eigen::Matrix3Xd &positions, double time_step);
 
-    /** The indicator function of the current positions on the fluid's
+    /** The indicator function of the current positions on the lattice's
      * vertices (collective: its Poisson solve), e.g. for output; empty on
-     * an adaptive mesh (not computed there yet). */
+     * an adaptive mesh (adaptive_indicator()) or without material contrast
+     * and fluid output. */
     const std::vector<double> &
     indicator();
+
+    /** The same on an adaptive mesh's owned DoFs; null on a lattice or
+     * without material contrast and fluid output. */
+    const AdaptiveIndicator::Vector *
+    adaptive_indicator();
 
     const ElasticForce &
     elastic_force() const;
@@ -93,6 +100,10 @@ namespace Capsule
     load(const Checkpoint &checkpoint);
 
   private:
+    /** The adaptive indicator with the coupling's current weights. */
+    const AdaptiveIndicator::Vector &
+    compute_adaptive_indicator();
+
     const RunParameters             &parameters;
     const ShellMesh                 &mesh;
     FluidSolver                     &fluid;
@@ -102,8 +113,10 @@ namespace Capsule
     std::unique_ptr<Kernel>          kernel;
     std::unique_ptr<NodeCoupling>    coupling;
     NodeAdvection                    advection;
-    /** With a material contrast or fluid output, on a lattice. */
+    /** With a material contrast or fluid output: on a lattice, on an
+     * adaptive mesh. */
     std::unique_ptr<IndicatorFunction> indicator_function;
+    std::unique_ptr<AdaptiveIndicator> adaptive_indicator_function;
     std::vector<double>                indicator_values;
     Eigen::Matrix3Xd                   forces, node_velocity;
   };
