@@ -17,6 +17,41 @@ namespace Capsule
 {
   using namespace dealii;
 
+  /** The cell loop's state, built once: assembly recurs with mu(I). The
+   * cells are boxes (MappingCartesian). */
+  struct FiniteElementViscousStep::Scratch
+  {
+    Scratch(const FiniteElement<3> &fe)
+      : quadrature(2)
+      , fe_values(mapping,
+                  fe,
+                  quadrature,
+                  update_values | update_gradients | update_JxW_values)
+      , rho_q(quadrature.size())
+      , mu_q(quadrature.size())
+      , indices(fe.n_dofs_per_cell())
+    {
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          cell_a[c].reinit(fe.n_dofs_per_cell(), fe.n_dofs_per_cell());
+          cell_k[c].reinit(fe.n_dofs_per_cell(), fe.n_dofs_per_cell());
+        }
+    }
+
+    const MappingCartesian<3>            mapping;
+    const QGauss<3>                      quadrature;
+    FEValues<3>                          fe_values;
+    std::array<FullMatrix<double>, 3>    cell_a, cell_k;
+    std::vector<double>                  rho_q, mu_q;
+    std::vector<types::global_dof_index> indices;
+  };
+
+
+
+  FiniteElementViscousStep::~FiniteElementViscousStep() = default;
+
+
+
   FiniteElementViscousStep::FiniteElementViscousStep(
     const DoFHandler<3>                &dofs,
     const AffineConstraints<double>    &constraints,
@@ -54,6 +89,7 @@ namespace Capsule
     mu_ghosted.reinit(owned, relevant, comm);
     assembled_mu.reinit(owned, comm);
     change_of_mu.reinit(owned, comm);
+    scratch = std::make_unique<Scratch>(dofs.get_fe());
   }
 
 
@@ -101,21 +137,14 @@ namespace Capsule
   FiniteElementViscousStep::add_cells(const double mass_scale,
                                       const bool   changed_only)
   {
-    const QGauss<3>                   quadrature(2);
-    const MappingCartesian<3>         mapping;
-    FEValues<3>                       fe_values(mapping,
-                          dofs.get_fe(),
-                          quadrature,
-                          update_values | update_gradients | update_JxW_values);
-    const unsigned int                n = dofs.get_fe().n_dofs_per_cell();
-    std::array<FullMatrix<double>, 3> cell_a, cell_k;
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        cell_a[c].reinit(n, n);
-        cell_k[c].reinit(n, n);
-      }
-    std::vector<double> rho_q(quadrature.size()), mu_q(quadrature.size());
-    std::vector<types::global_dof_index> indices(n);
+    FEValues<3>       &fe_values = scratch->fe_values;
+    const unsigned int n         = fe_values.dofs_per_cell;
+    const unsigned int n_q       = fe_values.n_quadrature_points;
+    auto              &cell_a    = scratch->cell_a;
+    auto              &cell_k    = scratch->cell_k;
+    auto              &rho_q     = scratch->rho_q;
+    auto              &mu_q      = scratch->mu_q;
+    auto              &indices   = scratch->indices;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -133,7 +162,7 @@ namespace Capsule
             a = 0;
           for (auto &k : cell_k)
             k = 0;
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
+          for (unsigned int q = 0; q < n_q; ++q)
             {
               const double w = fe_values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)

@@ -9,6 +9,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <array>
+#include <memory>
 #include <set>
 
 namespace Capsule
@@ -39,6 +40,8 @@ namespace Capsule
       const dealii::AffineConstraints<double>    &constraints,
       const std::set<dealii::types::boundary_id> &walls,
       MPI_Comm                                    comm);
+
+    ~FiniteElementViscousStep();
 
     /** Sets the matrices for the DoF fields @p rho and @p mu (owned
      * vectors; interpolated to the quadrature points). Call again when
@@ -79,6 +82,8 @@ namespace Capsule
     /** The last change of each component, the next solve's start. */
     std::array<Vector, 3> change;
     Vector                rho_ghosted, mu_ghosted;
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch;
     /** mu of the matrices, and a work vector for its change. */
     Vector assembled_mu, change_of_mu;
   };
