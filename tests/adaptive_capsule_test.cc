@@ -12,41 +12,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <vector>
+
+#include "adaptive_shear_case.h"
 
 using namespace Capsule;
 
 namespace
 {
-  /** NH epsilon = 0.2 in shear, 642 nodes; the adaptive mesh: 8 x 8 x 4
-   * coarse cells of 1, two levels in the band (finest h = 0.25), margin 1
-   * so that the capsule's top re-meshes every 0.25 of strain. */
-  RunParameters
+  Capsule::RunParameters
   shear_case(const bool adaptive)
   {
-    RunParameters p;
-    p.output_folder =
-      (std::filesystem::temp_directory_path() / "capsule_adaptive").string();
-    p.membrane.icosphere_level      = 3;
-    p.membrane.capillary_number     = 0.2;
-    p.fluid.imposed_flow            = "simple shear";
-    p.fluid.extent                  = {{8., 8., 4.}};
-    p.fluid.time_step               = 4e-3;
-    p.fluid.viscous_solver          = "implicit finite element";
-    p.fluid.pressure_solver         = "finite element";
-    p.front_tracking.kernel         = "cosine";
-    p.front_tracking.node_advection = "Adams-Bashforth 2";
-    if (adaptive)
-      {
-        p.fluid.grid_arrangement = "adaptive";
-        p.fluid.n_cells          = {{8, 8, 4}};
-        p.fluid.finest_level     = 2;
-        p.fluid.band_margin      = 1;
-      }
-    else
-      p.fluid.n_cells = {{32, 32, 16}};
-    return p;
+    return CapsuleTest::adaptive_shear_case(adaptive, "capsule_adaptive");
   }
 
   struct History

@@ -100,8 +100,8 @@ namespace Capsule
                       "plus 'Band margin'), re-meshed when a node has moved "
                       "farther than the margin; it needs 'Viscous solver = "
                       "implicit finite element', 'Pressure solver = finite "
-                      "element' with AMG and 'Viscosity ratio = Density "
-                      "ratio = 1' (doc/adaptive.md).");
+                      "element' with AMG and 'Density ratio = 1' "
+                      "(doc/adaptive.md).");
     prm.add_parameter("Finest level",
                       finest_level,
                       "'Grid arrangement = adaptive': refinement levels of "
