@@ -36,7 +36,8 @@ namespace Capsule
                              const std::array<bool, 3>         &periodic,
                              const unsigned int                 finest_level,
                              const unsigned int                 half_width,
-                             const unsigned int                 margin)
+                             const unsigned int                 margin,
+                             const bool multigrid_levels)
     : communicator(communicator)
     , coarse(coarse_cells)
     , periodic(periodic)
@@ -44,6 +45,7 @@ namespace Capsule
     , cells_per_coarse(1 << finest_level)
     , half_width(half_width)
     , margin(margin)
+    , multigrid_levels(multigrid_levels)
   {
     if (finest_level > 10)
       throw std::invalid_argument("AdaptiveGrid: the finest level must lie "
@@ -66,7 +68,11 @@ namespace Capsule
       }
 
     tria = std::make_unique<parallel::distributed::Triangulation<3>>(
-      communicator, Triangulation<3>::limit_level_difference_at_vertices);
+      communicator,
+      Triangulation<3>::limit_level_difference_at_vertices,
+      multigrid_levels ?
+        parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy :
+        parallel::distributed::Triangulation<3>::default_setting);
     GridGenerator::subdivided_hyper_rectangle(
       *tria,
       std::vector<unsigned int>(coarse.begin(), coarse.end()),
@@ -295,6 +301,8 @@ namespace Capsule
   AdaptiveGrid::setup_dofs()
   {
     dofs->distribute_dofs(q1());
+    if (multigrid_levels)
+      dofs->distribute_mg_dofs();
     owned = dofs->locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(*dofs, relevant);
 

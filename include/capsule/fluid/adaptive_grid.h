@@ -59,14 +59,18 @@ namespace Capsule
 
     /** @p coarse_cells per direction (at least 2 where periodic) of size
      * extent / coarse_cells; the finest cells are 2^finest_level times
-     * smaller. Throws std::invalid_argument for inconsistent input. */
+     * smaller. With @p multigrid_levels the mesh keeps its level hierarchy
+     * and DoFs on every level, for geometric multigrid
+     * (benchmarks/pressure_multigrid.cc). Throws std::invalid_argument for
+     * inconsistent input. */
     AdaptiveGrid(MPI_Comm                           communicator,
                  const std::array<double, 3>       &extent,
                  const std::array<unsigned int, 3> &coarse_cells,
                  const std::array<bool, 3>         &periodic,
                  unsigned int                       finest_level,
                  unsigned int                       half_width,
-                 unsigned int                       margin);
+                 unsigned int                       margin,
+                 bool                               multigrid_levels = false);
 
     ~AdaptiveGrid();
 
@@ -167,6 +171,7 @@ namespace Capsule
     const int             cells_per_coarse;
     std::array<double, 3> h_finest;
     const int             half_width, margin;
+    const bool            multigrid_levels;
 
     std::unique_ptr<dealii::parallel::distributed::Triangulation<3, 3>> tria;
     std::unique_ptr<dealii::DoFHandler<3, 3>>                           dofs;
