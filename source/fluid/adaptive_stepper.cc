@@ -59,6 +59,11 @@ namespace Capsule
     std::array<std::array<double, 8>, 3>     nodal;
     std::array<double, 8>                    nodal_mu;
     std::vector<types::global_dof_index>     local;
+    /** Per locally owned cell, in the loop's order, its vertices' local
+     * indices in the ghosted vectors (one map for all of them), built per
+     * mesh: an element access by global index on the ghosted map of
+     * several ranks is a hash lookup, 32 of them per cell. */
+    std::vector<int> entries;
   };
 
 
@@ -149,6 +154,18 @@ namespace Capsule
     phi.reinit(owned, comm);
     if (!scratch)
       scratch = std::make_unique<Scratch>(dofs.get_fe());
+    const Epetra_BlockMap &map = ghosted_velocity[0].trilinos_partitioner();
+    Assert(map.SameAs(ghosted_viscosity.trilinos_partitioner()),
+           ExcInternalError());
+    scratch->entries.clear();
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(scratch->local);
+          for (const auto dof : scratch->local)
+            scratch->entries.push_back(
+              map.LID(static_cast<TrilinosWrappers::types::int_type>(dof)));
+        }
     acceleration.reinit(owned, comm);
     divergence_rhs.reinit(owned, comm);
   }
@@ -165,25 +182,30 @@ namespace Capsule
         ghosted_velocity[c] = velocity[c];
         rhs[c]              = 0;
       }
-    FEValues<3>       &fe_values = scratch->fe_values;
-    const unsigned int n_q = fe_values.n_quadrature_points, n_v = 8;
-    auto              &values    = scratch->values;
-    auto              &gradients = scratch->gradients;
-    auto              &cell_rhs  = scratch->cell_rhs;
-    auto              &nodal     = scratch->nodal;
-    auto              &nodal_mu  = scratch->nodal_mu;
-    auto              &local     = scratch->local;
+    FEValues<3>                  &fe_values = scratch->fe_values;
+    const unsigned int            n_q = fe_values.n_quadrature_points, n_v = 8;
+    auto                         &values    = scratch->values;
+    auto                         &gradients = scratch->gradients;
+    auto                         &cell_rhs  = scratch->cell_rhs;
+    auto                         &nodal     = scratch->nodal;
+    auto                         &nodal_mu  = scratch->nodal_mu;
+    auto                         &local     = scratch->local;
+    const int                    *entry     = scratch->entries.data();
+    std::array<const double *, 3> u;
+    for (unsigned int c = 0; c < 3; ++c)
+      u[c] = ghosted_velocity[c].trilinos_vector()[0];
+    const double *mu_values = ghosted_viscosity.trilinos_vector()[0];
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
           cell->get_dof_indices(local);
-          // One read of each nodal value (a Trilinos element access is a
-          // map lookup), then the values and gradients at the points.
+          // The nodal values through the local indices, then the values
+          // and gradients at the points.
           for (unsigned int c = 0; c < 3; ++c)
             {
               for (unsigned int i = 0; i < n_v; ++i)
-                nodal[c][i] = ghosted_velocity[c][local[i]];
+                nodal[c][i] = u[c][entry[i]];
               for (unsigned int q = 0; q < n_q; ++q)
                 {
                   double       value = 0;
@@ -199,7 +221,8 @@ namespace Capsule
               cell_rhs[c] = 0;
             }
           for (unsigned int i = 0; i < n_v; ++i)
-            nodal_mu[i] = ghosted_viscosity[local[i]];
+            nodal_mu[i] = mu_values[entry[i]];
+          entry += n_v;
           for (unsigned int q = 0; q < n_q; ++q)
             {
               const double w  = fe_values.JxW(q);
