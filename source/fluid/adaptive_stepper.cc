@@ -1,13 +1,11 @@
 #include <capsule/fluid/adaptive_stepper.h>
+#include <capsule/fluid/box_cell_values.h>
 #include <capsule/fluid/finite_element_pressure.h>
 #include <capsule/fluid/finite_element_viscous_step.h>
 
-#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_cartesian.h>
 #include <deal.II/lac/affine_constraints.h>
 
 #include <optional>
@@ -30,16 +28,11 @@ namespace Capsule
 
 
 
-  /** The predictor's cell loop state, built once. The cells are boxes:
-   * MappingCartesian skips the general Jacobians of MappingQ1. */
-  struct AdaptiveStepper::Scratch
+  /** The predictor's cell loop state, built once. */
+  struct AdaptiveStepper::Scratch : BoxCellValues
   {
     Scratch(const FiniteElement<3> &fe)
-      : quadrature(2)
-      , fe_values(mapping,
-                  fe,
-                  quadrature,
-                  update_values | update_gradients | update_JxW_values)
+      : BoxCellValues(fe)
       , local(fe.n_dofs_per_cell())
     {
       for (unsigned int c = 0; c < 3; ++c)
@@ -50,9 +43,6 @@ namespace Capsule
         }
     }
 
-    const MappingCartesian<3>                mapping;
-    const QGauss<3>                          quadrature;
-    FEValues<3>                              fe_values;
     std::array<std::vector<double>, 3>       values;
     std::array<std::vector<Tensor<1, 3>>, 3> gradients;
     std::array<dealii::Vector<double>, 3>    cell_rhs;

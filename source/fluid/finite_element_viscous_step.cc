@@ -1,9 +1,7 @@
+#include <capsule/fluid/box_cell_values.h>
 #include <capsule/fluid/finite_element_viscous_step.h>
 
-#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_cartesian.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
@@ -19,14 +17,10 @@ namespace Capsule
 
   /** The cell loop's state, built once: assembly recurs with mu(I). The
    * cells are boxes (MappingCartesian). */
-  struct FiniteElementViscousStep::Scratch
+  struct FiniteElementViscousStep::Scratch : BoxCellValues
   {
     Scratch(const FiniteElement<3> &fe)
-      : quadrature(2)
-      , fe_values(mapping,
-                  fe,
-                  quadrature,
-                  update_values | update_gradients | update_JxW_values)
+      : BoxCellValues(fe)
       , rho_q(quadrature.size())
       , mu_q(quadrature.size())
       , indices(fe.n_dofs_per_cell())
@@ -38,9 +32,6 @@ namespace Capsule
         }
     }
 
-    const MappingCartesian<3>            mapping;
-    const QGauss<3>                      quadrature;
-    FEValues<3>                          fe_values;
     std::array<FullMatrix<double>, 3>    cell_a, cell_k;
     std::vector<double>                  rho_q, mu_q;
     std::vector<types::global_dof_index> indices;

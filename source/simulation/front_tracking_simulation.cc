@@ -646,7 +646,9 @@ namespace Capsule
             << " after the last projection"
             << "\nmesh                   " << fluid_solver->mesh_summary()
             << "\nviscous number         " << parameters.fluid.viscous_number()
-            << "   (nu dt / h^2; the ADI's time-step error grows with it)"
+            << (parameters.fluid.viscous_solver == ViscousSolver::adi ?
+                  "   (nu dt / h^2; the ADI's time-step error grows with it)" :
+                  "   (nu dt / h^2 at the finest spacing)")
             << "\nsteps                  " << n_steps_done
             << "\ntime per step          "
             << (earlier_wall_time + clock.wall_time()) /
