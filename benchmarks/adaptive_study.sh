@@ -8,10 +8,12 @@
 #   MESH: uniformN (N x N x N/2 cells, collocated) or adaptiveN_L (coarse
 #   N x N x N/2, finest level L: a/Delta = N 2^L / 10).
 # Environment: TIME_STEP (default 1e-3), END_TIME (default 8), NP ranks
-# (default 1), CAPSULE_FT an executable instead of building build/capsule-ft.
+# (default 1), ICOSPHERE the membrane's icosphere level (default 4: 2562
+# nodes; another level adds _mLEVEL to the name), CAPSULE_FT an executable
+# instead of building build/capsule-ft.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 2 ] || { sed -n 2,13p "$0" >&2; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,15p "$0" >&2; exit 2; }
 if [ -n "${CAPSULE_FT:-}" ]; then
   exe=$CAPSULE_FT
 else
@@ -30,13 +32,14 @@ for mesh in "$@"; do
     *) echo "unknown mesh '$mesh' (uniformN or adaptiveN_L)" >&2; exit 2 ;;
   esac
   name="eps${eps}_$mesh"
+  [ "${ICOSPHERE:-4}" != 4 ] && name="${name}_m$ICOSPHERE"
   {
     echo "set Problem       = capsule in flow"
     echo "set Output folder = $work/$name"
     echo "set Log every     = 250"
     echo "subsection Membrane"
     echo "  set Mesh             = icosphere"
-    echo "  set Icosphere level  = 4"
+    echo "  set Icosphere level  = ${ICOSPHERE:-4}"
     echo "  set Constitutive law = neo-hookean"
     echo "  set Capillary number = $eps"
     echo "end"
@@ -62,7 +65,10 @@ for mesh in "$@"; do
   } > "$work/$name.prm"
   echo "== $name"
   set +e
-  mpirun --allow-run-as-root --oversubscribe -np "${NP:-1}" "$exe" \
+  # --bind-to none: Open MPI binds a one-rank job to core 0, so two
+  # studies started side by side would share one core.
+  mpirun --allow-run-as-root --oversubscribe --bind-to none \
+    -np "${NP:-1}" "$exe" \
     "$work/$name.prm" | tee "$work/$name.log" |
     grep -E "^Capsule|^step|^steady|^tank|^volume|^time per|stopped"
   status=${PIPESTATUS[0]}
