@@ -54,6 +54,26 @@ namespace
   using Vector = TrilinosWrappers::MPI::Vector;
   using Matrix = TrilinosWrappers::SparseMatrix;
 
+  /** The smallest DoF of @p owned that @p c leaves free, over all ranks:
+   * the pin of a singular Neumann-periodic operator, chosen as
+   * FiniteElementPressure chooses it. */
+  types::global_dof_index
+  smallest_free_dof(const IndexSet                  &owned,
+                    const AffineConstraints<double> &c,
+                    const MPI_Comm                   comm)
+  {
+    types::global_dof_index first = numbers::invalid_dof_index;
+    for (const auto dof : owned)
+      if (!c.is_constrained(dof))
+        {
+          first = dof;
+          break;
+        }
+    return Utilities::MPI::min(first, comm);
+  }
+
+
+
   /**
    * Periodicity among level @p l's DoFs, oriented as the active DoFs'
    * (DoFTools::make_periodicity_constraints: a vertex on an upper face
@@ -150,14 +170,7 @@ namespace
           // Laplacian: pinning one DoF makes the coarse solve definite.
           if (l == 0)
             {
-              types::global_dof_index first = numbers::invalid_dof_index;
-              for (const auto dof : owned)
-                if (!c.is_constrained(dof))
-                  {
-                    first = dof;
-                    break;
-                  }
-              coarse_pin = Utilities::MPI::min(first, comm);
+              coarse_pin = smallest_free_dof(owned, c, comm);
               if (relevant.is_element(coarse_pin))
                 c.add_line(coarse_pin);
             }
@@ -264,14 +277,8 @@ namespace
         free[dof] = active_constraints.is_constrained(dof) ? 0. : 1.;
       free.compress(VectorOperation::insert);
       work.reinit(free);
-      types::global_dof_index first = numbers::invalid_dof_index;
-      for (const auto dof : dofs.locally_owned_dofs())
-        if (!active_constraints.is_constrained(dof))
-          {
-            first = dof;
-            break;
-          }
-      pin = Utilities::MPI::min(first, comm);
+      pin =
+        smallest_free_dof(dofs.locally_owned_dofs(), active_constraints, comm);
       unit_pin.reinit(free);
       if (unit_pin.in_local_range(pin))
         unit_pin[pin] = 1.;
