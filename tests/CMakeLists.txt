@@ -118,20 +118,27 @@ set_tests_properties(executable_mpi_np2 PROPERTIES
   LABELS mpi PROCESSORS 2 TIMEOUT 300 ENVIRONMENT "${_test_env}")
 
 # Kill and resume (issue 12): SIGKILL at a random step, --resume, the same
-# state to 1e-10 as the uninterrupted run; serially and on 2 ranks.
+# state to 1e-10 as the uninterrupted run; serially and on 2 ranks. On the
+# adaptive mesh (issue 11: its checkpoint holds p4est's mesh and field
+# files) on 2 ranks only: there the files are written and read by several
+# ranks at once, and one rank takes the same code paths.
 add_executable(checkpoint_diff checkpoint_diff.cc)
 target_link_libraries(checkpoint_diff capsuleft)
 deal_ii_setup_target(checkpoint_diff)
-foreach(_np 1 2)
-  add_test(NAME resume_after_kill_np${_np}
+function(capsule_add_resume_test _name _np _prm)
+  add_test(NAME ${_name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh
             $<TARGET_FILE:capsule-ft> $<TARGET_FILE:checkpoint_diff>
-            ${MPIEXEC_EXECUTABLE} ${_np}
-            ${CMAKE_CURRENT_BINARY_DIR}/resume_np${_np})
-  set_tests_properties(resume_after_kill_np${_np} PROPERTIES
+            ${MPIEXEC_EXECUTABLE} ${_np} ${CMAKE_CURRENT_BINARY_DIR}/${_name}
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/${_prm})
+  set_tests_properties(${_name} PROPERTIES
     LABELS regression PROCESSORS ${_np} TIMEOUT 300
     ENVIRONMENT "${_test_env}")
+endfunction()
+foreach(_np 1 2)
+  capsule_add_resume_test(resume_after_kill_np${_np} ${_np} resume.prm)
 endforeach()
+capsule_add_resume_test(resume_after_kill_adaptive_np2 2 resume_adaptive.prm)
 
 # The malformed-input corpus (issue 12): exit 2, a message naming the
 # problem, no time step, no output folder left behind.

@@ -5,10 +5,16 @@
 # (fluid fields, node positions, Adams-Bashforth history, tank-treading
 # tracker, every sample of D_xy and theta) agree to 1e-10 relative,
 # capsule.csv has the same rows, and every output file is complete.
+# On the adaptive mesh (data/resume_adaptive.prm) the mesh and fluid fields
+# are p4est's files beside the checkpoint: the membrane state and every
+# sample that depend on them are compared, and only the last checkpoint's
+# mesh files may remain.
 # Usage: run_resume_test.sh CAPSULE_FT CHECKPOINT_DIFF MPIEXEC NP WORK_DIR
+#        [PRM_TEMPLATE, default data/resume.prm]
 set -euo pipefail
 exe=$1 compare=$2 mpiexec=$3 np=$4 work=$5
 here=$(cd "$(dirname "$0")" && pwd)
+template=${6:-$here/data/resume.prm}
 rm -rf "$work" && mkdir -p "$work"
 run() {
   if [ "$np" -gt 1 ]; then
@@ -18,7 +24,7 @@ run() {
   fi
 }
 for name in reference killed terminated; do
-  sed "s#OUTPUT#$work/$name#" "$here/data/resume.prm" > "$work/$name.prm"
+  sed "s#OUTPUT#$work/$name#" "$template" > "$work/$name.prm"
 done
 run "$work/reference.prm" > "$work/reference.log"
 
@@ -73,7 +79,8 @@ run --resume "$work/terminated.prm" > "$work/terminated_resumed.log"
 "$compare" "$work/reference/checkpoint.h5" "$work/terminated/checkpoint.h5" \
   1e-10 | tail -1
 
-# The same files, no leftovers of an interrupted write, complete XML, and
+# The same files, no leftovers of an interrupted write (of the adaptive
+# mesh's checkpoint files only the last one's), complete XML, and
 # capsule.csv with the reference's rows (written with 10 digits).
 diff <(cd "$work/reference" && ls) <(cd "$work/killed" && ls)
 python3 - "$work/reference" "$work/killed" <<'PY'

@@ -303,6 +303,16 @@ namespace Capsule
                          "> cannot be used: " + e.what() + ".");
       }
     H5Fclose(file);
+    checkpoint.read_from =
+      std::filesystem::path(filename).parent_path().string();
     return checkpoint;
+  }
+
+
+
+  const std::string &
+  Checkpoint::folder() const
+  {
+    return read_from;
   }
 } // namespace Capsule

@@ -44,7 +44,7 @@ namespace Capsule
                   boundary.add_index(dof);
               }
     boundary.compress();
-    mesh_seen = fluid.n_remeshes();
+    mesh_seen = fluid.mesh_changes();
   }
 
 
@@ -53,7 +53,7 @@ namespace Capsule
   AdaptiveIndicator::compute(const ShellMesh        &mesh,
                              const AdaptiveCoupling &coupling)
   {
-    if (mesh_seen != fluid.n_remeshes())
+    if (mesh_seen != fluid.mesh_changes())
       setup();
     IndicatorFunction::volume_gradient(mesh, node_normals);
     for (auto &n : normals)

@@ -13,9 +13,9 @@ namespace Capsule
   void
   AdaptiveNodeCoupling::update(const Eigen::Matrix3Xd &positions, bool)
   {
-    const bool prove = proven_mesh != fluid.n_remeshes();
+    const bool prove = proven_mesh != fluid.mesh_changes();
     coupling.update(positions, prove);
-    proven_mesh = fluid.n_remeshes();
+    proven_mesh = fluid.mesh_changes();
   }
 
 

@@ -5,6 +5,7 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +16,16 @@ namespace Capsule
     /** The largest kernel support (cosine, Peskin, B-spline): the band
      * serves every kernel. */
     constexpr unsigned int band_half_width = 2;
+
+    /** The files AdaptiveGrid::save() may write for @p base. */
+    std::vector<std::string>
+    mesh_files(const std::string &base)
+    {
+      return {base,
+              base + ".info",
+              base + "_fixed.data",
+              base + "_variable.data"};
+    }
   } // namespace
 
 
@@ -39,14 +50,24 @@ namespace Capsule
   FluidSolver::StepReport
   AdaptiveFluidSolver::step()
   {
-    const SolveReport report = adaptive_stepper.step();
-    double            norm   = 0;
+    // The step updates the fields in place: a failure leaves no whole
+    // step to write a checkpoint of.
+    SolveReport report;
+    try
+      {
+        report = adaptive_stepper.step();
+      }
+    catch (const std::exception &e)
+      {
+        throw StateLost(e.what());
+      }
+    double norm = 0;
     for (const Vector &u : adaptive_stepper.velocity)
       norm += u.l2_norm();
     if (!std::isfinite(norm))
-      throw std::runtime_error("the fluid velocity is not finite (t = " +
-                               std::to_string(adaptive_stepper.time()) +
-                               "); try a smaller time step.");
+      throw StateLost("the fluid velocity is not finite (t = " +
+                      std::to_string(adaptive_stepper.time()) +
+                      "); try a smaller time step.");
     return {report.iterations, report.residual};
   }
 
@@ -56,8 +77,21 @@ namespace Capsule
   AdaptiveFluidSolver::refine(const Eigen::Matrix3Xd &positions)
   {
     dealii::TimerOutput::Scope scope(timer_output, "re-mesh");
-    if (adaptive_stepper.refine(positions) && refined)
-      ++remeshes;
+    bool                       adapted = false;
+    try
+      {
+        adapted = adaptive_stepper.refine(positions);
+      }
+    catch (const std::exception &e)
+      {
+        throw StateLost(e.what());
+      }
+    if (adapted)
+      {
+        ++changes;
+        if (refined)
+          ++remeshes;
+      }
     refined = true;
   }
 
@@ -80,14 +114,6 @@ namespace Capsule
   AdaptiveFluidSolver::get_communicator() const
   {
     return mesh.triangulation().get_communicator();
-  }
-
-
-
-  bool
-  AdaptiveFluidSolver::supports_checkpoints() const
-  {
-    return false;
   }
 
 
@@ -131,20 +157,93 @@ namespace Capsule
 
 
 
-  void
-  AdaptiveFluidSolver::save(Checkpoint &) const
+  std::vector<std::string>
+  AdaptiveFluidSolver::write_distributed_state(const std::string &folder,
+                                               const unsigned int step)
   {
-    throw std::logic_error("checkpoints of the adaptive mesh are not "
-                           "implemented ('Grid arrangement = adaptive').");
+    const std::string name = "checkpoint_mesh_" + std::to_string(step);
+    // The same step's state is on disk already (a final checkpoint at a
+    // step of the cadence): rewriting it would put at risk the files the
+    // current checkpoint names.
+    if (name == saved_mesh)
+      return {};
+    const std::filesystem::path base = std::filesystem::path(folder) / name;
+    const MPI_Comm              comm = get_communicator();
+    const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+    // Left by a write that was killed (no checkpoint names it): MPI-IO
+    // would write over it without truncating.
+    std::error_code ec;
+    if (root)
+      for (const auto &file : mesh_files(base.string()))
+        std::filesystem::remove(file, ec);
+    MPI_Barrier(comm);
+    adaptive_stepper.save(base.string());
+    // The root's sizes, of files it has closed (it writes the .info file
+    // alone), for the root's save().
+    saved_bytes.clear();
+    if (root)
+      for (const auto &file : mesh_files(base.string()))
+        {
+          const auto size = std::filesystem::file_size(file, ec);
+          saved_bytes.push_back(ec ? -1. : double(size));
+        }
+    std::vector<std::string> superseded;
+    if (!saved_mesh.empty())
+      superseded = mesh_files(saved_mesh);
+    saved_mesh = name;
+    return superseded;
   }
 
 
 
   void
-  AdaptiveFluidSolver::load(const Checkpoint &)
+  AdaptiveFluidSolver::save(Checkpoint &checkpoint) const
   {
-    throw std::logic_error("checkpoints of the adaptive mesh are not "
-                           "implemented ('Grid arrangement = adaptive').");
+    if (saved_mesh.empty())
+      throw std::logic_error("AdaptiveFluidSolver::save() needs the files of "
+                             "write_distributed_state() first.");
+    checkpoint.set_text("fluid.mesh", saved_mesh);
+    checkpoint.set("fluid.mesh_bytes", saved_bytes);
+    const Eigen::Matrix3Xd &positions = mesh.adapted_positions();
+    checkpoint.set("fluid.mesh_positions", positions.data(), positions.size());
+    checkpoint.set_scalar("fluid.remeshes", remeshes);
+    checkpoint.set_scalar("fluid.time", adaptive_stepper.time());
+  }
+
+
+
+  void
+  AdaptiveFluidSolver::load(const Checkpoint &checkpoint)
+  {
+    const std::string           name = checkpoint.get_text("fluid.mesh");
+    const std::filesystem::path base =
+      std::filesystem::path(checkpoint.folder()) / name;
+    const std::vector<std::string> files = mesh_files(base.string());
+    const auto &bytes = checkpoint.get("fluid.mesh_bytes", files.size());
+    for (std::size_t f = 0; f < files.size(); ++f)
+      if (bytes[f] >= 0)
+        {
+          std::error_code ec;
+          const auto      size = std::filesystem::file_size(files[f], ec);
+          if (ec || double(size) != bytes[f])
+            throw std::runtime_error(
+              "the checkpoint's mesh file <" + files[f] + "> is " +
+              (ec ? std::string("missing") :
+                    "of " + std::to_string(size) + " bytes, not " +
+                      std::to_string(std::llround(bytes[f]))) +
+              ": it cannot be resumed.");
+        }
+    const auto &positions = checkpoint.get("fluid.mesh_positions");
+    adaptive_stepper.load(base.string(),
+                          Eigen::Map<const Eigen::Matrix3Xd>(
+                            positions.data(), 3, positions.size() / 3),
+                          checkpoint.get_scalar("fluid.time"));
+    remeshes =
+      static_cast<unsigned int>(checkpoint.get_scalar("fluid.remeshes"));
+    refined     = true;
+    saved_mesh  = name;
+    saved_bytes = bytes;
+    ++changes;
   }
 
 
@@ -200,5 +299,13 @@ namespace Capsule
   AdaptiveFluidSolver::n_remeshes() const
   {
     return remeshes;
+  }
+
+
+
+  unsigned int
+  AdaptiveFluidSolver::mesh_changes() const
+  {
+    return changes;
   }
 } // namespace Capsule

@@ -73,6 +73,20 @@ namespace Capsule
       multigrid_levels ?
         parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy :
         parallel::distributed::Triangulation<3>::default_setting);
+    make_coarse_mesh();
+    dofs = std::make_unique<DoFHandler<3>>(*tria);
+    setup_dofs();
+  }
+
+
+
+  AdaptiveGrid::~AdaptiveGrid() = default;
+
+
+
+  void
+  AdaptiveGrid::make_coarse_mesh()
+  {
     GridGenerator::subdivided_hyper_rectangle(
       *tria,
       std::vector<unsigned int>(coarse.begin(), coarse.end()),
@@ -87,13 +101,58 @@ namespace Capsule
         GridTools::collect_periodic_faces(*tria, 2 * d, 2 * d + 1, d, pairs);
     if (!pairs.empty())
       tria->add_periodicity(pairs);
-    dofs = std::make_unique<DoFHandler<3>>(*tria);
-    setup_dofs();
   }
 
 
 
-  AdaptiveGrid::~AdaptiveGrid() = default;
+  void
+  AdaptiveGrid::save(const std::string                 &filename,
+                     const std::vector<const Vector *> &fields) const
+  {
+    parallel::distributed::SolutionTransfer<3, Vector> transfer(*dofs);
+    transfer.prepare_for_serialization(fields);
+    tria->save(filename);
+  }
+
+
+
+  void
+  AdaptiveGrid::load(const std::string           &filename,
+                     const Eigen::Matrix3Xd      &positions,
+                     const std::vector<Vector *> &fields)
+  {
+    // p4est rebuilds the refinement on the coarse mesh alone.
+    tria->clear();
+    make_coarse_mesh();
+    tria->load(filename);
+    setup_dofs();
+    for (Vector *field : fields)
+      initialize(*field);
+    parallel::distributed::SolutionTransfer<3, Vector> transfer(*dofs);
+    std::vector<Vector *>                              targets(fields);
+    transfer.deserialize(targets);
+    for (Vector *field : fields)
+      {
+        constraint_set->distribute(*field);
+        field->update_ghost_values();
+      }
+    reference_positions  = positions;
+    const int unresolved = first_unresolved_node(positions);
+    if (unresolved >= 0)
+      throw std::runtime_error(
+        "adaptive mesh: the mesh in <" + filename +
+        "> does not resolve the kernel support of membrane node " +
+        std::to_string(unresolved) +
+        " at the positions of its last re-mesh; it belongs to another run.");
+  }
+
+
+
+  const Eigen::Matrix3Xd &
+  AdaptiveGrid::adapted_positions() const
+  {
+    return reference_positions;
+  }
 
 
 

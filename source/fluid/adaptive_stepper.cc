@@ -258,37 +258,112 @@ namespace Capsule
 
 
 
+  namespace
+  {
+    /** @p from (owned DoFs) as a ghosted deal.II vector on @p grid's DoFs:
+     * SolutionTransfer takes deal.II's own distributed vectors. */
+    void
+    to_carried(const AdaptiveGrid            &grid,
+               const AdaptiveStepper::Vector &from,
+               AdaptiveGrid::Vector          &to)
+    {
+      grid.initialize(to);
+      for (const auto dof : grid.locally_owned_dofs())
+        to[dof] = from[dof];
+      to.update_ghost_values();
+    }
+
+
+
+    /** @p from on the owned DoFs of @p grid's (new) mesh into @p to. */
+    void
+    from_carried(const AdaptiveGrid         &grid,
+                 const AdaptiveGrid::Vector &from,
+                 AdaptiveStepper::Vector    &to)
+    {
+      to.reinit(grid.locally_owned_dofs(),
+                grid.triangulation().get_communicator());
+      for (const auto dof : grid.locally_owned_dofs())
+        to[dof] = from[dof];
+      to.compress(VectorOperation::insert);
+    }
+  } // namespace
+
+
+
   bool
   AdaptiveStepper::refine(const Eigen::Matrix3Xd &positions)
   {
     if (!grid.needs_adapting(positions))
       return false;
-    // SolutionTransfer takes deal.II's own distributed vectors.
     const std::array<Vector *, 5> state = {
       {&velocity[0], &velocity[1], &velocity[2], &pressure, &viscosity}};
     std::array<AdaptiveGrid::Vector, 5> carried;
     std::vector<AdaptiveGrid::Vector *> fields;
     for (unsigned int f = 0; f < state.size(); ++f)
       {
-        const Vector &from = *state[f];
-        grid.initialize(carried[f]);
-        for (const auto dof : grid.locally_owned_dofs())
-          carried[f][dof] = from[dof];
-        carried[f].update_ghost_values();
+        to_carried(grid, *state[f], carried[f]);
         fields.push_back(&carried[f]);
       }
     grid.adapt(positions, fields);
-    const MPI_Comm comm = grid.triangulation().get_communicator();
     for (unsigned int f = 0; f < state.size(); ++f)
-      {
-        Vector &to = *state[f];
-        to.reinit(grid.locally_owned_dofs(), comm);
-        for (const auto dof : grid.locally_owned_dofs())
-          to[dof] = carried[f][dof];
-        to.compress(VectorOperation::insert);
-      }
+      from_carried(grid, carried[f], *state[f]);
     setup(true);
     return true;
+  }
+
+
+
+  void
+  AdaptiveStepper::save(const std::string &filename) const
+  {
+    const std::array<const Vector *, n_saved> state = {
+      {&velocity[0],
+       &velocity[1],
+       &velocity[2],
+       &pressure,
+       &viscosity,
+       &phi,
+       &viscous->warm_start(0),
+       &viscous->warm_start(1),
+       &viscous->warm_start(2)}};
+    std::array<AdaptiveGrid::Vector, n_saved> carried;
+    std::vector<const AdaptiveGrid::Vector *> fields;
+    for (unsigned int f = 0; f < n_saved; ++f)
+      {
+        to_carried(grid, *state[f], carried[f]);
+        fields.push_back(&carried[f]);
+      }
+    grid.save(filename, fields);
+  }
+
+
+
+  void
+  AdaptiveStepper::load(const std::string      &filename,
+                        const Eigen::Matrix3Xd &positions,
+                        const double            time)
+  {
+    std::array<AdaptiveGrid::Vector, n_saved> carried;
+    std::vector<AdaptiveGrid::Vector *>       fields;
+    for (auto &field : carried)
+      fields.push_back(&field);
+    grid.load(filename, positions, fields);
+    // Its FEValues remembers a cell of the cleared triangulation.
+    scratch.reset();
+    const std::array<Vector *, 5> state = {
+      {&velocity[0], &velocity[1], &velocity[2], &pressure, &viscosity}};
+    for (unsigned int f = 0; f < state.size(); ++f)
+      from_carried(grid, carried[f], *state[f]);
+    setup(true);
+    from_carried(grid, carried[5], phi);
+    Vector change;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        from_carried(grid, carried[6 + c], change);
+        viscous->set_warm_start(c, change);
+      }
+    current_time = time;
   }
 
 

@@ -219,4 +219,21 @@ namespace Capsule
     constraints.distribute(u);
     return control.last_step();
   }
+
+
+
+  const FiniteElementViscousStep::Vector &
+  FiniteElementViscousStep::warm_start(const unsigned int c) const
+  {
+    return change[c];
+  }
+
+
+
+  void
+  FiniteElementViscousStep::set_warm_start(const unsigned int c,
+                                           const Vector      &value)
+  {
+    change[c] = value;
+  }
 } // namespace Capsule

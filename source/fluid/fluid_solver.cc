@@ -88,15 +88,15 @@ namespace Capsule
 
 
 
-  bool
-  FluidSolver::supports_checkpoints() const
-  {
-    return true;
-  }
-
-
-
   void
   FluidSolver::refine(const Eigen::Matrix3Xd &)
   {}
+
+
+
+  std::vector<std::string>
+  FluidSolver::write_distributed_state(const std::string &, unsigned int)
+  {
+    return {};
+  }
 } // namespace Capsule

@@ -63,11 +63,44 @@ namespace Capsule
       folder + "/", file_base, written.size(), comm, 4, 0);
     written.emplace_back(fluid.time(), record);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        AtomicOutputFile pvd(folder + "/" + file_base + ".pvd");
-        DataOutBase::write_pvd_record(pvd.stream(), written);
-        pvd.commit();
-      }
+      write_collection();
     return record;
+  }
+
+
+
+  void
+  AdaptiveWriter::write_collection() const
+  {
+    AtomicOutputFile pvd(folder + "/" + file_base + ".pvd");
+    DataOutBase::write_pvd_record(pvd.stream(), written);
+    pvd.commit();
+  }
+
+
+
+  void
+  AdaptiveWriter::save(Checkpoint &checkpoint) const
+  {
+    std::vector<double> times;
+    for (const auto &[time, name] : written)
+      times.push_back(time);
+    checkpoint.set("fluid_writer.times", times);
+  }
+
+
+
+  void
+  AdaptiveWriter::load(const Checkpoint &checkpoint, const MPI_Comm comm)
+  {
+    const auto &times = checkpoint.get("fluid_writer.times");
+    written.clear();
+    // write_vtu_with_pvtu_record()'s names: FILE_BASE_NNNN.pvtu.
+    for (std::size_t n = 0; n < times.size(); ++n)
+      written.emplace_back(times[n],
+                           file_base + "_" + Utilities::int_to_string(n, 4) +
+                             ".pvtu");
+    if (!written.empty() && Utilities::MPI::this_mpi_process(comm) == 0)
+      write_collection();
   }
 } // namespace Capsule

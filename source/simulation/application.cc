@@ -53,27 +53,47 @@ namespace Capsule
                                                    "deformation.csv",
                                                    "membrane.pvd"};
 
+    /** Whether @p name is @p prefix, a number (digits, and dots between
+     * the counter and rank of a PVTU piece) and @p suffix. */
+    bool
+    is_numbered(const std::string &name,
+                const std::string &prefix,
+                const std::string &suffix)
+    {
+      return name.size() > prefix.size() + suffix.size() &&
+             name.compare(0, prefix.size(), prefix) == 0 &&
+             name.compare(name.size() - suffix.size(), suffix.size(), suffix) ==
+               0 &&
+             std::isdigit(name[prefix.size()]) &&
+             std::all_of(name.begin() + prefix.size(),
+                         name.end() - suffix.size(),
+                         [](const char c) {
+                           return std::isdigit(c) || c == '.';
+                         });
+    }
+
+
+
     /** A file a run writes: one of #result_files, the fluid output, the
-     * plot, or a numbered snapshot (membrane_NNNN.vtu, fluid_NNNN.h5). */
+     * plot, a numbered snapshot (membrane_NNNN.vtu, fluid_NNNN.h5, on the
+     * adaptive mesh fluid_NNNN.pvtu and its pieces fluid_NNNN.R.vtu), or
+     * the adaptive mesh's checkpoint files (checkpoint_mesh_STEP...). */
     bool
     is_result_file(const std::string &name)
     {
       if (std::find(result_files.begin(), result_files.end(), name) !=
             result_files.end() ||
-          name == "fluid.xdmf" || name == "capsule.png" ||
-          name == "profile.csv")
+          name == "fluid.xdmf" || name == "fluid.pvd" ||
+          name == "capsule.png" || name == "profile.csv")
         return true;
       for (const std::string prefix : {"membrane_", "fluid_"})
-        for (const std::string suffix : {".vtu", ".h5"})
-          if (name.size() > prefix.size() + suffix.size() &&
-              name.compare(0, prefix.size(), prefix) == 0 &&
-              name.compare(name.size() - suffix.size(),
-                           suffix.size(),
-                           suffix) == 0 &&
-              std::all_of(name.begin() + prefix.size(),
-                          name.end() - suffix.size(),
-                          [](const char c) { return std::isdigit(c); }))
+        for (const std::string suffix : {".vtu", ".pvtu", ".h5"})
+          if (is_numbered(name, prefix, suffix))
             return true;
+      for (const std::string suffix :
+           {"", ".info", "_fixed.data", "_variable.data"})
+        if (is_numbered(name, "checkpoint_mesh_", suffix))
+          return true;
       return false;
     }
 
@@ -172,11 +192,6 @@ namespace Capsule
           throw InputError(
             "--resume continues a 'capsule in flow' run; <" + filename +
             "> has Problem = " + parameters.problem.name() + ".");
-        if (resume &&
-            parameters.fluid.grid_arrangement == GridArrangement::adaptive)
-          throw InputError("--resume: 'Grid arrangement = adaptive' writes no "
-                           "checkpoints yet, so its runs cannot be resumed; "
-                           "start the run again without --resume.");
 
         const std::filesystem::path folder(parameters.output_folder);
         if (!resume && !overwrite)
@@ -298,10 +313,8 @@ namespace Capsule
                 status = 1;
                 break;
               case FrontTrackingSimulation::Outcome::interrupted:
-                if (parameters.fluid.grid_arrangement !=
-                    GridArrangement::adaptive)
-                  log << "Continue with: capsule-ft --resume " << filename
-                      << "\n";
+                log << "Continue with: capsule-ft --resume " << filename
+                    << "\n";
                 status = 3;
                 break;
             }

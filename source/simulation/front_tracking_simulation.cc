@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <limits>
 #include <map>
@@ -184,13 +185,6 @@ namespace Capsule
 
   namespace
   {
-    /** A failure after which the state no longer is that of a whole step:
-     * no checkpoint may be written of it. */
-    struct StateLost : std::runtime_error
-    {
-      using std::runtime_error::runtime_error;
-    };
-
     /** Entries that may change between a run and its resumption. */
     const std::set<std::string> resumable_changes = {
       "Fluid/End time",
@@ -236,8 +230,9 @@ namespace Capsule
     ++n_steps_done;
     dealii::TimerOutput::Scope scope(timer, "interpolation, advance");
     if (!coupling.interpolate_velocity())
-      throw StateLost("the membrane velocity is not finite (NaN or Inf): "
-                      "the run is unstable; try a smaller time step.");
+      throw FluidSolver::StateLost(
+        "the membrane velocity is not finite (NaN or Inf): "
+        "the run is unstable; try a smaller time step.");
     coupling.advance(mesh.current_positions, parameters.fluid.time_step);
     fluid_solver->refine(mesh.current_positions);
     record_tracked_node();
@@ -353,19 +348,32 @@ namespace Capsule
     coupling.save(checkpoint);
     tank_treading.save(checkpoint);
     membrane_writer.save(checkpoint);
-    fluid_writer->save(checkpoint);
+    if (fluid_writer)
+      fluid_writer->save(checkpoint);
+    else
+      adaptive_writer->save(checkpoint);
   }
 
 
 
   void
-  FrontTrackingSimulation::write_checkpoint() const
+  FrontTrackingSimulation::write_checkpoint()
   {
-    if (!root || !fluid_solver->supports_checkpoints())
+    // Collective: the fluid state spread over the ranks first, in files
+    // that the root's checkpoint then names.
+    const std::vector<std::string> superseded =
+      fluid_solver->write_distributed_state(parameters.output_folder,
+                                            n_steps_done);
+    if (!root)
       return;
     Checkpoint checkpoint;
     save(checkpoint);
     checkpoint.write(parameters.output_folder + "/checkpoint.h5");
+    std::error_code ec;
+    for (const auto &file : superseded)
+      std::filesystem::remove(std::filesystem::path(parameters.output_folder) /
+                                file,
+                              ec);
   }
 
 
@@ -373,11 +381,6 @@ namespace Capsule
   void
   FrontTrackingSimulation::resume(const Checkpoint &checkpoint)
   {
-    if (!fluid_solver->supports_checkpoints())
-      throw InputError(
-        "'Grid arrangement = " + parameters.fluid.grid_arrangement.name() +
-        "' writes no checkpoints yet: the run cannot be "
-        "resumed; start it again without --resume.");
     // Settings first: a checkpoint of another case must not be half-loaded.
     if (!parameters.entries.empty())
       {
@@ -434,10 +437,13 @@ namespace Capsule
     fluid_solver->load(checkpoint);
     coupling.load(checkpoint);
     tank_treading.load(checkpoint);
+    if (adaptive_writer)
+      adaptive_writer->load(checkpoint, fluid_solver->get_communicator());
     if (root)
       {
         membrane_writer.load(checkpoint);
-        fluid_writer->load(checkpoint);
+        if (fluid_writer)
+          fluid_writer->load(checkpoint);
       }
     const std::size_t n_steps_planned =
       static_cast<std::size_t>(std::ceil(parameters.fluid.end_time / dt)) + 2;
@@ -473,9 +479,6 @@ namespace Capsule
               " (" + f.adi_form.name() + " form)" :
               "")
         << ", kernel " << parameters.front_tracking.kernel << "\n";
-    if (!fluid_solver->supports_checkpoints())
-      log << "Note: 'Grid arrangement = " << f.grid_arrangement
-          << "' writes no checkpoints yet; this run cannot be resumed.\n";
     if (f.viscous_solver == ViscousSolver::adi &&
         f.adi_form == AdiForm::velocity && f.viscous_number() > 1.)
       log << "Warning: 'ADI form = velocity' (the paper's eq. 19) at nu dt/h^2 "
@@ -525,8 +528,7 @@ namespace Capsule
             log << "The run stopped at step " << n
                 << " (t = " << fluid_solver->time() << "): " << e.what()
                 << "\n";
-            if (dynamic_cast<const StateLost *>(&e) == nullptr &&
-                fluid_solver->supports_checkpoints())
+            if (dynamic_cast<const FluidSolver::StateLost *>(&e) == nullptr)
               {
                 write_checkpoint();
                 log << "The state before this step (step " << n_steps_done
@@ -593,9 +595,7 @@ namespace Capsule
           {
             log << "Stopped by " << StopRequest::name(flags[0])
                 << " after step " << n << " (t = " << fluid_solver->time()
-                << (fluid_solver->supports_checkpoints() ?
-                      "); the state is in checkpoint.h5.\n" :
-                      "); this mesh writes no checkpoint.\n");
+                << "); the state is in checkpoint.h5.\n";
             outcome = Outcome::interrupted;
             break;
           }

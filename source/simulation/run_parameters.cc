@@ -100,11 +100,6 @@ namespace Capsule
           refuse("Front tracking",
                  "Density ratio",
                  "must be 1 (the adaptive step's density is uniform)");
-        if (checkpoint_interval > 0.)
-          refuse("(top level)",
-                 "Checkpoint interval",
-                 "must be 0: checkpoints of the adaptive mesh are not written "
-                 "yet");
       }
   }
 } // namespace Capsule

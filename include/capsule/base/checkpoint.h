@@ -66,6 +66,12 @@ namespace Capsule
     static Checkpoint
     read(const std::string &filename);
 
+    /** The folder read() found the file in ("" for a checkpoint built in
+     * memory): files that entries name are relative to it, so that a run's
+     * folder can move between its segments. */
+    const std::string &
+    folder() const;
+
   private:
     /** FNV-1a over the names and bytes of every entry, in name order. */
     std::uint64_t
@@ -73,6 +79,7 @@ namespace Capsule
 
     std::map<std::string, std::vector<double>> arrays;
     std::map<std::string, std::string>         texts;
+    std::string                                read_from;
   };
 } // namespace Capsule
 

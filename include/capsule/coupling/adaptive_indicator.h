@@ -43,7 +43,7 @@ namespace Capsule
     setup();
 
     AdaptiveFluidSolver &fluid;
-    /** The fluid's n_remeshes() that setup() saw (none yet: -1). */
+    /** The fluid's mesh_changes() that setup() saw (none yet: -1). */
     long long mesh_seen = -1;
     /** Owned DoFs on the box boundary, for the far-field value. */
     dealii::IndexSet      boundary;

@@ -37,7 +37,7 @@ namespace Capsule
   private:
     AdaptiveFluidSolver &fluid;
     AdaptiveCoupling     coupling;
-    /** The fluid's n_remeshes() at the last proven update (none yet: -1). */
+    /** The fluid's mesh_changes() at the last proven update (none yet: -1). */
     long long proven_mesh = -1;
   };
 } // namespace Capsule

@@ -20,9 +20,14 @@ namespace Capsule
    * interpolates the stepper's velocity on the finest vertices.
    *
    * A viscosity contrast comes through set_material() with the indicator
-   * of AdaptiveIndicator. Not yet: a density contrast and checkpoints (the
-   * mesh would have to be stored with the fields); RunParameters refuses
-   * both.
+   * of AdaptiveIndicator. Not yet: a density contrast (RunParameters
+   * refuses it).
+   *
+   * A checkpoint keeps the mesh and the fields in p4est's files
+   * (write_distributed_state(): checkpoint_mesh_STEP and its companions,
+   * each rank writing its own cells) and their name, sizes and the
+   * positions of the last re-mesh in the root's Checkpoint; load() reads
+   * them back on any number of ranks.
    */
   class AdaptiveFluidSolver : public FluidSolver
   {
@@ -49,9 +54,6 @@ namespace Capsule
     MPI_Comm
     get_communicator() const override;
 
-    bool
-    supports_checkpoints() const override;
-
     double
     time() const override;
 
@@ -61,12 +63,20 @@ namespace Capsule
     double
     max_divergence() override;
 
-    /** Throws: see the class documentation. */
+    /** The time, the re-mesh count and the mesh files of the last
+     * write_distributed_state() (throws std::logic_error without one). */
     void
     save(Checkpoint &checkpoint) const override;
 
+    /** Reads the mesh and fields that @p checkpoint names; throws
+     * std::runtime_error naming a file that is missing or has another
+     * size than when it was written. */
     void
     load(const Checkpoint &checkpoint) override;
+
+    std::vector<std::string>
+    write_distributed_state(const std::string &folder,
+                            unsigned int       step) override;
 
     /** The force density per volume on the DoFs, reset to the body force. */
     std::array<Vector, 3> &
@@ -88,10 +98,15 @@ namespace Capsule
     const AdaptiveGrid &
     grid() const;
 
-    /** Re-meshes after the first refinement: the coupling's weights must
-     * be checked again when it changes. */
+    /** Re-meshes after the first refinement (for the log). */
     unsigned int
     n_remeshes() const;
+
+    /** Changes whenever the mesh and its DoF numbering do (a re-mesh, a
+     * load()): the coupling's weights and the indicator's vectors must be
+     * rebuilt then. */
+    unsigned int
+    mesh_changes() const;
 
   private:
     const FluidParameters parameters;
@@ -100,7 +115,11 @@ namespace Capsule
     /** set_material()'s mu(I), kept for the time loop. */
     Vector       viscosity;
     bool         refined  = false;
-    unsigned int remeshes = 0;
+    unsigned int remeshes = 0, changes = 0;
+    /** The mesh files of the last write_distributed_state() or load(), and
+     * their sizes (-1: not written). */
+    std::string         saved_mesh;
+    std::vector<double> saved_bytes;
   };
 } // namespace Capsule
 

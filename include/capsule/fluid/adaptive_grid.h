@@ -88,6 +88,28 @@ namespace Capsule
     adapt(const Eigen::Matrix3Xd      &positions,
           const std::vector<Vector *> &fields = {});
 
+    /** Writes the mesh and @p fields (ghosted, on the current DoFs) to
+     * @p filename and the files p4est puts beside it (@p filename
+     * _fixed.data and .info); collective. */
+    void
+    save(const std::string                 &filename,
+         const std::vector<const Vector *> &fields) const;
+
+    /** Replaces the mesh by the one save() wrote to @p filename (the same
+     * coarse cells; any number of ranks) and @p fields by its fields,
+     * ghosted on the new DoFs; @p positions: those of the last adapt()
+     * before the save. Collective; throws std::runtime_error if the mesh
+     * does not resolve their kernel supports. */
+    void
+    load(const std::string           &filename,
+         const Eigen::Matrix3Xd      &positions,
+         const std::vector<Vector *> &fields);
+
+    /** The positions of the last adapt() (or load()), from which
+     * needs_adapting() measures. */
+    const Eigen::Matrix3Xd &
+    adapted_positions() const;
+
     /** Whether a node has moved more than the margin (in finest cells,
      * along any direction) since the last adapt(). */
     bool
@@ -153,6 +175,10 @@ namespace Capsule
     std::vector<int>
     first_box_meeting(
       const std::vector<std::array<std::array<int, 2>, 3>> &boxes) const;
+
+    /** The coarse cells and their periodicity on the empty #tria. */
+    void
+    make_coarse_mesh();
 
     /** DoFs, constraints and the finest-vertex index of the current mesh. */
     void

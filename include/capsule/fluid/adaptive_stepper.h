@@ -68,6 +68,21 @@ namespace Capsule
     bool
     refine(const Eigen::Matrix3Xd &positions);
 
+    /** Writes the mesh with the state (velocity, pressure, viscosity and
+     * the warm starts of the solves, so that a resumed run repeats the
+     * uninterrupted one's solves) to @p filename (AdaptiveGrid::save());
+     * collective. */
+    void
+    save(const std::string &filename) const;
+
+    /** Replaces the mesh and state by what save() wrote to @p filename at
+     * time @p time, @p positions those of that mesh's last re-mesh, and
+     * rebuilds the operators; collective. */
+    void
+    load(const std::string      &filename,
+         const Eigen::Matrix3Xd &positions,
+         double                  time);
+
     /** One step of the parameters' time step under #force; returns what
      * the pressure solve did. */
     SolveReport
@@ -105,6 +120,10 @@ namespace Capsule
      * the adaptive quick start, with 37% fewer iterations
      * (doc/adaptive.md). */
     static constexpr double viscous_tolerance = 1e-6;
+
+    /** The fields save() writes: u, v, w, p, mu, phi, the three warm
+     * starts of the viscous solve. */
+    static constexpr unsigned int n_saved = 9;
 
     void
     predictor();

@@ -64,6 +64,16 @@ namespace Capsule
     unsigned int
     apply(unsigned int c, Vector &u, double tolerance = 1e-10);
 
+    /** The last change of component @p c, the next solve's start: a
+     * checkpoint carries it, so that a resumed run repeats the solves of
+     * the uninterrupted one. */
+    const Vector &
+    warm_start(unsigned int c) const;
+
+    /** Sets warm_start(@p c) to @p value (owned DoFs, the same layout). */
+    void
+    set_warm_start(unsigned int c, const Vector &value);
+
   private:
     /** Adds the cells' (mass_scale rho) M + K_c(mu) with the ghosted
      * fields; @p changed_only: skips cells whose mu values are all zero

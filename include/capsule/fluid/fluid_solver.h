@@ -10,7 +10,9 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace Capsule
 {
@@ -36,6 +38,14 @@ namespace Capsule
       unsigned int pressure_iterations;
       /** Final residual norm of the pressure CG (0 for a direct solve). */
       double pressure_residual;
+    };
+
+    /** A failure after which the state no longer is that of a whole step
+     * (a step that cannot restore the previous one, a membrane that left
+     * the mesh): no checkpoint may be written of it. */
+    struct StateLost : std::runtime_error
+    {
+      using std::runtime_error::runtime_error;
     };
 
     virtual ~FluidSolver() = default;
@@ -64,7 +74,7 @@ namespace Capsule
     /** Advances by the parameters' time step under the force the coupling
      * spread. Throws std::runtime_error, with the state of the
      * previous step unchanged, if a solve fails or the state is not
-     * finite. */
+     * finite (StateLost where the implementation cannot keep it). */
     virtual StepReport
     step() = 0;
 
@@ -79,10 +89,6 @@ namespace Capsule
 
     virtual MPI_Comm
     get_communicator() const = 0;
-
-    /** Whether save() and load() can store this discretization. */
-    virtual bool
-    supports_checkpoints() const;
 
     virtual double
     time() const = 0;
@@ -101,9 +107,20 @@ namespace Capsule
     virtual void
     save(Checkpoint &checkpoint) const = 0;
 
-    /** Restores what save() stored; throws if the discretization differs. */
+    /** Restores what save() stored; throws if the discretization differs.
+     * Collective. */
     virtual void
     load(const Checkpoint &checkpoint) = 0;
+
+    /** The state spread over the ranks, which the root's save() cannot
+     * hold: written collectively to files in @p folder for the checkpoint
+     * of step @p step, before save(), which names them. Returns the files
+     * of the previous checkpoint that these supersede, for the root to
+     * remove once the new checkpoint is complete (so that a killed write
+     * leaves the previous one whole). A lattice keeps its whole state in
+     * save() and writes nothing. */
+    virtual std::vector<std::string>
+    write_distributed_state(const std::string &folder, unsigned int step);
 
     /** Where the sections of a step are timed. */
     dealii::TimerOutput &

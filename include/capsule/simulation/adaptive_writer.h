@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_adaptive_writer_h
 #define capsule_simulation_adaptive_writer_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/fluid/adaptive_stepper.h>
 
 #include <string>
@@ -28,7 +29,21 @@ namespace Capsule
           const AdaptiveGrid            &grid,
           const AdaptiveStepper::Vector *indicator = nullptr);
 
+    /** The outputs written so far (their times), for a resumed run. */
+    void
+    save(Checkpoint &checkpoint) const;
+
+    /** Takes the outputs save() stored, on every rank of @p comm (each
+     * numbers its own pieces), and writes FILE_BASE.pvd with them on the
+     * root. */
+    void
+    load(const Checkpoint &checkpoint, MPI_Comm comm);
+
   private:
+    /** FILE_BASE.pvd with every output so far. */
+    void
+    write_collection() const;
+
     std::string                                 folder, file_base;
     std::vector<std::pair<double, std::string>> written;
   };

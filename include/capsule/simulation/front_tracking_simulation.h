@@ -88,9 +88,11 @@ namespace Capsule
     void
     save(Checkpoint &checkpoint) const;
 
-    /** Writes the checkpoint file of the output folder (root rank). */
+    /** Writes the checkpoint of the output folder: collectively the fluid's
+     * distributed state, then checkpoint.h5 on the root, which removes the
+     * files of the previous one afterwards. */
     void
-    write_checkpoint() const;
+    write_checkpoint();
 
     /** Advances one step and returns the fluid's report; throws
      * std::runtime_error if the membrane reaches a wall, a solve fails or
