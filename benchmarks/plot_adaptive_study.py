@@ -4,7 +4,9 @@ Usage: plot_adaptive_study.py STORE TABLE.md PLOT.png
 Reads STORE/NAME.summary and STORE/NAME.csv of every run stored so far:
 a table of the mesh (cells at the start), ranks, time per step, total
 time, D_xy at the end, theta/pi, V/V0 - 1, and D_xy(t) of every run on one
-plot (left) with the final D_xy against the total wall time (right).
+plot (left: one colour per capillary number, one line style per mesh)
+and, per capillary number, D_xy against that of its finest mesh at the
+earliest end time of its runs, over the wall time to it (right).
 """
 import csv
 import glob
@@ -68,21 +70,48 @@ def main(store, table, plot):
         print("matplotlib missing: no plot (python3-matplotlib)")
         return
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
-    common = min(rows[-1][0] for _, _, rows, _ in runs)
+    # One colour per capillary number, one line style per mesh.
+    eps = sorted({name.split("_")[0] for name, _, _, _ in runs},
+                 key=lambda e: float(e[3:]))
+    meshes = sorted({name.split("_", 1)[1] for name, _, _, _ in runs})
+    styles = ["-", "--", ":", "-.", (0, (5, 1)), (0, (1, 3)), (0, (3, 1, 1, 1))]
+    # Right: per capillary number, D_xy at the earliest end time of its
+    # runs (those to gamma_dot t >= 2; shorter ones are timings) against
+    # the run with the most cells, and the wall time to that time.
+    def at(rows, time):
+        return min(rows, key=lambda r: abs(r[0] - time))
+    for e in eps:
+        group = [r for r in runs if r[0].split("_")[0] == e and
+                 r[2][-1][0] >= 2]
+        if len(group) < 2:
+            continue
+        common = min(rows[-1][0] for _, _, rows, _ in group)
+        finest = max(group, key=lambda r: int(r[1]["cells"] or 0))
+        reference = at(finest[2], common)[1]
+        for name, s, rows, total in group:
+            point = at(rows, common)
+            wall = total * point[0] / rows[-1][0]
+            error = 100 * (point[1] / reference - 1)
+            colour = f"C{eps.index(e) % 10}"
+            right.plot(wall, error, "o", color=colour)
+            right.annotate(f"{name} (t {common:g})", (wall, error),
+                           fontsize=6, xytext=(4, 2),
+                           textcoords="offset points")
     for name, s, rows, total in runs:
-        left.plot([r[0] for r in rows], [r[1] for r in rows], label=name)
-        at = min(rows, key=lambda r: abs(r[0] - common))
-        wall = total * at[0] / rows[-1][0]
-        right.plot(wall, at[1], "o")
-        right.annotate(name, (wall, at[1]), fontsize=7, xytext=(4, 2),
-                       textcoords="offset points")
+        e, mesh = name.split("_", 1)
+        colour = f"C{eps.index(e) % 10}"
+        left.plot([r[0] for r in rows], [r[1] for r in rows], label=name,
+                  color=colour, linestyle=styles[meshes.index(mesh) %
+                                                 len(styles)])
     left.set_xlabel("gamma_dot t")
     left.set_ylabel("D_xy")
-    left.legend(fontsize=7)
+    left.legend(fontsize=6, ncol=2)
     right.set_xlim(left=0)
-    right.set_xlabel(f"wall time to gamma_dot t = {common:g} [s]")
-    right.set_ylabel(f"D_xy at gamma_dot t = {common:g}")
-    right.set_title("accuracy against cost", fontsize=9)
+    right.set_xscale("symlog", linthresh=100)
+    right.set_xlabel("wall time to that time [s]")
+    right.set_ylabel("D_xy against the finest mesh of its eps [%]")
+    right.set_title("accuracy against cost (D_xy at the earliest end time "
+                    "of each eps's runs)", fontsize=8)
     fig.tight_layout()
     fig.savefig(plot, dpi=110)
 
