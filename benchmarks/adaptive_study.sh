@@ -9,11 +9,12 @@
 #   N x N x N/2, finest level L: a/Delta = N 2^L / 10).
 # Environment: TIME_STEP (default 1e-3), END_TIME (default 8), NP ranks
 # (default 1), ICOSPHERE the membrane's icosphere level (default 4: 2562
-# nodes; another level adds _mLEVEL to the name), CAPSULE_FT an executable
-# instead of building build/capsule-ft.
+# nodes; another level adds _mLEVEL to the name), TAG a suffix for the
+# stored name (a run that differs otherwise, e.g. TAG=_dt2e-3),
+# CAPSULE_FT an executable instead of building build/capsule-ft.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 2 ] || { sed -n 2,15p "$0" >&2; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,14p "$0" >&2; exit 2; }
 if [ -n "${CAPSULE_FT:-}" ]; then
   exe=$CAPSULE_FT
 else
@@ -33,6 +34,7 @@ for mesh in "$@"; do
   esac
   name="eps${eps}_$mesh"
   [ "${ICOSPHERE:-4}" != 4 ] && name="${name}_m$ICOSPHERE"
+  name="$name${TAG:-}"
   {
     echo "set Problem       = capsule in flow"
     echo "set Output folder = $work/$name"

@@ -1,13 +1,15 @@
 #include <capsule/fluid/adaptive_stepper.h>
-#include <capsule/fluid/box_cell_values.h>
 #include <capsule/fluid/finite_element_pressure.h>
 #include <capsule/fluid/finite_element_viscous_step.h>
 
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <cmath>
 #include <optional>
 #include <set>
 
@@ -28,32 +30,47 @@ namespace Capsule
 
 
 
-  /** The predictor's cell loop state, built once. */
-  struct AdaptiveStepper::Scratch : BoxCellValues
+  /**
+   * The predictor's cell loop state. The cells are axis-aligned bricks, so
+   * the Q1 shape values at the 2-point Gauss points are the reference
+   * cell's and the gradients its gradients over the cell's extents: the
+   * loop needs no FEValues::reinit, and fixed-size tables let the compiler
+   * unroll it (it was a fifth of the step).
+   */
+  struct AdaptiveStepper::Scratch
   {
-    Scratch(const FiniteElement<3> &fe)
-      : BoxCellValues(fe)
-      , local(fe.n_dofs_per_cell())
+    static constexpr unsigned int n_v = 8, n_q = 8;
+
+    explicit Scratch(const FiniteElement<3> &fe)
     {
-      for (unsigned int c = 0; c < 3; ++c)
+      AssertDimension(fe.n_dofs_per_cell(), n_v);
+      const QGauss<3> quadrature(2);
+      AssertDimension(quadrature.size(), n_q);
+      for (unsigned int q = 0; q < n_q; ++q)
         {
-          values[c].resize(quadrature.size());
-          gradients[c].resize(quadrature.size());
-          cell_rhs[c].reinit(fe.n_dofs_per_cell());
+          weight[q] = quadrature.weight(q);
+          for (unsigned int i = 0; i < n_v; ++i)
+            {
+              value[q][i] = fe.shape_value(i, quadrature.point(q));
+              const Tensor<1, 3> gradient =
+                fe.shape_grad(i, quadrature.point(q));
+              for (unsigned int d = 0; d < 3; ++d)
+                reference_gradient[q][i][d] = gradient[d];
+            }
         }
     }
 
-    std::array<std::vector<double>, 3>       values;
-    std::array<std::vector<Tensor<1, 3>>, 3> gradients;
-    std::array<dealii::Vector<double>, 3>    cell_rhs;
-    std::array<std::array<double, 8>, 3>     nodal;
-    std::array<double, 8>                    nodal_mu;
-    std::vector<types::global_dof_index>     local;
-    /** Per locally owned cell, in the loop's order, its vertices' local
-     * indices in the ghosted vectors (one map for all of them), built per
-     * mesh: an element access by global index on the ghosted map of
-     * several ranks is a hash lookup, 32 of them per cell. */
-    std::vector<int> entries;
+    double weight[n_q];
+    double value[n_q][n_v];
+    double reference_gradient[n_q][n_v][3];
+    /** Per locally owned cell, in the loop's order, built per mesh: its
+     * DoFs, their local indices in the ghosted vectors (one map for all of
+     * them: an element access by global index on the ghosted map of
+     * several ranks is a hash lookup, 32 of them per cell) and its
+     * extents. */
+    std::vector<types::global_dof_index> dofs;
+    std::vector<int>                     entries;
+    std::vector<std::array<double, 3>>   extents;
   };
 
 
@@ -147,14 +164,26 @@ namespace Capsule
     const Epetra_BlockMap &map = ghosted_velocity[0].trilinos_partitioner();
     Assert(map.SameAs(ghosted_viscosity.trilinos_partitioner()),
            ExcInternalError());
+    scratch->dofs.clear();
     scratch->entries.clear();
+    scratch->extents.clear();
+    std::vector<types::global_dof_index> local(Scratch::n_v);
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          cell->get_dof_indices(scratch->local);
-          for (const auto dof : scratch->local)
-            scratch->entries.push_back(
-              map.LID(static_cast<TrilinosWrappers::types::int_type>(dof)));
+          cell->get_dof_indices(local);
+          for (const auto dof : local)
+            {
+              scratch->dofs.push_back(dof);
+              scratch->entries.push_back(
+                map.LID(static_cast<TrilinosWrappers::types::int_type>(dof)));
+            }
+          // Signed, as MappingCartesian takes them: from vertex 0 along
+          // the reference cell's axes.
+          const Point<3> &origin = cell->vertex(0);
+          scratch->extents.push_back({{cell->vertex(1)[0] - origin[0],
+                                       cell->vertex(2)[1] - origin[1],
+                                       cell->vertex(4)[2] - origin[2]}});
         }
     acceleration.reinit(owned, comm);
     divergence_rhs.reinit(owned, comm);
@@ -165,83 +194,78 @@ namespace Capsule
   void
   AdaptiveStepper::predictor()
   {
-    const auto                      &dofs        = grid.dof_handler();
-    const AffineConstraints<double> &constraints = grid.constraints();
+    constexpr unsigned int n_v = Scratch::n_v, n_q = Scratch::n_q;
     for (unsigned int c = 0; c < 3; ++c)
       {
         ghosted_velocity[c] = velocity[c];
         rhs[c]              = 0;
       }
-    FEValues<3>                  &fe_values = scratch->fe_values;
-    const unsigned int            n_q = fe_values.n_quadrature_points, n_v = 8;
-    auto                         &values    = scratch->values;
-    auto                         &gradients = scratch->gradients;
-    auto                         &cell_rhs  = scratch->cell_rhs;
-    auto                         &nodal     = scratch->nodal;
-    auto                         &nodal_mu  = scratch->nodal_mu;
-    auto                         &local     = scratch->local;
-    const int                    *entry     = scratch->entries.data();
+    const Scratch                &s = *scratch;
     std::array<const double *, 3> u;
     for (unsigned int c = 0; c < 3; ++c)
       u[c] = ghosted_velocity[c].trilinos_vector()[0];
     const double *mu_values = ghosted_viscosity.trilinos_vector()[0];
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          fe_values.reinit(cell);
-          cell->get_dof_indices(local);
-          // The nodal values through the local indices, then the values
-          // and gradients at the points.
-          for (unsigned int c = 0; c < 3; ++c)
-            {
-              for (unsigned int i = 0; i < n_v; ++i)
-                nodal[c][i] = u[c][entry[i]];
-              for (unsigned int q = 0; q < n_q; ++q)
-                {
-                  double       value = 0;
-                  Tensor<1, 3> gradient;
-                  for (unsigned int i = 0; i < n_v; ++i)
-                    {
-                      value += nodal[c][i] * fe_values.shape_value(i, q);
-                      gradient += nodal[c][i] * fe_values.shape_grad(i, q);
-                    }
-                  values[c][q]    = value;
-                  gradients[c][q] = gradient;
-                }
-              cell_rhs[c] = 0;
-            }
+    const int    *entry     = s.entries.data();
+    const auto   *dof       = s.dofs.data();
+    double        nodal[3][n_v], nodal_mu[n_v], cell_rhs[3][n_v];
+    double        gradient[n_q][n_v][3];
+    for (const auto &extent : s.extents)
+      {
+        const double inverse[3] = {1. / extent[0],
+                                   1. / extent[1],
+                                   1. / extent[2]};
+        const double volume     = std::abs(extent[0] * extent[1] * extent[2]);
+        for (unsigned int q = 0; q < n_q; ++q)
           for (unsigned int i = 0; i < n_v; ++i)
+            for (unsigned int d = 0; d < 3; ++d)
+              gradient[q][i][d] = s.reference_gradient[q][i][d] * inverse[d];
+        // The nodal values through the local indices.
+        for (unsigned int i = 0; i < n_v; ++i)
+          {
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                nodal[c][i]    = u[c][entry[i]];
+                cell_rhs[c][i] = 0;
+              }
             nodal_mu[i] = mu_values[entry[i]];
-          entry += n_v;
-          for (unsigned int q = 0; q < n_q; ++q)
-            {
-              const double w  = fe_values.JxW(q);
-              double       mu = 0;
-              for (unsigned int i = 0; i < n_v; ++i)
-                mu += nodal_mu[i] * fe_values.shape_value(i, q);
-              for (unsigned int c = 0; c < 3; ++c)
-                {
-                  double convection = 0;
-                  for (unsigned int d = 0; d < 3; ++d)
-                    convection += values[d][q] * gradients[c][q][d];
-                  for (unsigned int i = 0; i < n_v; ++i)
-                    {
-                      const Tensor<1, 3> grad_phi = fe_values.shape_grad(i, q);
-                      double             mixed    = 0;
-                      for (unsigned int d = 0; d < 3; ++d)
-                        if (d != c)
-                          mixed += grad_phi[d] * gradients[d][q][c];
-                      cell_rhs[c](i) -= w * (density * convection *
-                                               fe_values.shape_value(i, q) +
-                                             mu * mixed);
-                    }
-                }
-            }
-          for (unsigned int c = 0; c < 3; ++c)
-            predictor_constraints.distribute_local_to_global(cell_rhs[c],
-                                                             local,
-                                                             rhs[c]);
-        }
+          }
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            // Values and gradients (grad_u[c][d] = d u_c / d x_d) at q.
+            double value[3] = {0, 0, 0}, grad_u[3][3] = {}, mu = 0;
+            for (unsigned int i = 0; i < n_v; ++i)
+              {
+                mu += nodal_mu[i] * s.value[q][i];
+                for (unsigned int c = 0; c < 3; ++c)
+                  {
+                    value[c] += nodal[c][i] * s.value[q][i];
+                    for (unsigned int d = 0; d < 3; ++d)
+                      grad_u[c][d] += nodal[c][i] * gradient[q][i][d];
+                  }
+              }
+            const double w = s.weight[q] * volume;
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                double convection = 0;
+                for (unsigned int d = 0; d < 3; ++d)
+                  convection += value[d] * grad_u[c][d];
+                for (unsigned int i = 0; i < n_v; ++i)
+                  {
+                    double mixed = 0;
+                    for (unsigned int d = 0; d < 3; ++d)
+                      if (d != c)
+                        mixed += gradient[q][i][d] * grad_u[d][c];
+                    cell_rhs[c][i] -=
+                      w * (density * convection * s.value[q][i] + mu * mixed);
+                  }
+              }
+          }
+        for (unsigned int c = 0; c < 3; ++c)
+          predictor_constraints.distribute_local_to_global(
+            std::begin(cell_rhs[c]), std::end(cell_rhs[c]), dof, rhs[c]);
+        entry += n_v;
+        dof += n_v;
+      }
     const double dt = parameters.time_step;
     for (unsigned int c = 0; c < 3; ++c)
       {
@@ -252,7 +276,7 @@ namespace Capsule
         rhs[c].scale(pressure_operators->inverse_lumped_mass());
         acceleration.add(1., rhs[c]);
         add_off_walls(dt / density, acceleration, velocity[c]);
-        constraints.distribute(velocity[c]);
+        grid.constraints().distribute(velocity[c]);
       }
   }
 
@@ -349,8 +373,6 @@ namespace Capsule
     for (auto &field : carried)
       fields.push_back(&field);
     grid.load(filename, positions, fields);
-    // Its FEValues remembers a cell of the cleared triangulation.
-    scratch.reset();
     const std::array<Vector *, 5> state = {
       {&velocity[0], &velocity[1], &velocity[2], &pressure, &viscosity}};
     for (unsigned int f = 0; f < state.size(); ++f)
