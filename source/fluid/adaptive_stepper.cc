@@ -320,10 +320,9 @@ namespace Capsule
   {
     if (!grid.needs_adapting(positions))
       return false;
-    const std::array<Vector *, 5> state = {
-      {&velocity[0], &velocity[1], &velocity[2], &pressure, &viscosity}};
-    std::array<AdaptiveGrid::Vector, 5> carried;
-    std::vector<AdaptiveGrid::Vector *> fields;
+    const auto state = carried_fields(*this);
+    std::array<AdaptiveGrid::Vector, state.size()> carried;
+    std::vector<AdaptiveGrid::Vector *>            fields;
     for (unsigned int f = 0; f < state.size(); ++f)
       {
         to_carried(grid, *state[f], carried[f]);
@@ -341,16 +340,13 @@ namespace Capsule
   void
   AdaptiveStepper::save(const std::string &filename) const
   {
-    const std::array<const Vector *, n_saved> state = {
-      {&velocity[0],
-       &velocity[1],
-       &velocity[2],
-       &pressure,
-       &viscosity,
-       &phi,
-       &viscous->warm_start(0),
-       &viscous->warm_start(1),
-       &viscous->warm_start(2)}};
+    std::vector<const Vector *> state;
+    for (const Vector *field : carried_fields(*this))
+      state.push_back(field);
+    state.push_back(&phi);
+    for (unsigned int c = 0; c < 3; ++c)
+      state.push_back(&viscous->warm_start(c));
+    AssertDimension(state.size(), n_saved);
     std::array<AdaptiveGrid::Vector, n_saved> carried;
     std::vector<const AdaptiveGrid::Vector *> fields;
     for (unsigned int f = 0; f < n_saved; ++f)
@@ -373,16 +369,15 @@ namespace Capsule
     for (auto &field : carried)
       fields.push_back(&field);
     grid.load(filename, positions, fields);
-    const std::array<Vector *, 5> state = {
-      {&velocity[0], &velocity[1], &velocity[2], &pressure, &viscosity}};
+    const auto state = carried_fields(*this);
     for (unsigned int f = 0; f < state.size(); ++f)
       from_carried(grid, carried[f], *state[f]);
     setup(true);
-    from_carried(grid, carried[5], phi);
+    from_carried(grid, carried[state.size()], phi);
     Vector change;
     for (unsigned int c = 0; c < 3; ++c)
       {
-        from_carried(grid, carried[6 + c], change);
+        from_carried(grid, carried[state.size() + 1 + c], change);
         viscous->set_warm_start(c, change);
       }
     current_time = time;

@@ -121,9 +121,22 @@ namespace Capsule
      * (doc/adaptive.md). */
     static constexpr double viscous_tolerance = 1e-6;
 
-    /** The fields save() writes: u, v, w, p, mu, phi, the three warm
+    /** The fields save() writes: carried_fields(), phi, the three warm
      * starts of the viscous solve. */
     static constexpr unsigned int n_saved = 9;
+
+    /** The state a re-mesh carries to the new mesh: u, v, w, p and mu
+     * (of @p self, const or not, for save() and refine()/load()). */
+    template <typename Stepper>
+    static auto
+    carried_fields(Stepper &self)
+    {
+      return std::array<decltype(&self.pressure), 5>{{&self.velocity[0],
+                                                      &self.velocity[1],
+                                                      &self.velocity[2],
+                                                      &self.pressure,
+                                                      &self.viscosity}};
+    }
 
     void
     predictor();
