@@ -1,3 +1,4 @@
+#include <capsule/coupling/adaptive_capsule_indicator.h>
 #include <capsule/coupling/adaptive_node_coupling.h>
 
 namespace Capsule
@@ -40,5 +41,13 @@ namespace Capsule
   AdaptiveNodeCoupling::weights() const
   {
     return coupling;
+  }
+
+
+
+  std::unique_ptr<CapsuleIndicator>
+  AdaptiveNodeCoupling::make_indicator()
+  {
+    return std::make_unique<AdaptiveCapsuleIndicator>(fluid, coupling);
   }
 } // namespace Capsule

@@ -14,12 +14,4 @@ namespace Capsule
     return std::make_unique<VelocityCoupling>(
       dynamic_cast<LatticeFluidSolver &>(fluid), kernel);
   }
-
-
-
-  const MarkerCoupling *
-  NodeCoupling::lattice_vertices() const
-  {
-    return nullptr;
-  }
 } // namespace Capsule

@@ -1,3 +1,4 @@
+#include <capsule/coupling/lattice_capsule_indicator.h>
 #include <capsule/coupling/velocity_coupling.h>
 
 namespace Capsule
@@ -91,9 +92,9 @@ namespace Capsule
 
 
 
-  const MarkerCoupling *
-  VelocityCoupling::lattice_vertices() const
+  std::unique_ptr<CapsuleIndicator>
+  VelocityCoupling::make_indicator()
   {
-    return &vertex_coupling;
+    return std::make_unique<LatticeCapsuleIndicator>(fluid, vertex_coupling);
   }
 } // namespace Capsule

@@ -1,5 +1,3 @@
-#include <capsule/coupling/adaptive_node_coupling.h>
-#include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/simulation/front_tracking_coupling.h>
 
 #include <stdexcept>
@@ -11,7 +9,6 @@ namespace Capsule
                                                FluidSolver         &fluid)
     : parameters(parameters)
     , mesh(mesh)
-    , fluid(fluid)
     , constitutive_law(ConstitutiveLaw::create(parameters.membrane))
     , elastic(mesh, *constitutive_law)
     , material(parameters.fluid.viscosity,
@@ -25,15 +22,7 @@ namespace Capsule
     // The indicator serves the viscosity field and the fluid output.
     if (parameters.front_tracking.has_material_contrast() ||
         parameters.front_tracking.fluid_output_interval > 0.)
-      {
-        if (auto *lattice = dynamic_cast<const LatticeFluidSolver *>(&fluid))
-          indicator_function =
-            std::make_unique<IndicatorFunction>(lattice->grid(),
-                                                lattice->layout());
-        else
-          adaptive_indicator_function = std::make_unique<AdaptiveIndicator>(
-            dynamic_cast<AdaptiveFluidSolver &>(fluid));
-      }
+      indicator_function = coupling->make_indicator();
     coupling->update(mesh.current_positions, true);
   }
 
@@ -72,26 +61,8 @@ namespace Capsule
   void
   FrontTrackingCoupling::update_material()
   {
-    if (adaptive_indicator_function != nullptr)
-      {
-        dynamic_cast<AdaptiveFluidSolver &>(fluid).set_material(
-          material, compute_adaptive_indicator());
-        return;
-      }
-    indicator_function->compute(mesh,
-                                *coupling->lattice_vertices(),
-                                indicator_values);
-    dynamic_cast<LatticeFluidSolver &>(fluid).set_material(material,
-                                                           indicator_values);
-  }
-
-
-
-  const AdaptiveIndicator::Vector &
-  FrontTrackingCoupling::compute_adaptive_indicator()
-  {
-    return adaptive_indicator_function->compute(
-      mesh, dynamic_cast<const AdaptiveNodeCoupling &>(*coupling).weights());
+    indicator_function->compute(mesh);
+    indicator_function->set_material(material);
   }
 
 
@@ -114,27 +85,14 @@ namespace Capsule
 
 
 
-  const std::vector<double> &
+  const CapsuleIndicator *
   FrontTrackingCoupling::indicator()
   {
     if (indicator_function == nullptr)
-      return indicator_values;
-    coupling->update(mesh.current_positions, true);
-    indicator_function->compute(mesh,
-                                *coupling->lattice_vertices(),
-                                indicator_values);
-    return indicator_values;
-  }
-
-
-
-  const AdaptiveIndicator::Vector *
-  FrontTrackingCoupling::adaptive_indicator()
-  {
-    if (adaptive_indicator_function == nullptr)
       return nullptr;
     coupling->update(mesh.current_positions, true);
-    return &compute_adaptive_indicator();
+    indicator_function->compute(mesh);
+    return indicator_function.get();
   }
 
 

@@ -1,7 +1,9 @@
 #include <capsule/base/atomic_output_file.h>
 #include <capsule/base/input_error.h>
 #include <capsule/base/stop_request.h>
+#include <capsule/coupling/adaptive_capsule_indicator.h>
 #include <capsule/coupling/kernel.h>
+#include <capsule/coupling/lattice_capsule_indicator.h>
 #include <capsule/coupling/marker_coupling.h>
 #include <capsule/fluid/adaptive_fluid_solver.h>
 #include <capsule/fluid/lattice_fluid_solver.h>
@@ -301,30 +303,33 @@ namespace Capsule
   {
     if (parameters.front_tracking.fluid_output_interval <= 0.)
       return;
+    // Collective (the indicator's solve); it exists with fluid output, of
+    // the fluid's kind (NodeCoupling::make_indicator()).
+    const CapsuleIndicator *indicator = coupling.indicator();
     if (adaptive_writer != nullptr)
       {
         // Collective: every rank writes its part.
         const auto &adaptive =
           dynamic_cast<const AdaptiveFluidSolver &>(*fluid_solver);
-        adaptive_writer->write(adaptive.stepper(),
-                               adaptive.grid(),
-                               coupling.adaptive_indicator());
+        adaptive_writer->write(
+          adaptive.stepper(),
+          adaptive.grid(),
+          &dynamic_cast<const AdaptiveCapsuleIndicator &>(*indicator).values());
         return;
       }
-    // Collective (the indicator's solve); only the root writes.
-    const std::vector<double> &indicator = coupling.indicator();
     if (root)
       {
         const auto fields =
           dynamic_cast<const LatticeFluidSolver &>(*fluid_solver)
             .output_fields();
-        fluid_writer->write(fluid_solver->time(),
-                            fields.velocity,
-                            fields.pressure,
-                            fields.viscosity,
-                            indicator,
-                            fields.cell_pressure,
-                            fields.cell_divergence);
+        fluid_writer->write(
+          fluid_solver->time(),
+          fields.velocity,
+          fields.pressure,
+          fields.viscosity,
+          dynamic_cast<const LatticeCapsuleIndicator &>(*indicator).values(),
+          fields.cell_pressure,
+          fields.cell_divergence);
       }
   }
 

@@ -34,6 +34,10 @@ namespace Capsule
     const AdaptiveCoupling &
     weights() const;
 
+    /** An AdaptiveCapsuleIndicator with weights(). */
+    std::unique_ptr<CapsuleIndicator>
+    make_indicator() override;
+
   private:
     AdaptiveFluidSolver &fluid;
     AdaptiveCoupling     coupling;

@@ -1,6 +1,8 @@
 #ifndef capsule_coupling_node_coupling_h
 #define capsule_coupling_node_coupling_h
 
+#include <capsule/coupling/capsule_indicator.h>
+
 #include <Eigen/Core>
 
 #include <memory>
@@ -9,7 +11,6 @@ namespace Capsule
 {
   class FluidSolver;
   class Kernel;
-  class MarkerCoupling;
 
   /**
    * The kernel coupling between the membrane nodes and the points where a
@@ -43,10 +44,10 @@ namespace Capsule
     virtual void
     interpolate(Eigen::Matrix3Xd &velocities) const = 0;
 
-    /** The weights on the uniform lattice's vertices that the indicator
-     * spreads with, or null where there is none. */
-    virtual const MarkerCoupling *
-    lattice_vertices() const;
+    /** The indicator function on the fluid's points, spread with this
+     * coupling's weights (which must outlive it). */
+    virtual std::unique_ptr<CapsuleIndicator>
+    make_indicator() = 0;
   };
 } // namespace Capsule
 

@@ -61,8 +61,9 @@ namespace Capsule
     const MarkerCoupling &
     vertices() const;
 
-    const MarkerCoupling *
-    lattice_vertices() const override;
+    /** A LatticeCapsuleIndicator with vertices(). */
+    std::unique_ptr<CapsuleIndicator>
+    make_indicator() override;
 
   private:
     LatticeFluidSolver &fluid;

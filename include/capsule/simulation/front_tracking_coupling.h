@@ -2,8 +2,7 @@
 #define capsule_simulation_front_tracking_coupling_h
 
 #include <capsule/base/checkpoint.h>
-#include <capsule/coupling/adaptive_indicator.h>
-#include <capsule/coupling/indicator_function.h>
+#include <capsule/coupling/capsule_indicator.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/node_coupling.h>
 #include <capsule/fluid/fluid_solver.h>
@@ -74,17 +73,12 @@ namespace Capsule
     void
     advance(Eigen::Matrix3Xd &positions, double time_step);
 
-    /** The indicator function of the current positions on the lattice's
-     * vertices (collective: its Poisson solve), e.g. for output; empty on
-     * an adaptive mesh (adaptive_indicator()) or without material contrast
-     * and fluid output. */
-    const std::vector<double> &
+    /** The indicator function of the current positions on the fluid's
+     * points (collective: its Poisson solve), for output: the
+     * CapsuleIndicator of the fluid's kind; null without material
+     * contrast and fluid output. */
+    const CapsuleIndicator *
     indicator();
-
-    /** The same on an adaptive mesh's owned DoFs; null on a lattice or
-     * without material contrast and fluid output. */
-    const AdaptiveIndicator::Vector *
-    adaptive_indicator();
 
     const ElasticForce &
     elastic_force() const;
@@ -100,25 +94,17 @@ namespace Capsule
     load(const Checkpoint &checkpoint);
 
   private:
-    /** The adaptive indicator with the coupling's current weights. */
-    const AdaptiveIndicator::Vector &
-    compute_adaptive_indicator();
-
     const RunParameters             &parameters;
     const ShellMesh                 &mesh;
-    FluidSolver                     &fluid;
     std::unique_ptr<ConstitutiveLaw> constitutive_law;
     ElasticForce                     elastic;
     const MaterialModel              material;
     std::unique_ptr<Kernel>          kernel;
     std::unique_ptr<NodeCoupling>    coupling;
     NodeAdvection                    advection;
-    /** With a material contrast or fluid output: on a lattice, on an
-     * adaptive mesh. */
-    std::unique_ptr<IndicatorFunction> indicator_function;
-    std::unique_ptr<AdaptiveIndicator> adaptive_indicator_function;
-    std::vector<double>                indicator_values;
-    Eigen::Matrix3Xd                   forces, node_velocity;
+    /** With a material contrast or fluid output. */
+    std::unique_ptr<CapsuleIndicator> indicator_function;
+    Eigen::Matrix3Xd                  forces, node_velocity;
   };
 } // namespace Capsule
 
