@@ -16,7 +16,6 @@
 #include <Eigen/Core>
 
 #include <memory>
-#include <vector>
 
 namespace Capsule
 {
