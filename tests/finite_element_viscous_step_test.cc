@@ -4,7 +4,10 @@
 // from rest; a two-layer Couette flow (viscosity jump) converges to its
 // piecewise-linear profile; one step of a manufactured decaying mode,
 // which weighs the own-direction derivative twice (1 + delta_cd),
-// converges at second order for each component. Serially and on 2 ranks.
+// converges at second order for each component; ML AMG in place of
+// Jacobi, at the viscous numbers it is meant for, gives Jacobi's result in
+// fewer iterations, and the right result after a change of viscosity.
+// Serially and on 2 ranks.
 #include <capsule/fluid/finite_element_viscous_step.h>
 
 #include <gtest/gtest.h>
@@ -13,6 +16,8 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <set>
 
 using namespace Capsule;
 using namespace dealii;
@@ -135,4 +140,60 @@ TEST(FiniteElementViscousStep, DecayingModeConvergesAtSecondOrder)
   std::cout << "decay max error " << e1 << ", " << e2 << ": order " << order
             << std::endl;
   EXPECT_GT(order, 1.8);
+}
+
+TEST(FiniteElementViscousStep, MultigridGivesJacobisResultInFewerIterations)
+{
+  // nu dt / h^2 = 32 at the finest spacing (2 pi / 32).
+  const double                  dt = 5., rho = 2., mu = 0.5;
+  const CapsuleTest::RefinedBox box(3, walls_in_y);
+  const auto                    s = [](const Point<3> &p) {
+    return std::sin(p[0]) * std::sin(0.5 * p[1]) * std::cos(p[2]);
+  };
+  std::array<std::unique_ptr<FiniteElementViscousStep>, 2> steps;
+  for (unsigned int m = 0; m < 2; ++m)
+    {
+      steps[m] = std::make_unique<FiniteElementViscousStep>(
+        box.dofs,
+        box.constraints,
+        std::set<types::boundary_id>{2, 3},
+        MPI_COMM_WORLD,
+        m == 1);
+      steps[m]->assemble(dt,
+                         box.interpolate([&](const Point<3> &) { return rho; }),
+                         box.interpolate([&](const Point<3> &) { return mu; }));
+    }
+  // Then a viscosity twice as large in the ball: with the first matrices'
+  // AMG CG stalled (its Chebyshev bounds are the old matrix's), so the
+  // step falls back to Jacobi until the next assemble().
+  const TrilinosVector ball = box.interpolate([&](const Point<3> &p) {
+    return p.distance(Point<3>(M_PI, M_PI, M_PI)) < M_PI / 2 ? 2 * mu : mu;
+  });
+  for (unsigned int update = 0; update < 2; ++update)
+    {
+      if (update == 1)
+        for (auto &step : steps)
+          step->update_viscosity(ball);
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          std::array<TrilinosVector, 2> u;
+          std::array<unsigned int, 2>   iterations;
+          for (unsigned int m = 0; m < 2; ++m)
+            {
+              u[m] = box.interpolate(s);
+              TrilinosVector zero(u[m]);
+              zero = 0.;
+              steps[m]->set_warm_start(c, zero);
+              iterations[m] = steps[m]->apply(c, u[m], 1e-12);
+            }
+          const double scale = u[0].linfty_norm();
+          u[1].add(-1., u[0]);
+          EXPECT_LT(u[1].linfty_norm(), 1e-9 * scale)
+            << "component " << c << ", update " << update;
+          if (update == 0)
+            EXPECT_LT(2 * iterations[1], iterations[0])
+              << "component " << c << ": AMG " << iterations[1] << ", Jacobi "
+              << iterations[0];
+        }
+    }
 }

@@ -281,8 +281,12 @@ namespace Capsule
   {
     std::vector<std::array<std::array<int, 2>, 3>> band;
     node_boxes(positions, margin, band);
-    // One level per pass; coarsening needs as many passes as refining.
-    for (unsigned int pass = 0; pass <= 2 * level + 1; ++pass)
+    // One level per pass, as many passes as the band needs refining.
+    // Coarsening (one level) rides along in the first pass only: a
+    // further pass to coarsen costs a repartition and transfer of the
+    // whole mesh (2.4 s at 3e5 cells) for the few dozen cells it finds
+    // after a displacement of one margin; the next re-mesh takes them.
+    for (unsigned int pass = 0; pass <= level; ++pass)
       {
         const std::vector<int> in_band = first_box_meeting(band);
         unsigned int           flagged = 0;
@@ -297,11 +301,9 @@ namespace Capsule
                       ++flagged;
                     }
                 }
-              else if (cell->level() > 0)
+              else if (pass == 0 && cell->level() > 0)
                 cell->set_coarsen_flag();
             }
-        const types::global_cell_index cells_before =
-          tria->n_global_active_cells();
         tria->prepare_coarsening_and_refinement();
         unsigned int coarsening = 0;
         for (const auto &cell : tria->active_cell_iterators())
@@ -335,9 +337,7 @@ namespace Capsule
                 field->update_ghost_values();
               }
           }
-        // Coarsening refused by the 2:1 balance everywhere: done.
-        if (Utilities::MPI::sum(flagged, communicator) == 0 &&
-            tria->n_global_active_cells() == cells_before)
+        if (Utilities::MPI::sum(flagged, communicator) == 0)
           break;
       }
     reference_positions  = positions;

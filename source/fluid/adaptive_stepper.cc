@@ -95,10 +95,13 @@ namespace Capsule
 
     pressure_operators =
       std::make_unique<FiniteElementPressure>(dofs, grid.constraints(), comm);
-    viscous = std::make_unique<FiniteElementViscousStep>(dofs,
-                                                         grid.constraints(),
-                                                         walls,
-                                                         comm);
+    viscous =
+      std::make_unique<FiniteElementViscousStep>(dofs,
+                                                 grid.constraints(),
+                                                 walls,
+                                                 comm,
+                                                 parameters.viscous_number() >
+                                                   multigrid_viscous_number);
     if (!carried)
       {
         viscosity.reinit(owned, comm);

@@ -46,9 +46,11 @@ namespace Capsule
     DoFTools::make_sparsity_pattern(dofs, pattern, constraints, false);
     SparsityTools::distribute_sparsity_pattern(pattern, owned, comm, relevant);
     stiffness.reinit(owned, owned, pattern, comm);
+    // B_d copy K's layout: a reinit from the pattern would build the
+    // Epetra graph again (0.25 s each at 3.3e5 DoFs on two ranks).
     if (weak_derivatives)
       for (auto &b : weak_derivative)
-        b.reinit(owned, owned, pattern, comm);
+        b.reinit(stiffness);
     lumped_mass.reinit(owned, comm);
 
     const QGauss<3>                   quadrature(2);

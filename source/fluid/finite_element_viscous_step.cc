@@ -47,9 +47,11 @@ namespace Capsule
     const DoFHandler<3>                &dofs,
     const AffineConstraints<double>    &constraints,
     const std::set<types::boundary_id> &walls,
-    const MPI_Comm                      comm)
+    const MPI_Comm                      comm,
+    const bool                          multigrid)
     : dofs(dofs)
     , constraints(constraints)
+    , multigrid(multigrid)
   {
     const IndexSet &owned = dofs.locally_owned_dofs();
     IndexSet        relevant;
@@ -68,10 +70,15 @@ namespace Capsule
     DynamicSparsityPattern pattern(relevant);
     DoFTools::make_sparsity_pattern(dofs, pattern, constraints, false);
     SparsityTools::distribute_sparsity_pattern(pattern, owned, comm, relevant);
+    // One Epetra graph, built once: the other matrices copy its layout
+    // (a reinit from the pattern builds it again, 0.25 s per matrix at
+    // 3.3e5 DoFs on two ranks).
+    stiffness[0].reinit(owned, owned, pattern, comm);
     for (unsigned int c = 0; c < 3; ++c)
       {
-        stiffness[c].reinit(owned, owned, pattern, comm);
-        reduced[c].reinit(owned, owned, pattern, comm);
+        if (c > 0)
+          stiffness[c].reinit(stiffness[0]);
+        reduced[c].reinit(stiffness[0]);
       }
     residual.reinit(owned, comm);
     for (auto &c : change)
@@ -98,7 +105,8 @@ namespace Capsule
         reduced[c]   = 0;
       }
     add_cells(1. / dt, false);
-    assembled_mu = mu;
+    assembled_mu      = mu;
+    multigrid_current = multigrid;
   }
 
 
@@ -118,16 +126,22 @@ namespace Capsule
         change_of_mu[dof] = 0.;
     change_of_mu.compress(VectorOperation::insert);
     mu_ghosted = change_of_mu;
-    add_cells(0., true);
+    // ML's finest smoother reads the changed matrix, its Chebyshev bounds
+    // and coarse levels are the old one's: with mu doubled in a ball CG
+    // stalled (FiniteElementViscousStepTest). Jacobi until the next
+    // assemble().
+    if (Utilities::MPI::sum(add_cells(0., true), dofs.get_communicator()) > 0)
+      multigrid_current = false;
     assembled_mu.add(1., change_of_mu);
   }
 
 
 
-  void
+  unsigned int
   FiniteElementViscousStep::add_cells(const double mass_scale,
                                       const bool   changed_only)
   {
+    unsigned int       added     = 0;
     FEValues<3>       &fe_values = scratch->fe_values;
     const unsigned int n         = fe_values.dofs_per_cell;
     const unsigned int n_q       = fe_values.n_quadrature_points;
@@ -145,6 +159,7 @@ namespace Capsule
                 return mu_ghosted[i] == 0.;
               }))
             continue;
+          ++added;
           fe_values.reinit(cell);
           if (mass_scale != 0.)
             fe_values.get_function_values(rho_ghosted, rho_q);
@@ -191,7 +206,17 @@ namespace Capsule
         stiffness[c].compress(VectorOperation::add);
         reduced[c].compress(VectorOperation::add);
         jacobi[c].initialize(reduced[c]);
+        if (multigrid && !changed_only)
+          {
+            TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+            amg_data.elliptic              = true;
+            amg_data.higher_order_elements = false;
+            amg_data.smoother_sweeps       = 1;
+            amg_data.aggregation_threshold = 0.02;
+            amg[c].initialize(reduced[c], amg_data);
+          }
       }
+    return added;
   }
 
 
@@ -210,10 +235,12 @@ namespace Capsule
     wall_constraints.set_zero(du);
     SolverControl    control(1000, tolerance * residual.l2_norm());
     SolverCG<Vector> cg(control);
-    if (residual.l2_norm() > 0)
-      cg.solve(reduced[c], du, residual, jacobi[c]);
-    else
+    if (residual.l2_norm() == 0)
       du = 0;
+    else if (multigrid_current)
+      cg.solve(reduced[c], du, residual, amg[c]);
+    else
+      cg.solve(reduced[c], du, residual, jacobi[c]);
     wall_constraints.distribute(du);
     u += du;
     constraints.distribute(u);

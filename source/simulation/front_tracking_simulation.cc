@@ -230,12 +230,15 @@ namespace Capsule
     // Throws with the fluid state of the previous step unchanged.
     const auto report = fluid_solver->step();
     ++n_steps_done;
-    dealii::TimerOutput::Scope scope(timer, "interpolation, advance");
-    if (!coupling.interpolate_velocity())
-      throw FluidSolver::StateLost(
-        "the membrane velocity is not finite (NaN or Inf): "
-        "the run is unstable; try a smaller time step.");
-    coupling.advance(mesh.current_positions, parameters.fluid.time_step);
+    {
+      dealii::TimerOutput::Scope scope(timer, "interpolation, advance");
+      if (!coupling.interpolate_velocity())
+        throw FluidSolver::StateLost(
+          "the membrane velocity is not finite (NaN or Inf): "
+          "the run is unstable; try a smaller time step.");
+      coupling.advance(mesh.current_positions, parameters.fluid.time_step);
+    }
+    // Outside that section: an adaptive fluid times it as "re-mesh".
     fluid_solver->refine(mesh.current_positions);
     record_tracked_node();
     return report;

@@ -121,6 +121,12 @@ namespace Capsule
      * (doc/adaptive.md). */
     static constexpr double viscous_tolerance = 1e-6;
 
+    /** Above this viscous number (nu dt / h^2, finest spacing) the viscous
+     * CG takes ML AMG rather than Jacobi: at 7.4 the two cost the same,
+     * at 29.5 AMG is faster, its set-up per re-mesh included
+     * (doc/adaptive.md). */
+    static constexpr double multigrid_viscous_number = 10.;
+
     /** The fields save() writes: carried_fields(), phi, the three warm
      * starts of the viscous solve. */
     static constexpr unsigned int n_saved = 9;

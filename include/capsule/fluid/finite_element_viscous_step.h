@@ -25,21 +25,28 @@ namespace Capsule
    * values: the solve is for the change u_new - u_old, zero on the walls,
    * with right-hand side -K_c u_old, so no lifting is assembled.
    * Hanging-node and periodicity constraints are condensed.
-   * CG with Jacobi (the operator is mass dominated), started from the
-   * component's previous change: it varies smoothly in time, and the
-   * warm start halves the iterations at viscous numbers of a few.
+   * CG started from the component's previous change: it varies smoothly
+   * in time, and the warm start halves the iterations at viscous numbers
+   * of a few. Preconditioner Jacobi, or ML AMG where the stiffness
+   * dominates the mass (measured, doc/adaptive.md: at nu dt/h^2 = 7.4 the
+   * two cost the same, 29 against 7 iterations; at 29.5 AMG saves 20-35%
+   * of the section, 51 against 8 iterations). The AMG is built per
+   * assemble() (per mesh); after update_viscosity() has changed a matrix
+   * the solves take Jacobi until the next assemble().
    */
   class FiniteElementViscousStep
   {
   public:
     using Vector = dealii::TrilinosWrappers::MPI::Vector;
 
-    /** @p walls: the boundary ids with prescribed velocity. */
+    /** @p walls: the boundary ids with prescribed velocity;
+     * @p multigrid: ML AMG instead of Jacobi. */
     FiniteElementViscousStep(
       const dealii::DoFHandler<3>                &dofs,
       const dealii::AffineConstraints<double>    &constraints,
       const std::set<dealii::types::boundary_id> &walls,
-      MPI_Comm                                    comm);
+      MPI_Comm                                    comm,
+      bool                                        multigrid = false);
 
     ~FiniteElementViscousStep();
 
@@ -77,8 +84,8 @@ namespace Capsule
   private:
     /** Adds the cells' (mass_scale rho) M + K_c(mu) with the ghosted
      * fields; @p changed_only: skips cells whose mu values are all zero
-     * (update_viscosity()'s change). */
-    void
+     * (update_viscosity()'s change). Returns the local cells added. */
+    unsigned int
     add_cells(double mass_scale, bool changed_only);
 
     const dealii::DoFHandler<3>             &dofs;
@@ -87,7 +94,12 @@ namespace Capsule
     dealii::AffineConstraints<double> wall_constraints;
     /** K_c, and (rho/dt) M + K_c with the wall lines. */
     std::array<dealii::TrilinosWrappers::SparseMatrix, 3> stiffness, reduced;
+    const bool                                            multigrid;
+    /** The AMG was built for the present matrices: no update_viscosity()
+     * changed them since assemble(). */
+    bool multigrid_current = false;
     std::array<dealii::TrilinosWrappers::PreconditionJacobi, 3> jacobi;
+    std::array<dealii::TrilinosWrappers::PreconditionAMG, 3>    amg;
     Vector                                                      residual;
     /** The last change of each component, the next solve's start. */
     std::array<Vector, 3> change;
