@@ -191,9 +191,11 @@ TEST(FiniteElementViscousStep, MultigridGivesJacobisResultInFewerIterations)
           EXPECT_LT(u[1].linfty_norm(), 1e-9 * scale)
             << "component " << c << ", update " << update;
           if (update == 0)
-            EXPECT_LT(2 * iterations[1], iterations[0])
-              << "component " << c << ": AMG " << iterations[1] << ", Jacobi "
-              << iterations[0];
+            {
+              EXPECT_LT(2 * iterations[1], iterations[0])
+                << "component " << c << ": AMG " << iterations[1]
+                << ", Jacobi " << iterations[0];
+            }
         }
     }
 }
