@@ -128,8 +128,8 @@ namespace Capsule
     mu_ghosted = change_of_mu;
     // ML's finest smoother reads the changed matrix, its Chebyshev bounds
     // and coarse levels are the old one's: with mu doubled in a ball CG
-    // stalled (FiniteElementViscousStepTest). Jacobi until the next
-    // assemble().
+    // stalled (tests/finite_element_viscous_step_test.cc). Jacobi until
+    // the next assemble().
     if (Utilities::MPI::sum(add_cells(0., true), dofs.get_communicator()) > 0)
       multigrid_current = false;
     assembled_mu.add(1., change_of_mu);
