@@ -86,13 +86,18 @@ namespace Capsule
 
 
   const CapsuleIndicator *
-  FrontTrackingCoupling::indicator()
+  FrontTrackingCoupling::indicator() const
   {
-    if (indicator_function == nullptr)
-      return nullptr;
+    return indicator_function.get();
+  }
+
+
+
+  void
+  FrontTrackingCoupling::compute_indicator()
+  {
     coupling->update(mesh.current_positions, true);
     indicator_function->compute(mesh);
-    return indicator_function.get();
   }
 
 

@@ -1,12 +1,8 @@
 #include <capsule/base/atomic_output_file.h>
 #include <capsule/base/input_error.h>
 #include <capsule/base/stop_request.h>
-#include <capsule/coupling/adaptive_capsule_indicator.h>
 #include <capsule/coupling/kernel.h>
-#include <capsule/coupling/lattice_capsule_indicator.h>
 #include <capsule/coupling/marker_coupling.h>
-#include <capsule/fluid/adaptive_fluid_solver.h>
-#include <capsule/fluid/lattice_fluid_solver.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -158,18 +154,11 @@ namespace Capsule
     , fluid_solver(fluid_around(communicator, parameters, mesh, timer))
     , coupling(parameters, mesh, *fluid_solver)
     , membrane_writer(parameters.output_folder, "membrane")
+    , fluid_output(FluidOutput::create(*fluid_solver,
+                                       coupling.indicator(),
+                                       parameters.output_folder,
+                                       "fluid"))
   {
-    if (const auto *lattice =
-          dynamic_cast<const LatticeFluidSolver *>(fluid_solver.get()))
-      fluid_writer =
-        std::make_unique<FluidWriter>(parameters.output_folder,
-                                      "fluid",
-                                      lattice->layout(),
-                                      lattice->grid().lower_corner(),
-                                      lattice->cell_layout());
-    else
-      adaptive_writer =
-        std::make_unique<AdaptiveWriter>(parameters.output_folder, "fluid");
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     reference_volume = shape.volume;
     reference_area   = shape.area;
@@ -306,34 +295,9 @@ namespace Capsule
   {
     if (parameters.front_tracking.fluid_output_interval <= 0.)
       return;
-    // Collective (the indicator's solve); it exists with fluid output, of
-    // the fluid's kind (NodeCoupling::make_indicator()).
-    const CapsuleIndicator *indicator = coupling.indicator();
-    if (adaptive_writer != nullptr)
-      {
-        // Collective: every rank writes its part.
-        const auto &adaptive =
-          dynamic_cast<const AdaptiveFluidSolver &>(*fluid_solver);
-        adaptive_writer->write(
-          adaptive.stepper(),
-          adaptive.grid(),
-          &dynamic_cast<const AdaptiveCapsuleIndicator &>(*indicator).values());
-        return;
-      }
-    if (root)
-      {
-        const auto fields =
-          dynamic_cast<const LatticeFluidSolver &>(*fluid_solver)
-            .output_fields();
-        fluid_writer->write(
-          fluid_solver->time(),
-          fields.velocity,
-          fields.pressure,
-          fields.viscosity,
-          dynamic_cast<const LatticeCapsuleIndicator &>(*indicator).values(),
-          fields.cell_pressure,
-          fields.cell_divergence);
-      }
+    // The indicator exists with fluid output (FrontTrackingCoupling).
+    coupling.compute_indicator();
+    fluid_output->write();
   }
 
 
@@ -356,10 +320,7 @@ namespace Capsule
     coupling.save(checkpoint);
     tank_treading.save(checkpoint);
     membrane_writer.save(checkpoint);
-    if (fluid_writer)
-      fluid_writer->save(checkpoint);
-    else
-      adaptive_writer->save(checkpoint);
+    fluid_output->save(checkpoint);
   }
 
 
@@ -445,14 +406,9 @@ namespace Capsule
     fluid_solver->load(checkpoint);
     coupling.load(checkpoint);
     tank_treading.load(checkpoint);
-    if (adaptive_writer)
-      adaptive_writer->load(checkpoint, fluid_solver->get_communicator());
+    fluid_output->load(checkpoint);
     if (root)
-      {
-        membrane_writer.load(checkpoint);
-        if (fluid_writer)
-          fluid_writer->load(checkpoint);
-      }
+      membrane_writer.load(checkpoint);
     const std::size_t n_steps_planned =
       static_cast<std::size_t>(std::ceil(parameters.fluid.end_time / dt)) + 2;
     tank_treading.reserve(n_steps_planned);

@@ -72,12 +72,17 @@ namespace Capsule
     void
     advance(Eigen::Matrix3Xd &positions, double time_step);
 
-    /** The indicator function of the current positions on the fluid's
-     * points (collective: its Poisson solve), for output: the
-     * CapsuleIndicator of the fluid's kind; null without material
-     * contrast and fluid output. */
+    /** The indicator function on the fluid's points, the CapsuleIndicator
+     * of the fluid's kind; null without material contrast and fluid
+     * output. Its values are those of the last update_material() or
+     * compute_indicator(). */
     const CapsuleIndicator *
-    indicator();
+    indicator() const;
+
+    /** The indicator of the current positions, for output (collective:
+     * its Poisson solve); there must be one (indicator()). */
+    void
+    compute_indicator();
 
     const ElasticForce &
     elastic_force() const;

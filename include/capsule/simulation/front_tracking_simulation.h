@@ -5,9 +5,8 @@
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/shell_mesh.h>
-#include <capsule/simulation/adaptive_writer.h>
 #include <capsule/simulation/capsule_series.h>
-#include <capsule/simulation/fluid_writer.h>
+#include <capsule/simulation/fluid_output.h>
 #include <capsule/simulation/front_tracking_coupling.h>
 #include <capsule/simulation/membrane_writer.h>
 #include <capsule/simulation/run_parameters.h>
@@ -155,9 +154,8 @@ namespace Capsule
     FrontTrackingCoupling        coupling;
     TankTreadingTracker          tank_treading;
     MembraneWriter               membrane_writer;
-    /** The fluid's output: XDMF on a lattice, PVTU on an adaptive mesh. */
-    std::unique_ptr<FluidWriter>            fluid_writer;
-    std::unique_ptr<AdaptiveWriter>         adaptive_writer;
+    /** XDMF on a lattice, PVTU on an adaptive mesh. */
+    std::unique_ptr<FluidOutput>            fluid_output;
     unsigned int                            n_steps_done = 0;
     double                                  reference_volume, reference_area;
     unsigned int                            tracked_node;
