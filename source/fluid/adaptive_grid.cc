@@ -535,10 +535,17 @@ namespace Capsule
     const std::vector<unsigned int> cells =
       Utilities::MPI::all_gather(communicator,
                                  tria->n_locally_owned_active_cells());
+    // The owned DoFs too: the matrices' rows, which the solves' work
+    // follows (the interface DoFs go to one side).
+    const std::vector<types::global_dof_index> owned_dofs =
+      Utilities::MPI::all_gather(communicator, dofs->n_locally_owned_dofs());
     std::ostringstream out;
     out << "cells per rank:";
     for (unsigned int r = 0; r < cells.size(); ++r)
       out << (r == 0 ? " " : ", ") << cells[r];
+    out << "; DoFs per rank:";
+    for (unsigned int r = 0; r < owned_dofs.size(); ++r)
+      out << (r == 0 ? " " : ", ") << owned_dofs[r];
     return out.str();
   }
 } // namespace Capsule

@@ -190,6 +190,7 @@ namespace Capsule
         }
     acceleration.reinit(owned, comm);
     divergence_rhs.reinit(owned, comm);
+    distributor.reinit(grid.constraints(), acceleration);
   }
 
 
@@ -279,7 +280,7 @@ namespace Capsule
         rhs[c].scale(pressure_operators->inverse_lumped_mass());
         acceleration.add(1., rhs[c]);
         add_off_walls(dt / density, acceleration, velocity[c]);
-        grid.constraints().distribute(velocity[c]);
+        distributor.distribute(velocity[c]);
       }
   }
 
@@ -432,7 +433,7 @@ namespace Capsule
       {
         pressure_operators->gradient(d, phi, acceleration);
         add_off_walls(-dt / density, acceleration, velocity[d]);
-        grid.constraints().distribute(velocity[d]);
+        distributor.distribute(velocity[d]);
       }
     pressure.add(1., phi);
     current_time += parameters.time_step;

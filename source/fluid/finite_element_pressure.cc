@@ -52,6 +52,8 @@ namespace Capsule
       for (auto &b : weak_derivative)
         b.reinit(stiffness);
     lumped_mass.reinit(owned, comm);
+    distributor.reinit(constraints, lumped_mass);
+    pinned_distributor.reinit(pinned_constraints, lumped_mass);
 
     const QGauss<3>                   quadrature(2);
     FEValues<3>                       fe_values(dofs.get_fe(),
@@ -166,7 +168,7 @@ namespace Capsule
       }
     else
       cg.solve(stiffness, phi, b, amg);
-    pinned_constraints.distribute(phi);
+    pinned_distributor.distribute(phi);
     phi.add(-(phi * lumped_mass) / lumped_mass.l1_norm());
     return {control.last_step(), control.last_value()};
   }
@@ -203,7 +205,7 @@ namespace Capsule
             correction[dof] = 0;
         correction.compress(VectorOperation::insert);
         u[d].add(-dt / density, correction);
-        constraints.distribute(u[d]);
+        distributor.distribute(u[d]);
       }
     return report;
   }

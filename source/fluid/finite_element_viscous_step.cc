@@ -81,6 +81,8 @@ namespace Capsule
         reduced[c].reinit(stiffness[0]);
       }
     residual.reinit(owned, comm);
+    wall_distributor.reinit(wall_constraints, residual);
+    distributor.reinit(constraints, residual);
     for (auto &c : change)
       c.reinit(owned, comm);
     rho_ghosted.reinit(owned, relevant, comm);
@@ -241,9 +243,9 @@ namespace Capsule
       cg.solve(reduced[c], du, residual, amg[c]);
     else
       cg.solve(reduced[c], du, residual, jacobi[c]);
-    wall_constraints.distribute(du);
+    wall_distributor.distribute(du);
     u += du;
-    constraints.distribute(u);
+    distributor.distribute(u);
     return control.last_step();
   }
 

@@ -2,6 +2,7 @@
 #define capsule_fluid_adaptive_stepper_h
 
 #include <capsule/fluid/adaptive_grid.h>
+#include <capsule/fluid/constraint_distributor.h>
 #include <capsule/fluid/fluid_parameters.h>
 #include <capsule/fluid/pressure_projection.h>
 
@@ -170,6 +171,8 @@ namespace Capsule
     Vector viscosity, ghosted_viscosity;
     /** The grid's constraints with the wall DoFs fixed. */
     dealii::AffineConstraints<double> predictor_constraints;
+    /** distribute() of the grid's constraints. */
+    ConstraintDistributor distributor;
     std::unique_ptr<Scratch>          scratch;
   };
 } // namespace Capsule

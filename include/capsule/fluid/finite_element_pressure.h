@@ -1,6 +1,7 @@
 #ifndef capsule_fluid_finite_element_pressure_h
 #define capsule_fluid_finite_element_pressure_h
 
+#include <capsule/fluid/constraint_distributor.h>
 #include <capsule/fluid/pressure_projection.h>
 
 #include <deal.II/base/index_set.h>
@@ -83,6 +84,8 @@ namespace Capsule
   private:
     const dealii::AffineConstraints<double>              &constraints;
     dealii::AffineConstraints<double>                     pinned_constraints;
+    /** distribute() of constraints and of pinned_constraints. */
+    ConstraintDistributor distributor, pinned_distributor;
     dealii::TrilinosWrappers::SparseMatrix                stiffness;
     std::array<dealii::TrilinosWrappers::SparseMatrix, 3> weak_derivative;
     dealii::TrilinosWrappers::PreconditionAMG             amg;

@@ -1,6 +1,8 @@
 #ifndef capsule_fluid_finite_element_viscous_step_h
 #define capsule_fluid_finite_element_viscous_step_h
 
+#include <capsule/fluid/constraint_distributor.h>
+
 #include <deal.II/base/index_set.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
@@ -92,6 +94,8 @@ namespace Capsule
     const dealii::AffineConstraints<double> &constraints;
     /** constraints plus homogeneous lines on the wall DoFs. */
     dealii::AffineConstraints<double> wall_constraints;
+    /** distribute() of wall_constraints and of constraints. */
+    ConstraintDistributor wall_distributor, distributor;
     /** K_c, and (rho/dt) M + K_c with the wall lines. */
     std::array<dealii::TrilinosWrappers::SparseMatrix, 3> stiffness, reduced;
     const bool                                            multigrid;
