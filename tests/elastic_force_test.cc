@@ -1,6 +1,6 @@
 // Nodal forces of the constant-strain triangles: exact energy gradient,
-// balance, frame invariance, closed-form single-triangle tensions, and the
-// Laplace pressure of an inflated sphere.
+// balance, frame invariance, closed-form single-triangle tensions, the
+// Laplace pressure of an inflated sphere, and the force-area conventions.
 #include <capsule/membrane/drop_law.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/neo_hookean_law.h>
@@ -226,4 +226,54 @@ TEST(ElasticForce, InflatedSphereCarriesLaplacePressure)
   EXPECT_LT(max_regular[1], 0.01) << "level 4";
   EXPECT_GT(rms[0] / rms[1], 1.8);
   EXPECT_GT(rms[1] / rms[2], 1.8);
+}
+
+
+
+TEST(ElasticForce, InflatedNeoHookeanSphereAtLargeStretch)
+{
+  // The exact pressure of a spherical NH membrane at uniform stretch
+  // lambda: dp = 2 G_s (1 - lambda^-6) / (lambda R) (Laplace with eq. 5).
+  // The discrete pressure is the virtual work of a uniform dilation,
+  // p_h = -sum_i F_i . x_i / (3 V_h); on the scaled icosphere every
+  // triangle has the stretch lambda, so p_h / dp = A_h / (3 V_h) R, which
+  // tends to 1 at second order in the edge length, whatever lambda
+  // (measured: 3.9e-3, 9.7e-4, 2.4e-4 at levels 3-5 for every lambda here:
+  // the force is exact for a uniform stretch, the error is the polyhedron's
+  // area-to-volume ratio). ForceArea::current (dW/dx times the current area) carries
+  // lambda^2 times that pressure: the stiffer membrane of the codes that
+  // use it (doc/validation.md).
+  const double        R = 1., G_s = 1.;
+  const NeoHookeanLaw law(G_s);
+  for (const double lambda : {1.1, 1.5, 2.0})
+    {
+      const double exact =
+        2. * G_s * (1. - std::pow(lambda, -6.)) / (lambda * R);
+      std::vector<double> error;
+      for (const unsigned int level : {3u, 4u, 5u})
+        {
+          const ShellMesh        mesh = ShellMeshFactory::icosphere(level, R);
+          const Eigen::Matrix3Xd x    = lambda * mesh.reference_positions();
+          double                 volume = 0;
+          for (const auto &tri : mesh.triangles())
+            volume += x.col(tri[0]).dot(x.col(tri[1]).cross(x.col(tri[2]))) /
+                      6.;
+          Eigen::Matrix3Xd f, f_current;
+          ElasticForce(mesh, law).compute(x, f);
+          ElasticForce(mesh, law, ForceArea::current).compute(x, f_current);
+          double work = 0, work_current = 0;
+          for (unsigned int i = 0; i < mesh.n_nodes(); ++i)
+            {
+              work += f.col(i).dot(x.col(i));
+              work_current += f_current.col(i).dot(x.col(i));
+            }
+          const double p_h = -work / (3. * volume);
+          error.push_back(std::abs(p_h / exact - 1.));
+          EXPECT_NEAR(work_current / work, lambda * lambda, 1e-12)
+            << "lambda " << lambda << ", level " << level;
+        }
+      EXPECT_LT(error[2], 3e-4) << "lambda " << lambda;
+      EXPECT_GT(error[0] / error[1], 3.5) << "lambda " << lambda;
+      EXPECT_GT(error[1] / error[2], 3.5) << "lambda " << lambda;
+    }
 }

@@ -6,9 +6,12 @@
 
 namespace Capsule
 {
-  ElasticForce::ElasticForce(const ShellMesh &mesh, const ConstitutiveLaw &law)
+  ElasticForce::ElasticForce(const ShellMesh       &mesh,
+                             const ConstitutiveLaw &law,
+                             const ForceArea        force_area)
     : mesh(mesh)
     , law(law)
+    , current_area(force_area == ForceArea::current)
     , reference(mesh.n_triangles())
   {
     const Eigen::Matrix3Xd &X = mesh.reference_positions();
@@ -89,7 +92,10 @@ namespace Capsule
         const Eigen::Matrix2d S =
           (w[0] / k.lambda_1) * k.v_1 * k.v_1.transpose() +
           (w[1] / k.lambda_2) * k.v_2 * k.v_2.transpose();
-        const Eigen::Matrix<double, 3, 2> P   = reference[e].area * (k.F * S);
+        const double area = current_area ?
+                              reference[e].area * k.lambda_1 * k.lambda_2 :
+                              reference[e].area;
+        const Eigen::Matrix<double, 3, 2> P   = area * (k.F * S);
         const Eigen::Vector3d             f_1 = -P * reference[e].grad_1;
         const Eigen::Vector3d             f_2 = -P * reference[e].grad_2;
         const auto                       &tri = mesh.triangles()[e];

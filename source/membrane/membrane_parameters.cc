@@ -74,6 +74,16 @@ namespace Capsule
                       "law (e.g. the Laplace-law check). 'Radius' and 'Mesh "
                       "file' give the initial shape.",
                       Double(1., 2.));
+    prm.add_parameter(
+      "Force area",
+      force_area,
+      "Which element area weighs the nodal force: 'reference' (the default: "
+      "the exact gradient of the energy sum_e A_e^0 W, W per unit reference "
+      "area as the laws define it) or 'current' (that force times each "
+      "triangle's area ratio lambda_1 lambda_2: the convention of front-"
+      "tracking codes that weigh dW/dx by the current element area, e.g. "
+      "Huet & Wachs 2023; a membrane stiffer by that ratio, for comparisons "
+      "with them only; doc/validation.md).");
     prm.leave_subsection();
   }
 

@@ -10,7 +10,7 @@ namespace Capsule
     : parameters(parameters)
     , mesh(mesh)
     , constitutive_law(ConstitutiveLaw::create(parameters.membrane))
-    , elastic(mesh, *constitutive_law)
+    , elastic(mesh, *constitutive_law, parameters.membrane.force_area)
     , material(parameters.fluid.viscosity,
                parameters.fluid.density(),
                parameters.front_tracking.viscosity_ratio,

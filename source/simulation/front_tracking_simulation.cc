@@ -604,6 +604,23 @@ namespace Capsule
       summary << "not available (the tracked node has not made half a turn "
                  "about the centre; run longer)\n";
     const unsigned int segment_steps = n_steps_done - earlier_steps;
+    // The membrane's sampling against the grid: spreading leaves gaps where
+    // an edge is longer than about h, and stretched tips get there first.
+    const std::array<double, 3> h = parameters.fluid.spacing();
+    const double h_min = std::min({h[0], h[1], h[2]});
+    double       longest = 0, total = 0;
+    for (const auto &tri : mesh.triangles())
+      for (unsigned int e = 0; e < 3; ++e)
+        {
+          const double length = (mesh.current_positions.col(tri[e]) -
+                                 mesh.current_positions.col(tri[(e + 1) % 3]))
+                                  .norm();
+          longest = std::max(longest, length);
+          total += length;
+        }
+    summary << "membrane edges / h     largest " << longest / h_min
+            << ", mean " << total / (3. * mesh.n_triangles()) / h_min
+            << "   (final shape, h the finest spacing " << h_min << ")\n";
     summary << "volume drift V/V0 - 1  " << series.back().volume_ratio - 1.
             << "\ngrid                   " << parameters.fluid.grid_arrangement
             << ", max |div u| " << fluid_solver->max_divergence()

@@ -2,6 +2,7 @@
 #define capsule_membrane_elastic_force_h
 
 #include <capsule/membrane/constitutive_law.h>
+#include <capsule/membrane/membrane_parameters.h>
 #include <capsule/membrane/shell_mesh.h>
 
 #include <Eigen/Core>
@@ -18,7 +19,9 @@ namespace Capsule
    * force is F_a = -A_e^0 dW/dx_a, the exact gradient of the discrete energy
    * sum_e A_e^0 W(lambda_1, lambda_2). This equals the edge-traction sum of
    * eq. 14 for flat elements, and makes energy, forces and tensions
-   * consistent by construction.
+   * consistent by construction. With ForceArea::current the force of each
+   * triangle is scaled by its area ratio J (the convention of some
+   * front-tracking codes, for comparison with them): no longer a gradient.
    *
    * The reference geometry (area and shape-function gradients per triangle)
    * is computed once; compute() allocates nothing.
@@ -39,7 +42,9 @@ namespace Capsule
     };
 
     /** Keeps references to @p mesh and @p law; both must outlive this. */
-    ElasticForce(const ShellMesh &mesh, const ConstitutiveLaw &law);
+    ElasticForce(const ShellMesh       &mesh,
+                 const ConstitutiveLaw &law,
+                 ForceArea              force_area = ForceArea::reference);
 
     /**
      * Writes the nodal forces for @p positions (3 x n_nodes) into @p forces
@@ -81,6 +86,7 @@ namespace Capsule
 
     const ShellMesh               &mesh;
     const ConstitutiveLaw         &law;
+    const bool                     current_area;
     std::vector<ReferenceTriangle> reference;
   };
 } // namespace Capsule

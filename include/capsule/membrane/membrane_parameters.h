@@ -44,6 +44,21 @@ namespace Capsule
     return names;
   }
 
+  /** 'Force area': which element area weighs the nodal force. */
+  enum class ForceArea
+  {
+    reference,
+    current
+  };
+
+  inline const OptionNames<ForceArea> &
+  option_names(ForceArea)
+  {
+    static const OptionNames<ForceArea> names = {
+      {ForceArea::reference, "reference"}, {ForceArea::current, "current"}};
+    return names;
+  }
+
   /**
    * Parameters of subsection "Membrane": the shell mesh and its
    * constitutive law. Units are those of the paper: lengths in units of the
@@ -84,6 +99,13 @@ namespace Capsule
     /** Isotropic stretch of the initial shape against the stress-free
      * reference (1: unstressed; > 1: an inflated, prestressed capsule). */
     double prestretch = 1.0;
+    /** reference: the nodal force is the energy gradient (the law's W is per
+     * unit reference area); current: that gradient times each triangle's
+     * area ratio J = lambda_1 lambda_2, the convention of front-tracking
+     * codes that weigh it by the current element area. The second exists
+     * only to compare with such codes on their own terms
+     * (doc/validation.md). */
+    Option<ForceArea> force_area = ForceArea::reference;
 
     /** The modulus G_s, or the surface tension sigma for the drop law. */
     double
