@@ -2,7 +2,7 @@
 #define capsule_membrane_elastic_force_h
 
 #include <capsule/membrane/constitutive_law.h>
-#include <capsule/membrane/membrane_parameters.h>
+#include <capsule/membrane/force_area.h>
 #include <capsule/membrane/shell_mesh.h>
 
 #include <Eigen/Core>

@@ -2,6 +2,7 @@
 #define capsule_membrane_membrane_parameters_h
 
 #include <capsule/base/option.h>
+#include <capsule/membrane/force_area.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -41,21 +42,6 @@ namespace Capsule
                                                 "neo-hookean"},
                                                {LawType::skalak, "skalak"},
                                                {LawType::drop, "drop"}};
-    return names;
-  }
-
-  /** 'Force area': which element area weighs the nodal force. */
-  enum class ForceArea
-  {
-    reference,
-    current
-  };
-
-  inline const OptionNames<ForceArea> &
-  option_names(ForceArea)
-  {
-    static const OptionNames<ForceArea> names = {
-      {ForceArea::reference, "reference"}, {ForceArea::current, "current"}};
     return names;
   }
 
@@ -99,12 +85,7 @@ namespace Capsule
     /** Isotropic stretch of the initial shape against the stress-free
      * reference (1: unstressed; > 1: an inflated, prestressed capsule). */
     double prestretch = 1.0;
-    /** reference: the nodal force is the energy gradient (the law's W is per
-     * unit reference area); current: that gradient times each triangle's
-     * area ratio J = lambda_1 lambda_2, the convention of front-tracking
-     * codes that weigh it by the current element area. The second exists
-     * only to compare with such codes on their own terms
-     * (doc/validation.md). */
+    /** Which area weighs the nodal force (ForceArea). */
     Option<ForceArea> force_area = ForceArea::reference;
 
     /** The modulus G_s, or the surface tension sigma for the drop law. */
