@@ -604,8 +604,8 @@ namespace Capsule
       summary << "not available (the tracked node has not made half a turn "
                  "about the centre; run longer)\n";
     const unsigned int segment_steps = n_steps_done - earlier_steps;
-    // The membrane's sampling against the grid: spreading leaves gaps where
-    // an edge is longer than about h, and stretched tips get there first.
+    // The membrane's sampling against the grid: kernel coupling usually asks
+    // for edges below about h, and stretched tips exceed it first.
     const std::array<double, 3> h = parameters.fluid.spacing();
     const double h_min = std::min({h[0], h[1], h[2]});
     double       longest = 0, total = 0;
