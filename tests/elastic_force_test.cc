@@ -240,9 +240,9 @@ TEST(ElasticForce, InflatedNeoHookeanSphereAtLargeStretch)
   // tends to 1 at second order in the edge length, whatever lambda
   // (measured: 3.9e-3, 9.7e-4, 2.4e-4 at levels 3-5 for every lambda here:
   // the force is exact for a uniform stretch, the error is the polyhedron's
-  // area-to-volume ratio). ForceArea::current (dW/dx times the current area) carries
-  // lambda^2 times that pressure: the stiffer membrane of the codes that
-  // use it (doc/validation.md).
+  // area-to-volume ratio). ForceArea::current (dW/dx times the current
+  // area) carries lambda^2 times that pressure: the stiffer membrane of the
+  // codes that use it (doc/validation.md).
   const double        R = 1., G_s = 1.;
   const NeoHookeanLaw law(G_s);
   for (const double lambda : {1.1, 1.5, 2.0})
@@ -252,12 +252,12 @@ TEST(ElasticForce, InflatedNeoHookeanSphereAtLargeStretch)
       std::vector<double> error;
       for (const unsigned int level : {3u, 4u, 5u})
         {
-          const ShellMesh        mesh = ShellMeshFactory::icosphere(level, R);
-          const Eigen::Matrix3Xd x    = lambda * mesh.reference_positions();
+          const ShellMesh        mesh   = ShellMeshFactory::icosphere(level, R);
+          const Eigen::Matrix3Xd x      = lambda * mesh.reference_positions();
           double                 volume = 0;
           for (const auto &tri : mesh.triangles())
-            volume += x.col(tri[0]).dot(x.col(tri[1]).cross(x.col(tri[2]))) /
-                      6.;
+            volume +=
+              x.col(tri[0]).dot(x.col(tri[1]).cross(x.col(tri[2]))) / 6.;
           Eigen::Matrix3Xd f, f_current;
           ElasticForce(mesh, law).compute(x, f);
           ElasticForce(mesh, law, ForceArea::current).compute(x, f_current);

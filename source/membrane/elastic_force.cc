@@ -92,13 +92,12 @@ namespace Capsule
         const Eigen::Matrix2d S =
           (w[0] / k.lambda_1) * k.v_1 * k.v_1.transpose() +
           (w[1] / k.lambda_2) * k.v_2 * k.v_2.transpose();
-        const double area = current_area ?
-                              reference[e].area * k.lambda_1 * k.lambda_2 :
-                              reference[e].area;
-        const Eigen::Matrix<double, 3, 2> P   = area * (k.F * S);
-        const Eigen::Vector3d             f_1 = -P * reference[e].grad_1;
-        const Eigen::Vector3d             f_2 = -P * reference[e].grad_2;
-        const auto                       &tri = mesh.triangles()[e];
+        const double area_ratio = current_area ? k.lambda_1 * k.lambda_2 : 1.;
+        const Eigen::Matrix<double, 3, 2> P =
+          area_ratio * reference[e].area * (k.F * S);
+        const Eigen::Vector3d f_1 = -P * reference[e].grad_1;
+        const Eigen::Vector3d f_2 = -P * reference[e].grad_2;
+        const auto           &tri = mesh.triangles()[e];
         forces.col(tri[0]) -= f_1 + f_2;
         forces.col(tri[1]) += f_1;
         forces.col(tri[2]) += f_2;

@@ -606,9 +606,9 @@ namespace Capsule
     const unsigned int segment_steps = n_steps_done - earlier_steps;
     // The membrane's sampling against the grid: kernel coupling usually asks
     // for edges below about h, and stretched tips exceed it first.
-    const std::array<double, 3> h = parameters.fluid.spacing();
-    const double h_min = std::min({h[0], h[1], h[2]});
-    double       longest = 0, total = 0;
+    const std::array<double, 3> h       = parameters.fluid.spacing();
+    const double                h_min   = std::min({h[0], h[1], h[2]});
+    double                      longest = 0, total = 0;
     for (const auto &tri : mesh.triangles())
       for (unsigned int e = 0; e < 3; ++e)
         {
@@ -618,8 +618,8 @@ namespace Capsule
           longest = std::max(longest, length);
           total += length;
         }
-    summary << "membrane edges / h     largest " << longest / h_min
-            << ", mean " << total / (3. * mesh.n_triangles()) / h_min
+    summary << "membrane edges / h     largest " << longest / h_min << ", mean "
+            << total / (3. * mesh.n_triangles()) / h_min
             << "   (final shape, h the finest spacing " << h_min << ")\n";
     summary << "volume drift V/V0 - 1  " << series.back().volume_ratio - 1.
             << "\ngrid                   " << parameters.fluid.grid_arrangement
