@@ -32,6 +32,9 @@ if(CCACHE_PROGRAM)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The band LU of the Stokes mode systems (zgbtrf/zgbtrs); Debian's
+# libdeal.ii-dev brings liblapack-dev.
+find_package(LAPACK REQUIRED)
 find_path(FFTW3_INCLUDE_DIR fftw3.h)
 find_library(FFTW3_LIBRARY fftw3)
 if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY)
@@ -52,7 +55,7 @@ file(GLOB_RECURSE CAPSULE_SOURCES CONFIGURE_DEPENDS
 add_library(capsuleft ${CAPSULE_SOURCES})
 target_include_directories(capsuleft PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(capsuleft PUBLIC ${FFTW3_INCLUDE_DIR})
-target_link_libraries(capsuleft Eigen3::Eigen ${FFTW3_LIBRARY})
+target_link_libraries(capsuleft Eigen3::Eigen ${FFTW3_LIBRARY} ${LAPACK_LIBRARIES})
 deal_ii_setup_target(capsuleft)
 
 add_subdirectory(benchmarks)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make ccache pkg-config
   libdeal.ii-dev      # deal.II 9.4 with Trilinos, p4est, PETSc, MPI, HDF5
-  libeigen3-dev libgtest-dev libhdf5-dev libfftw3-dev
+  libeigen3-dev libgtest-dev libhdf5-dev libfftw3-dev liblapack-dev
   openmpi-bin
   procps              # pkill in the kill-and-resume test
   python3 python3-matplotlib python3-numpy

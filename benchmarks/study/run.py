@@ -3,7 +3,7 @@
 
 A study file (*.runs) has one run per line: a name, then entries that
 override benchmarks/study/base.prm, as 'Subsection/Entry = value' separated
-by ';'. Blank lines and lines starting with '#' are skipped. Each finished
+by ';' ('/Entry = value' for a top-level entry). Blank lines and lines starting with '#' are skipped. Each finished
 run leaves NAME.summary (its overrides and summary.txt) and NAME.csv
 (capsule.csv) in the store folder; a run whose summary exists is skipped
 unless --force. Usage:
@@ -47,6 +47,12 @@ def parameter_file(overrides, folder):
     text = text.replace("set Problem", f"set Output folder = {folder}\nset Problem", 1)
     for key, value in overrides:
         section, entry = key.rsplit("/", 1)
+        if not section:
+            line = re.compile(rf"^(set {re.escape(entry)}\s*=).*$", re.M)
+            if not line.search(text):
+                sys.exit(f"base.prm has no top-level entry '{entry}'")
+            text = line.sub(lambda m: f"{m.group(1)} {value}", text)
+            continue
         block = re.search(rf"subsection {re.escape(section)}\n(.*?)\nend",
                           text, re.S)
         if block is None:

@@ -57,11 +57,24 @@ namespace Capsule
                       "Force per unit volume on the fluid, in mu_c gamma_dot "
                       "/ R units.",
                       Patterns::List(Patterns::Double(), 3, 3));
+    prm.add_parameter("Flow regime",
+                      flow_regime,
+                      "Navier-Stokes: the paper's projection method at "
+                      "'Reynolds number', advancing the fluid by one time "
+                      "step per step. Stokes: no inertia; every step solves "
+                      "the steady Stokes equations for the current membrane "
+                      "force, directly (FFT in x and z, a banded solve in y "
+                      "per mode: StaggeredStokesSolver), so there is no "
+                      "Reynolds number, no convective limit and no lag of "
+                      "the velocity behind the force; the time step only "
+                      "serves the membrane. Stokes needs 'Grid arrangement = "
+                      "staggered', walls in y with x and z periodic (simple "
+                      "shear or channel) and 'Viscosity ratio = 1'.");
     prm.add_parameter("Reynolds number",
                       reynolds_number,
                       "Re = rho R^2 gamma_dot / mu_c; the density follows "
                       "from it. The paper uses 0.1 to approximate Stokes "
-                      "flow.",
+                      "flow. Not used with 'Flow regime = Stokes'.",
                       Patterns::Double(0.));
     prm.add_parameter("Viscosity",
                       viscosity,
@@ -192,7 +205,13 @@ namespace Capsule
     };
     for (const double l : extent)
       positive("Box extent", l);
-    positive("Reynolds number", reynolds_number);
+    if (!stokes() && !(reynolds_number > 0))
+      throw InputError(ParameterReader::entry_error(
+        "Fluid",
+        "Reynolds number",
+        "must be positive with 'Flow regime = Navier-Stokes', not " +
+          std::to_string(reynolds_number) +
+          "; for flow without inertia set 'Flow regime = Stokes'."));
     positive("Viscosity", viscosity);
     positive("Time step", time_step);
     positive("End time", end_time);
@@ -216,6 +235,23 @@ namespace Capsule
       {
         wall_needed(0, "planar extension prescribes u on the x faces");
         wall_needed(1, "planar extension prescribes u on the y faces");
+      }
+    if (stokes())
+      {
+        if (grid_arrangement != GridArrangement::staggered)
+          throw InputError(ParameterReader::entry_error(
+            "Fluid",
+            "Flow regime",
+            "is 'Stokes', which is solved on 'Grid arrangement = "
+            "staggered', not '" +
+              grid_arrangement.name() + "'."));
+        if (!p[0] || p[1] || !p[2])
+          throw InputError(ParameterReader::entry_error(
+            "Fluid",
+            "Flow regime",
+            "is 'Stokes', whose direct solve needs x and z periodic and "
+            "walls in y ('Imposed flow = simple shear' or 'channel', "
+            "'Periodic directions = auto' or 'x, z')."));
       }
     if (pressure_solver == PressureSolver::finite_difference_fft && !p[2] &&
         grid_arrangement == GridArrangement::collocated)

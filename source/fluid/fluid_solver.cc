@@ -65,6 +65,8 @@ namespace Capsule
   const FluidParameters &
   FluidSolver::checked_time_step(const FluidParameters &p)
   {
+    if (p.stokes()) // no convection
+      return p;
     const auto   h     = p.spacing();
     const double h_min = std::min({h[0], h[1], h[2]});
     const double limit = convective_limit(h_min,

@@ -1,10 +1,13 @@
+#include <capsule/base/input_error.h>
 #include <capsule/fluid/staggered_stepper.h>
+#include <capsule/fluid/staggered_stokes_solver.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <type_traits>
@@ -68,10 +71,12 @@ namespace Capsule
     , faces{{face_layout(0, parameters),
              face_layout(1, parameters),
              face_layout(2, parameters)}}
-    , poisson(CellCentredPoisson::create(parameters.pressure_solver,
-                                         cells,
-                                         communicator,
-                                         parameters.pressure_tolerance))
+    , poisson(parameters.stokes() ?
+                nullptr :
+                CellCentredPoisson::create(parameters.pressure_solver,
+                                           cells,
+                                           communicator,
+                                           parameters.pressure_tolerance))
     , tridiagonal(std::max({faces[0].size(), faces[1].size(), faces[2].size()}))
   {
     const auto  periodic = parameters.periodic();
@@ -173,7 +178,23 @@ namespace Capsule
     line_rhs.resize(longest);
     update_material();
     fill_ghosts();
+    if (parameters.stokes())
+      {
+        std::array<std::vector<double>, 3> wall_velocity;
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            wall_velocity[c] = velocity[c];
+            for (const Ghost &g : ghosts[c])
+              wall_velocity[c][g.ghost] = g.wall_value;
+          }
+        stokes = std::make_unique<StaggeredStokesSolver>(
+          faces, cells, parameters.viscosity, wall_velocity, communicator);
+      }
   }
+
+
+
+  StaggeredStepper::~StaggeredStepper() = default;
 
 
 
@@ -284,7 +305,14 @@ namespace Capsule
       std::all_of(vertex_viscosity.begin(),
                   vertex_viscosity.end(),
                   [&](const double m) { return m == vertex_viscosity[0]; });
-    if (uniform_material)
+    if (parameters.stokes() &&
+        !std::all_of(vertex_viscosity.begin(),
+                     vertex_viscosity.end(),
+                     [&](const double m) { return m == vertex_viscosity[0]; }))
+      throw InputError("'Flow regime = Stokes' solves a uniform viscosity; "
+                       "the viscosity field is not uniform (set 'Viscosity "
+                       "ratio = 1').");
+    if (uniform_material && !parameters.stokes())
       for (unsigned int c = 0; c < 3; ++c)
         for (unsigned int d = 0; d < 3; ++d)
           factorize(c, d);
@@ -603,8 +631,38 @@ namespace Capsule
 
 
   FluidSolver::StepReport
+  StaggeredStepper::stokes_step()
+  {
+    {
+      TimerOutput::Scope scope(timer_output, "Stokes solve");
+      for (unsigned int c = 0; c < 3; ++c)
+        increment[c] = velocity[c];
+      stokes->solve(force, increment, phi);
+    }
+    double sum = std::accumulate(phi.begin(), phi.end(), 0.);
+    for (const auto &component : increment)
+      sum += std::accumulate(component.begin(), component.end(), 0.);
+    if (!std::isfinite(Utilities::MPI::sum(sum, communicator)))
+      throw std::runtime_error(
+        "the Stokes velocity or pressure is not finite (NaN or Inf): the "
+        "membrane force is (t = " +
+        std::to_string(current_time + parameters.time_step) +
+        "); try a smaller time step.");
+    pressure.swap(phi);
+    for (unsigned int c = 0; c < 3; ++c)
+      velocity[c].swap(increment[c]);
+    fill_ghosts();
+    current_time += parameters.time_step;
+    return {0, 0.};
+  }
+
+
+
+  FluidSolver::StepReport
   StaggeredStepper::step()
   {
+    if (stokes)
+      return stokes_step();
     const double dt = parameters.time_step;
     const bool   incremental =
       parameters.pressure_form == PressureForm::incremental;
@@ -703,6 +761,8 @@ namespace Capsule
   double
   StaggeredStepper::convective_time_step_limit() const
   {
+    if (stokes)
+      return std::numeric_limits<double>::infinity();
     double speed2 = 0;
     for (unsigned int c = 0; c < 3; ++c)
       {

@@ -33,12 +33,16 @@ namespace Capsule
     const auto &lower = fluid.grid().lower_corner();
     log << "Fluid: " << p.n_cells[0] << " x " << p.n_cells[1] << " x "
         << p.n_cells[2] << " cells (" << p.grid_arrangement << "), "
-        << p.imposed_flow << ", Re " << p.reynolds_number << ", rho "
-        << p.density() << ", dt " << p.time_step << " (convective limit "
-        << fluid.convective_time_step_limit() << "), pressure "
-        << p.pressure_solver << " (tolerance " << p.pressure_tolerance
-        << "), viscous " << p.viscous_solver << "; set-up " << setup.wall_time()
-        << " s\n";
+        << p.imposed_flow << ", ";
+    if (p.stokes())
+      log << "Stokes flow (direct solve per step), dt " << p.time_step;
+    else
+      log << "Re " << p.reynolds_number << ", rho " << p.density() << ", dt "
+          << p.time_step << " (convective limit "
+          << fluid.convective_time_step_limit() << "), pressure "
+          << p.pressure_solver << " (tolerance " << p.pressure_tolerance
+          << "), viscous " << p.viscous_solver;
+    log << "; set-up " << setup.wall_time() << " s\n";
 
     const unsigned int n_steps =
       static_cast<unsigned int>(std::ceil(p.end_time / p.time_step - 1e-9));

@@ -434,16 +434,20 @@ namespace Capsule
         << parameters.front_tracking.viscosity_ratio << ", density ratio "
         << parameters.front_tracking.density_ratio << "; fluid "
         << fluid_solver->mesh_summary() << " (" << f.grid_arrangement << "), "
-        << f.imposed_flow << ", Re " << f.reynolds_number << ", dt "
-        << f.time_step << " (convective limit "
-        << fluid_solver->convective_time_step_limit()
-        << ", viscous number nu dt/h^2 " << f.viscous_number() << "), pressure "
-        << f.pressure_solver << ", viscous " << f.viscous_solver
-        << (f.viscous_solver == ViscousSolver::adi ?
-              " (" + f.adi_form.name() + " form)" :
-              "")
-        << ", kernel " << parameters.front_tracking.kernel << "\n";
-    if (f.viscous_solver == ViscousSolver::adi &&
+        << f.imposed_flow << ", ";
+    if (f.stokes())
+      log << "Stokes flow (direct solve per step), dt " << f.time_step;
+    else
+      log << "Re " << f.reynolds_number << ", dt " << f.time_step
+          << " (convective limit " << fluid_solver->convective_time_step_limit()
+          << ", viscous number nu dt/h^2 " << f.viscous_number()
+          << "), pressure " << f.pressure_solver << ", viscous "
+          << f.viscous_solver
+          << (f.viscous_solver == ViscousSolver::adi ?
+                " (" + f.adi_form.name() + " form)" :
+                "");
+    log << ", kernel " << parameters.front_tracking.kernel << "\n";
+    if (!f.stokes() && f.viscous_solver == ViscousSolver::adi &&
         f.adi_form == AdiForm::velocity && f.viscous_number() > 1.)
       log << "Warning: 'ADI form = velocity' (the paper's eq. 19) at nu dt/h^2 "
           << f.viscous_number()
@@ -624,12 +628,19 @@ namespace Capsule
     summary << "volume drift V/V0 - 1  " << series.back().volume_ratio - 1.
             << "\ngrid                   " << parameters.fluid.grid_arrangement
             << ", max |div u| " << fluid_solver->max_divergence()
-            << " after the last projection"
+            << (parameters.fluid.stokes() ? " after the last Stokes solve" :
+                                            " after the last projection")
             << "\nmesh                   " << fluid_solver->mesh_summary()
-            << "\nviscous number         " << parameters.fluid.viscous_number()
-            << (parameters.fluid.viscous_solver == ViscousSolver::adi ?
-                  "   (nu dt / h^2; the ADI's time-step error grows with it)" :
-                  "   (nu dt / h^2 at the finest spacing)")
+            << (parameters.fluid.stokes() ?
+                  "\nflow regime            Stokes (the steady Stokes "
+                  "velocity of each step's force; no viscous time-step "
+                  "error)" :
+                  "\nviscous number         " +
+                    std::to_string(parameters.fluid.viscous_number()) +
+                    (parameters.fluid.viscous_solver == ViscousSolver::adi ?
+                       "   (nu dt / h^2; the ADI's time-step error grows "
+                       "with it)" :
+                       "   (nu dt / h^2 at the finest spacing)"))
             << "\nsteps                  " << n_steps_done
             << "\ntime per step          "
             << (earlier_wall_time + clock.wall_time()) /

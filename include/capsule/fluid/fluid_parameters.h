@@ -30,6 +30,22 @@ namespace Capsule
     return names;
   }
 
+  /** 'Flow regime': the equations the fluid solves. */
+  enum class FlowRegime
+  {
+    navier_stokes,
+    stokes
+  };
+
+  inline const OptionNames<FlowRegime> &
+  option_names(FlowRegime)
+  {
+    static const OptionNames<FlowRegime> names = {
+      {FlowRegime::navier_stokes, "Navier-Stokes"},
+      {FlowRegime::stokes, "Stokes"}};
+    return names;
+  }
+
   /** 'Grid arrangement': where the unknowns live. */
   enum class GridArrangement
   {
@@ -161,6 +177,7 @@ namespace Capsule
     double                      shear_rate   = 1.;
     /** Body force per volume (the "channel" drive). */
     std::array<double, 3>   body_force       = {{0., 0., 0.}};
+    Option<FlowRegime>      flow_regime      = FlowRegime::navier_stokes;
     double                  reynolds_number  = 0.1;
     double                  viscosity        = 1.;
     double                  time_step        = 5e-4;
@@ -188,6 +205,14 @@ namespace Capsule
      * those of the imposed flow. */
     std::array<bool, 3>
     periodic() const;
+
+    /** 'Flow regime = Stokes': no inertia, no time-step limit of the
+     * fluid. */
+    bool
+    stokes() const
+    {
+      return flow_regime == FlowRegime::stokes;
+    }
 
     /** rho = Re mu_c / (R^2 gamma_dot) with R = 1. */
     double

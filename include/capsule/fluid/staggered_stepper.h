@@ -13,10 +13,13 @@
 #include <deal.II/base/timer.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace Capsule
 {
+  class StaggeredStokesSolver;
+
   /**
    * The paper's discretization (section 3, eqs. 15-20) on the staggered
    * (marker-and-cell) grid of the uniform box: u_c on the faces normal to
@@ -43,6 +46,11 @@ namespace Capsule
    * vertex values of set_material(). As on the collocated grid the
    * pressure operator uses the reference density rho_c.
    *
+   * With 'Flow regime = Stokes' a step is instead the steady Stokes
+   * solution for the current force (StaggeredStokesSolver, uniform
+   * viscosity), the same discrete operators without the time derivative
+   * and the convection: the projection method's steady state as Re -> 0.
+   *
    * Every rank holds the whole grid. The predictor and the sweeps are split
    * into slabs of whole grid lines per rank (LatticeSlabs) and shared after
    * each; the FFT pressure solve runs whole on every rank. A line's
@@ -58,6 +66,8 @@ namespace Capsule
     StaggeredStepper(MPI_Comm               communicator,
                      const FluidParameters &parameters,
                      dealii::TimerOutput   *timer = nullptr);
+
+    ~StaggeredStepper() override;
 
     const CartesianGrid &
     grid() const override;
@@ -175,6 +185,10 @@ namespace Capsule
     void
     predictor(double dt);
 
+    /** step() of 'Flow regime = Stokes'. */
+    StepReport
+    stokes_step();
+
     void
     sweep(unsigned int c, unsigned int d, double dt);
 
@@ -233,9 +247,12 @@ namespace Capsule
     /** 1 at the points a step updates (not a wall face, not a ghost). */
     std::array<std::vector<unsigned char>, 3> interior;
 
-    std::unique_ptr<CellCentredPoisson> poisson;
-    TridiagonalSolver                   tridiagonal;
-    double                              current_time = 0;
+    /** The projection's pressure solve (Navier-Stokes) or the Stokes
+     * solve: one of the two. */
+    std::unique_ptr<CellCentredPoisson>    poisson;
+    std::unique_ptr<StaggeredStokesSolver> stokes;
+    TridiagonalSolver                      tridiagonal;
+    double                                 current_time = 0;
 
     std::array<std::vector<double>, 3> force;
     /** Vertex material fields, and the derived ones: rho per face, and
