@@ -1,8 +1,10 @@
 // 'Flow regime = Stokes' on the staggered grid (StaggeredStokesSolver): the
 // discrete Stokes equations to round-off for an arbitrary force, exact and
 // analytic flows at their orders, the projection method's steady state
-// converging to it as Re -> 0, two ranks giving the serial bits.
+// converging to it as Re -> 0 (with and without a viscosity contrast, the
+// Krylov solve), two ranks giving the serial bits.
 #include <capsule/base/input_error.h>
+#include <capsule/fluid/material_model.h>
 #include <capsule/fluid/staggered_stepper.h>
 
 #include <deal.II/base/mpi.h>
@@ -11,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 
 using namespace Capsule;
@@ -258,6 +261,117 @@ TEST(StaggeredStokes, ProjectionMethodConvergesToItAsReynoldsNumberVanishes)
     }
   EXPECT_GT(differences[0] / differences[1], 9.) << differences[0];
   EXPECT_LT(differences[0] / differences[1], 11.) << differences[1];
+}
+
+
+
+// mu1 = 1 below y = 0 and mu2 = 4 above between the shear walls: the
+// Krylov solve gives the piecewise-linear profile with mu1 u'_1 = mu2 u'_2
+// at first order (the vertex means smear the jump over a cell), the same
+// errors as the projection method's steady state in staggered_stepper_test.
+TEST(StaggeredStokes, TwoLayerCouetteByKrylovAtFirstOrder)
+{
+  const double mu1 = 1., mu2 = 4.;
+  const double slope1 = 2. / (1. + mu1 / mu2), slope2 = slope1 * mu1 / mu2;
+  std::vector<double> errors;
+  for (const unsigned int n : {8u, 16u, 32u})
+    {
+      auto p      = stokes_box(n);
+      p.n_cells   = {{8, n, 8}};
+      p.viscosity = mu2;
+      StaggeredStepper    fluid(MPI_COMM_WORLD, p);
+      const auto         &v = fluid.layout();
+      std::vector<double> indicator(v.size());
+      for (unsigned int k = 0; k < v.n_points(2); ++k)
+        for (unsigned int j = 0; j < v.n_points(1); ++j)
+          for (unsigned int i = 0; i < v.n_points(0); ++i)
+            indicator[v.index(i, j, k)] = 2 * j < n  ? 1. :
+                                          2 * j == n ? 0.5 :
+                                                       0.;
+      fluid.set_material(MaterialModel(mu2, 1., mu1 / mu2, 1.), indicator);
+      fluid.reset_force();
+      const auto report = fluid.step();
+      EXPECT_GT(report.pressure_iterations, 0u);
+      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
+        const double y = x[1];
+        return std::array<double, 3>{
+          {y < 0 ? -1. + slope1 * (y + 1.) : 1. - slope2 * (1. - y), 0., 0.}};
+      }));
+    }
+  EXPECT_NEAR(errors[0], 0.066, 0.002);
+  EXPECT_LT(errors.back(), 0.02);
+  for (unsigned int k = 0; k + 1 < errors.size(); ++k)
+    EXPECT_GT(errors[k] / errors[k + 1], 1.8);
+}
+
+
+
+// A cylinder along x five times as viscous as the outer fluid, in shear and
+// driven by f = cos(2 pi z)(1 - y^2) e_x: u = u(y, z) e_x has no convection
+// and no pressure, so the projection method's steady state solves the same
+// variable-viscosity problem for any Re, by ADI sweeps and projections
+// instead of GMRES; the two agree to the solvers' tolerance.
+TEST(StaggeredStokes, KrylovSolveAgreesWithTheProjectionMethodWithContrast)
+{
+  const auto force = [](const std::array<double, 3> &x) {
+    return std::array<double, 3>{
+      {std::cos(2. * M_PI * x[2]) * (1. - x[1] * x[1]), 0., 0.}};
+  };
+  const auto material = [](StaggeredStepper &fluid, const FluidParameters &p) {
+    const auto         &v = fluid.layout();
+    std::vector<double> indicator(v.size());
+    for (unsigned int k = 0; k < v.n_points(2); ++k)
+      for (unsigned int j = 0; j < v.n_points(1); ++j)
+        for (unsigned int i = 0; i < v.n_points(0); ++i)
+          {
+            const double y = -1. + 2. * j / 16, z = -0.5 + 1. * k / 8;
+            indicator[v.index(i, j, k)] = y * y + 4 * z * z < 0.36;
+          }
+    fluid.set_material(MaterialModel(p.viscosity, p.density(), 5., 1.),
+                       indicator);
+  };
+  auto stokes_parameters               = stokes_box(16);
+  stokes_parameters.pressure_tolerance = 1e-12;
+  StaggeredStepper stokes(MPI_COMM_WORLD, stokes_parameters);
+  material(stokes, stokes_parameters);
+  set_force(stokes, force);
+  const auto report = stokes.step();
+  EXPECT_GT(report.pressure_iterations, 2u);
+  EXPECT_LT(report.pressure_iterations, 40u);
+
+  auto p            = stokes_parameters;
+  p.flow_regime     = "Navier-Stokes";
+  p.reynolds_number = 0.1;
+  p.time_step       = 5e-3;
+  StaggeredStepper fluid(MPI_COMM_WORLD, p);
+  material(fluid, p);
+  double       change = 1;
+  unsigned int steps  = 0;
+  for (; steps < 3000 && change > 1e-14; ++steps)
+    {
+      const auto previous = fluid.velocity;
+      set_force(fluid, force);
+      fluid.step();
+      change = 0;
+      for (unsigned int c = 0; c < 3; ++c)
+        for (std::size_t q = 0; q < previous[c].size(); ++q)
+          change =
+            std::max(change, std::abs(fluid.velocity[c][q] - previous[c][q]));
+    }
+  ASSERT_LE(change, 1e-14) << "not steady after " << steps << " steps";
+  double difference = 0, size = 0;
+  for (unsigned int c = 0; c < 3; ++c)
+    for (std::size_t q = 0; q < fluid.velocity[c].size(); ++q)
+      {
+        difference =
+          std::max(difference,
+                   std::abs(fluid.velocity[c][q] - stokes.velocity[c][q]));
+        size = std::max(size, std::abs(stokes.velocity[c][q]));
+      }
+  std::cout << report.pressure_iterations << " GMRES iterations; " << steps
+            << " projection steps; difference " << difference << " of " << size
+            << std::endl;
+  EXPECT_LT(difference, 1e-9 * size);
 }
 
 

@@ -63,13 +63,15 @@ namespace Capsule
                       "'Reynolds number', advancing the fluid by one time "
                       "step per step. Stokes: no inertia; every step solves "
                       "the steady Stokes equations for the current membrane "
-                      "force, directly (FFT in x and z, a banded solve in y "
-                      "per mode: StaggeredStokesSolver), so there is no "
-                      "Reynolds number, no convective limit and no lag of "
-                      "the velocity behind the force; the time step only "
-                      "serves the membrane. Stokes needs 'Grid arrangement = "
-                      "staggered', walls in y with x and z periodic (simple "
-                      "shear or channel) and 'Viscosity ratio = 1'.");
+                      "force: directly (FFT in x and z, a banded solve in y "
+                      "per mode: StaggeredStokesSolver) for a uniform "
+                      "viscosity, by GMRES preconditioned with that solve "
+                      "to 'Pressure tolerance' for a viscosity ratio != 1. "
+                      "There is no Reynolds number, no convective limit and "
+                      "no lag of the velocity behind the force; the time "
+                      "step only serves the membrane. Stokes needs 'Grid "
+                      "arrangement = staggered' and walls in y with x and z "
+                      "periodic (simple shear or channel).");
     prm.add_parameter("Reynolds number",
                       reynolds_number,
                       "Re = rho R^2 gamma_dot / mu_c; the density follows "

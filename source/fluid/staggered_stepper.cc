@@ -4,9 +4,13 @@
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/vector.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -18,6 +22,19 @@ namespace Capsule
 
   namespace
   {
+    /** A linear map given by a function: the operator and the
+     * preconditioner of the Krylov Stokes solve. */
+    struct LinearMap
+    {
+      std::function<void(Vector<double> &, const Vector<double> &)> apply;
+
+      void
+      vmult(Vector<double> &dst, const Vector<double> &src) const
+      {
+        apply(dst, src);
+      }
+    };
+
     /** Faces of component @p c: n (periodic) or n + 1 (walls) along c, n
      * (periodic) or n + 2 (one ghost layer beyond each wall) across. */
     LatticeLayout
@@ -189,8 +206,31 @@ namespace Capsule
           }
         stokes = std::make_unique<StaggeredStokesSolver>(
           faces, cells, parameters.viscosity, wall_velocity, communicator);
+        krylov = std::make_unique<KrylovWork>();
       }
   }
+
+
+
+  /** The Krylov Stokes solve's vectors (u, v, w, p stacked) and fields. */
+  struct StaggeredStepper::KrylovWork
+  {
+    Vector<double>                     correction, rhs;
+    std::array<std::vector<double>, 3> velocity, terms;
+    std::vector<double>                pressure, divergence;
+    /** Where u, v, w and p start in the stacked vectors. */
+    std::array<std::size_t, 4> start;
+
+    void
+    unpack(const Vector<double> &x)
+    {
+      for (unsigned int c = 0; c < 3; ++c)
+        std::copy_n(x.begin() + start[c],
+                    velocity[c].size(),
+                    velocity[c].begin());
+      std::copy_n(x.begin() + start[3], pressure.size(), pressure.begin());
+    }
+  };
 
 
 
@@ -298,20 +338,15 @@ namespace Capsule
                     }
               }
       }
-    uniform_material =
-      std::all_of(vertex_density.begin(),
-                  vertex_density.end(),
-                  [&](const double r) { return r == vertex_density[0]; }) &&
+    uniform_viscosity =
       std::all_of(vertex_viscosity.begin(),
                   vertex_viscosity.end(),
                   [&](const double m) { return m == vertex_viscosity[0]; });
-    if (parameters.stokes() &&
-        !std::all_of(vertex_viscosity.begin(),
-                     vertex_viscosity.end(),
-                     [&](const double m) { return m == vertex_viscosity[0]; }))
-      throw InputError("'Flow regime = Stokes' solves a uniform viscosity; "
-                       "the viscosity field is not uniform (set 'Viscosity "
-                       "ratio = 1').");
+    uniform_material =
+      uniform_viscosity &&
+      std::all_of(vertex_density.begin(),
+                  vertex_density.end(),
+                  [&](const double r) { return r == vertex_density[0]; });
     if (uniform_material && !parameters.stokes())
       for (unsigned int c = 0; c < 3; ++c)
         for (unsigned int d = 0; d < 3; ++d)
@@ -415,8 +450,32 @@ namespace Capsule
   void
   StaggeredStepper::predictor(const double dt)
   {
-    const auto &u = velocity;
-    const bool  incremental =
+    face_terms<true>(velocity, pressure, increment, dt);
+  }
+
+
+
+  void
+  StaggeredStepper::stress_divergence(
+    const std::array<std::vector<double>, 3> &u,
+    const std::vector<double>                &p,
+    std::array<std::vector<double>, 3>       &out)
+  {
+    face_terms<false>(u, p, out, 0.);
+    for (unsigned int c = 0; c < 3; ++c)
+      slabs[c].share_k_slab(out[c].data());
+  }
+
+
+
+  template <bool inertia>
+  void
+  StaggeredStepper::face_terms(const std::array<std::vector<double>, 3> &u,
+                               const std::vector<double>          &pressure,
+                               std::array<std::vector<double>, 3> &out,
+                               const double                        dt) const
+  {
+    const bool incremental =
       parameters.pressure_form == PressureForm::incremental;
     std::array<double, 3> inv_h;
     for (unsigned int d = 0; d < 3; ++d)
@@ -428,7 +487,7 @@ namespace Capsule
       constexpr unsigned int c  = decltype(c_constant)::value;
       const LatticeLayout   &f  = faces[c];
       const double          *uc = u[c].data();
-      double                *r  = increment[c].data();
+      double                *r  = out[c].data();
       for (unsigned int k = slabs[c].k_begin; k < slabs[c].k_end; ++k)
         for (unsigned int j = 0; j < f.n_points(1); ++j)
           {
@@ -453,7 +512,7 @@ namespace Capsule
                     r[p] = 0.;
                     continue;
                   }
-                double     rate = force[c][p], convection = 0;
+                double     rate = inertia ? force[c][p] : 0., convection = 0;
                 const auto term = [&](auto d_constant) {
                   constexpr unsigned int d     = decltype(d_constant)::value;
                   const unsigned int     s     = d == 0 ? i : row[d];
@@ -495,14 +554,20 @@ namespace Capsule
                 term(std::integral_constant<unsigned int, 0>());
                 term(std::integral_constant<unsigned int, 1>());
                 term(std::integral_constant<unsigned int, 2>());
-                const double rho = face_density[c][p];
-                rate -= rho * convection;
-                if (incremental)
-                  rate -=
-                    inv_h[c] *
-                    (pressure[cell_plus_row + face_to_cell[c][0].axis[0][i]] -
-                     pressure[cell_minus_row + face_to_cell[c][1].axis[0][i]]);
-                r[p] = dt * rate / rho;
+                const double gradient =
+                  inv_h[c] *
+                  (pressure[cell_plus_row + face_to_cell[c][0].axis[0][i]] -
+                   pressure[cell_minus_row + face_to_cell[c][1].axis[0][i]]);
+                if constexpr (inertia)
+                  {
+                    const double rho = face_density[c][p];
+                    rate -= rho * convection;
+                    if (incremental)
+                      rate -= gradient;
+                    r[p] = dt * rate / rho;
+                  }
+                else
+                  r[p] = rate - gradient;
               }
           }
     };
@@ -630,14 +695,125 @@ namespace Capsule
 
 
 
+  unsigned int
+  StaggeredStepper::krylov_stokes(double &residual)
+  {
+    KrylovWork &w = *krylov;
+    if (w.rhs.size() == 0)
+      {
+        std::size_t n = 0;
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            w.start[c] = n;
+            n += faces[c].size();
+            w.velocity[c].resize(faces[c].size());
+            w.terms[c].resize(faces[c].size());
+          }
+        w.start[3] = n;
+        w.pressure.resize(cells.size());
+        w.divergence.resize(cells.size());
+        w.rhs.reinit(n + cells.size());
+        w.correction.reinit(n + cells.size());
+      }
+    const auto [low, high] =
+      std::minmax_element(vertex_viscosity.begin(), vertex_viscosity.end());
+    // The direct solve is for mu_c; for mu_ref its velocity is scaled by
+    // mu_c / mu_ref. The geometric mean balances the two phases.
+    const double scale = parameters.viscosity / std::sqrt(*low * *high);
+
+    // L (du, dp) = (-div(mu (grad du + grad du^T)) + G dp, D du) with the
+    // walls at rest; the identity on ghosts and wall faces.
+    const LinearMap stokes_operator{
+      [&](Vector<double> &dst, const Vector<double> &src) {
+        w.unpack(src);
+        for (unsigned int c = 0; c < 3; ++c)
+          for (const Ghost &g : ghosts[c])
+            w.velocity[c][g.ghost] = -w.velocity[c][g.interior];
+        stress_divergence(w.velocity, w.pressure, w.terms);
+        compute_divergence(w.velocity, w.divergence);
+        for (unsigned int c = 0; c < 3; ++c)
+          for (std::size_t q = 0; q < w.terms[c].size(); ++q)
+            dst[w.start[c] + q] =
+              interior[c][q] ? -w.terms[c][q] : src[w.start[c] + q];
+        std::copy(w.divergence.begin(),
+                  w.divergence.end(),
+                  dst.begin() + w.start[3]);
+      }};
+    // The uniform-viscosity direct solve at mu_ref.
+    const LinearMap preconditioner{[&](Vector<double>       &dst,
+                                       const Vector<double> &src) {
+      w.unpack(src);
+      for (std::size_t q = 0; q < w.pressure.size(); ++q)
+        w.divergence[q] = w.pressure[q] / scale;
+      for (unsigned int c = 0; c < 3; ++c)
+        w.terms[c] = w.velocity[c];
+      stokes->solve(w.velocity, w.terms, w.pressure, &w.divergence, false);
+      for (unsigned int c = 0; c < 3; ++c)
+        for (std::size_t q = 0; q < w.terms[c].size(); ++q)
+          dst[w.start[c] + q] =
+            interior[c][q] ? scale * w.terms[c][q] : src[w.start[c] + q];
+      std::copy(w.pressure.begin(), w.pressure.end(), dst.begin() + w.start[3]);
+    }};
+
+    // The residual of the previous step's solution: the correction's
+    // right-hand side.
+    stress_divergence(velocity, pressure, w.terms);
+    compute_divergence(velocity, w.divergence);
+    double force_norm = 0;
+    for (unsigned int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < w.terms[c].size(); ++q)
+        if (interior[c][q])
+          {
+            w.rhs[w.start[c] + q] = force[c][q] + w.terms[c][q];
+            force_norm += force[c][q] * force[c][q];
+          }
+        else
+          w.rhs[w.start[c] + q] = 0.;
+    for (std::size_t q = 0; q < w.divergence.size(); ++q)
+      w.rhs[w.start[3] + q] = -w.divergence[q];
+    SolverControl               control(500,
+                          parameters.pressure_tolerance *
+                            std::max(std::sqrt(force_norm), w.rhs.l2_norm()));
+    SolverGMRES<Vector<double>> gmres(
+      control, SolverGMRES<Vector<double>>::AdditionalData(50, true));
+    w.correction = 0.;
+    try
+      {
+        gmres.solve(stokes_operator, w.correction, w.rhs, preconditioner);
+      }
+    catch (const SolverControl::NoConvergence &)
+      {
+        throw std::runtime_error(
+          "the Stokes GMRES did not converge in 500 iterations (t = " +
+          std::to_string(current_time + parameters.time_step) +
+          "); try a smaller time step or a larger 'Pressure tolerance'.");
+      }
+    w.unpack(w.correction);
+    for (unsigned int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < velocity[c].size(); ++q)
+        increment[c][q] = velocity[c][q] + w.velocity[c][q];
+    for (std::size_t q = 0; q < pressure.size(); ++q)
+      phi[q] = pressure[q] + w.pressure[q];
+    residual = control.last_value();
+    return control.last_step();
+  }
+
+
+
   FluidSolver::StepReport
   StaggeredStepper::stokes_step()
   {
+    StepReport report = {0, 0.};
     {
       TimerOutput::Scope scope(timer_output, "Stokes solve");
-      for (unsigned int c = 0; c < 3; ++c)
-        increment[c] = velocity[c];
-      stokes->solve(force, increment, phi);
+      if (uniform_viscosity)
+        {
+          for (unsigned int c = 0; c < 3; ++c)
+            increment[c] = velocity[c];
+          stokes->solve(force, increment, phi);
+        }
+      else
+        report.pressure_iterations = krylov_stokes(report.pressure_residual);
     }
     double sum = std::accumulate(phi.begin(), phi.end(), 0.);
     for (const auto &component : increment)
@@ -653,7 +829,7 @@ namespace Capsule
       velocity[c].swap(increment[c]);
     fill_ghosts();
     current_time += parameters.time_step;
-    return {0, 0.};
+    return report;
   }
 
 

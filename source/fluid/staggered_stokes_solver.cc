@@ -191,12 +191,15 @@ namespace Capsule
     fftw_iodim  in[2]  = {{z, x, m_x}, {x, 1, 1}};
     fftw_iodim  out[2] = {{z, m_x, x}, {x, 1, 1}};
     fftw_iodim  forward_rows{3 * int(ny), x * z, m_x * z};
+    fftw_iodim  all_rows{4 * int(ny), x * z, m_x * z};
     fftw_iodim  backward_rows{4 * int(ny), m_x * z, x * z};
     forward_plan = fftw_plan_guru_dft_r2c(
       2, in, 1, &forward_rows, real_buffer.data(), spectral, FFTW_ESTIMATE);
+    forward_with_divergence = fftw_plan_guru_dft_r2c(
+      2, in, 1, &all_rows, real_buffer.data(), spectral, FFTW_ESTIMATE);
     backward_plan = fftw_plan_guru_dft_c2r(
       2, out, 1, &backward_rows, spectral, real_buffer.data(), FFTW_ESTIMATE);
-    AssertThrow(forward_plan && backward_plan,
+    AssertThrow(forward_plan && forward_with_divergence && backward_plan,
                 dealii::ExcMessage("FFTW could not plan the Stokes solve"));
   }
 
@@ -204,7 +207,7 @@ namespace Capsule
 
   StaggeredStokesSolver::~StaggeredStokesSolver()
   {
-    for (void *plan : {forward_plan, backward_plan})
+    for (void *plan : {forward_plan, forward_with_divergence, backward_plan})
       if (plan)
         fftw_destroy_plan(static_cast<fftw_plan>(plan));
   }
@@ -232,7 +235,9 @@ namespace Capsule
   void
   StaggeredStokesSolver::solve(const std::array<std::vector<double>, 3> &force,
                                std::array<std::vector<double>, 3> &velocity,
-                               std::vector<double>                &pressure)
+                               std::vector<double>                &pressure,
+                               const std::vector<double>          *divergence,
+                               const bool                          walls)
   {
     // Storage row j + 1 of every component is layer j (u and w: after the
     // ghost; v: the face above cell j, the last one a wall).
@@ -255,13 +260,24 @@ namespace Capsule
               for (std::size_t q = 0; q < term.size(); ++q)
                 row[q] += term[q];
             };
-            if (c != 1 && j == 0)
+            if (walls && c != 1 && j == 0)
               add(bottom_term[c / 2]);
-            if (c != 1 && j + 1 == ny)
+            if (walls && c != 1 && j + 1 == ny)
               add(top_term[c / 2]);
           }
       }
-    fftw_execute(static_cast<fftw_plan>(forward_plan));
+    // The continuity rows are the negated divergence.
+    if (divergence)
+      for (unsigned int j = 0; j < ny; ++j)
+        for (unsigned int k = 0; k < nz; ++k)
+          {
+            const double *source = &(*divergence)[cells.index(0, j, k)];
+            double *row = &real_buffer[real_row(3, j) + std::size_t(k) * nx];
+            for (unsigned int i = 0; i < nx; ++i)
+              row[i] = -source[i];
+          }
+    fftw_execute(static_cast<fftw_plan>(divergence ? forward_with_divergence :
+                                                     forward_plan));
 
     const double scale = 1. / (double(nx) * nz);
     const int    n = rows, kl = band, ku = band, ldab = band_rows, one = 1;
@@ -273,7 +289,10 @@ namespace Capsule
           {
             b[4 * j]     = scale * spectrum[spectral_row(0, j) + m];
             b[4 * j + 1] = scale * spectrum[spectral_row(2, j) + m];
-            b[4 * j + 2] = 0.;
+            // Mode 0's row 0 fixes the pressure's constant at 0.
+            b[4 * j + 2] = divergence && (m != 0 || j != 0) ?
+                             scale * spectrum[spectral_row(3, j) + m] :
+                             0.;
             if (j + 1 < ny)
               b[4 * j + 3] = scale * spectrum[spectral_row(1, j) + m];
           }

@@ -101,12 +101,5 @@ namespace Capsule
                  "Density ratio",
                  "must be 1 (the adaptive step's density is uniform)");
       }
-    if (fluid.stokes() && front_tracking.viscosity_ratio != 1.)
-      throw InputError(ParameterReader::entry_error(
-        "Front tracking",
-        "Viscosity ratio",
-        "must be 1 with 'Flow regime = Stokes' (its direct solve is for a "
-        "uniform viscosity), not " +
-          std::to_string(front_tracking.viscosity_ratio) + "."));
   }
 } // namespace Capsule

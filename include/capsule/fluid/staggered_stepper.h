@@ -185,9 +185,39 @@ namespace Capsule
     void
     predictor(double dt);
 
-    /** step() of 'Flow regime = Stokes'. */
+    /**
+     * Per interior face of this rank's k-slab of each component into
+     * @p out (0 elsewhere): with @p inertia the predictor's increment
+     * dt [f - rho div(u u_c) + div(mu (grad u + grad u^T))_c - G_c p] / rho
+     * (G p only in the incremental form), without it the Stokes operator's
+     * div(mu (grad u + grad u^T))_c - G_c p, both with the ghosts of @p u
+     * as they are.
+     */
+    template <bool inertia>
+    void
+    face_terms(const std::array<std::vector<double>, 3> &u,
+               const std::vector<double>                &pressure,
+               std::array<std::vector<double>, 3>       &out,
+               double                                    dt) const;
+
+    /** face_terms<false>() on every face, shared between the ranks. */
+    void
+    stress_divergence(const std::array<std::vector<double>, 3> &u,
+                      const std::vector<double>                &p,
+                      std::array<std::vector<double>, 3>       &out);
+
+    /** step() of 'Flow regime = Stokes': the direct solve for a uniform
+     * viscosity, krylov_stokes() otherwise. */
     StepReport
     stokes_step();
+
+    /** The variable-viscosity Stokes solution into #increment and #phi:
+     * GMRES (right-preconditioned by the direct solve at the geometric mean
+     * viscosity) for the correction of the previous step's solution, to
+     * 'Pressure tolerance' times the force's norm. Returns the
+     * iterations and the final residual in @p residual. */
+    unsigned int
+    krylov_stokes(double &residual);
 
     void
     sweep(unsigned int c, unsigned int d, double dt);
@@ -251,8 +281,10 @@ namespace Capsule
      * solve: one of the two. */
     std::unique_ptr<CellCentredPoisson>    poisson;
     std::unique_ptr<StaggeredStokesSolver> stokes;
-    TridiagonalSolver                      tridiagonal;
-    double                                 current_time = 0;
+    struct KrylovWork;
+    std::unique_ptr<KrylovWork> krylov;
+    TridiagonalSolver           tridiagonal;
+    double                      current_time = 0;
 
     std::array<std::vector<double>, 3> force;
     /** Vertex material fields, and the derived ones: rho per face, and
@@ -260,7 +292,8 @@ namespace Capsule
      * leaves point p upwards (the cell above for d = c, the edge for
      * d != c). */
     /** rho and mu constant in space: the sweeps use #line_factors. */
-    bool                                              uniform_material = true;
+    bool                                              uniform_material  = true;
+    bool                                              uniform_viscosity = true;
     std::array<std::array<LineFactors, 3>, 3>         line_factors;
     std::vector<double>                               vertex_density;
     std::vector<double>                               vertex_viscosity;

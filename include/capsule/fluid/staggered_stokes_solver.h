@@ -59,11 +59,15 @@ namespace Capsule
 
     /** The Stokes velocity on the interior faces of @p velocity (walls and
      * ghosts untouched) and the pressure on the cells, for the force per
-     * volume @p force on the faces. */
+     * volume @p force on the faces. @p divergence (optional, on the cells):
+     * D u = divergence instead of 0, with zero sum; @p walls = false: the
+     * walls at rest (the correction problems of a Krylov solve). */
     void
     solve(const std::array<std::vector<double>, 3> &force,
           std::array<std::vector<double>, 3>       &velocity,
-          std::vector<double>                      &pressure);
+          std::vector<double>                      &pressure,
+          const std::vector<double>                *divergence = nullptr,
+          bool                                      walls      = true);
 
   private:
     /** Index of row j, field f (0: u, 1: v, 2: w, 3: p) of the real
@@ -94,8 +98,11 @@ namespace Capsule
     std::vector<std::complex<double>> spectrum;
     /** Every mode's unknowns, mode-major, rows (u, w, p, v) per layer. */
     std::vector<std::complex<double>> solution;
-    void                             *forward_plan  = nullptr;
-    void                             *backward_plan = nullptr;
+    /** Forward transforms of the force (u, v, w) and of the force and the
+     * divergence (u, v, w, p); the inverse one of all four. */
+    void *forward_plan            = nullptr;
+    void *forward_with_divergence = nullptr;
+    void *backward_plan           = nullptr;
   };
 } // namespace Capsule
 
