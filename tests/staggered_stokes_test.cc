@@ -330,8 +330,8 @@ TEST(StaggeredStokes, KrylovSolveAgreesWithTheProjectionMethodWithContrast)
     fluid.set_material(MaterialModel(p.viscosity, p.density(), 5., 1.),
                        indicator);
   };
-  auto stokes_parameters               = stokes_box(16);
-  stokes_parameters.pressure_tolerance = 1e-12;
+  auto stokes_parameters             = stokes_box(16);
+  stokes_parameters.stokes_tolerance = 1e-12;
   StaggeredStepper stokes(MPI_COMM_WORLD, stokes_parameters);
   material(stokes, stokes_parameters);
   set_force(stokes, force);

@@ -772,7 +772,7 @@ namespace Capsule
     for (std::size_t q = 0; q < w.divergence.size(); ++q)
       w.rhs[w.start[3] + q] = -w.divergence[q];
     SolverControl               control(500,
-                          parameters.pressure_tolerance *
+                          parameters.stokes_tolerance *
                             std::max(std::sqrt(force_norm), w.rhs.l2_norm()));
     SolverGMRES<Vector<double>> gmres(
       control, SolverGMRES<Vector<double>>::AdditionalData(50, true));
@@ -786,7 +786,7 @@ namespace Capsule
         throw std::runtime_error(
           "the Stokes GMRES did not converge in 500 iterations (t = " +
           std::to_string(current_time + parameters.time_step) +
-          "); try a smaller time step or a larger 'Pressure tolerance'.");
+          "); try a smaller time step or a larger 'Stokes tolerance'.");
       }
     w.unpack(w.correction);
     for (unsigned int c = 0; c < 3; ++c)

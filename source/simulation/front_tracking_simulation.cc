@@ -436,7 +436,11 @@ namespace Capsule
         << fluid_solver->mesh_summary() << " (" << f.grid_arrangement << "), "
         << f.imposed_flow << ", ";
     if (f.stokes())
-      log << "Stokes flow (direct solve per step), dt " << f.time_step;
+      log << "Stokes flow ("
+          << (parameters.front_tracking.has_material_contrast() ?
+                "GMRES, tolerance " + std::to_string(f.stokes_tolerance) :
+                std::string("direct solve"))
+          << " per step), dt " << f.time_step;
     else
       log << "Re " << f.reynolds_number << ", dt " << f.time_step
           << " (convective limit " << fluid_solver->convective_time_step_limit()
@@ -527,13 +531,14 @@ namespace Capsule
             std::snprintf(line,
                           sizeof(line),
                           "step %7u  t %8.3f  D_xy %.4f  theta/pi %.4f  "
-                          "V/V0 %.5f  CG %u (%.1e)  div %.1e  %.4f s/step  "
+                          "V/V0 %.5f  %s %u (%.1e)  div %.1e  %.4f s/step  "
                           "%.0f s left\n",
                           n,
                           s.time,
                           s.taylor_deformation,
                           s.theta / M_PI,
                           s.volume_ratio,
+                          parameters.fluid.stokes() ? "GMRES" : "CG",
                           report.pressure_iterations,
                           report.pressure_residual,
                           fluid_solver->max_divergence(),

@@ -191,6 +191,9 @@ namespace Capsule
     Option<PressureForm> pressure_form = PressureForm::incremental;
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;
+    /** 'Flow regime = Stokes' with a viscosity contrast: the GMRES
+     * residual against the force's norm. */
+    double stokes_tolerance = 1e-6;
 
     /** 'Grid arrangement = adaptive': refinement levels above 'Cells' in
      * the band around the membrane, and the band's margin in finest cells

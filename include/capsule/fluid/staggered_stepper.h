@@ -214,7 +214,7 @@ namespace Capsule
     /** The variable-viscosity Stokes solution into #increment and #phi:
      * GMRES (right-preconditioned by the direct solve at the geometric mean
      * viscosity) for the correction of the previous step's solution, to
-     * 'Pressure tolerance' times the force's norm. Returns the
+     * 'Stokes tolerance' times the force's norm. Returns the
      * iterations and the final residual in @p residual. */
     unsigned int
     krylov_stokes(double &residual);
