@@ -99,11 +99,13 @@ foreach(_case ${_cases})
 endforeach()
 
 # The paper's cases (prm/paper) run at 96 x 96 x 48 for tens of minutes,
-# the adaptive and converged ones (prm/adaptive, prm/converged) too: the
-# tests check that each one parses, sets up and takes 10 steps.
+# the adaptive, converged and Stokes ones (prm/adaptive, prm/converged,
+# prm/stokes) too: the tests check that each one parses, sets up and takes
+# 10 steps.
 file(GLOB _paper_cases ${CMAKE_SOURCE_DIR}/prm/paper/*.prm
                        ${CMAKE_SOURCE_DIR}/prm/adaptive/*.prm
-                       ${CMAKE_SOURCE_DIR}/prm/converged/*.prm)
+                       ${CMAKE_SOURCE_DIR}/prm/converged/*.prm
+                       ${CMAKE_SOURCE_DIR}/prm/stokes/*.prm)
 foreach(_case ${_paper_cases})
   get_filename_component(_name ${_case} NAME_WLE)
   get_filename_component(_folder ${_case} DIRECTORY)
