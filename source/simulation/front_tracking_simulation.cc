@@ -436,11 +436,14 @@ namespace Capsule
         << fluid_solver->mesh_summary() << " (" << f.grid_arrangement << "), "
         << f.imposed_flow << ", ";
     if (f.stokes())
-      log << "Stokes flow ("
-          << (parameters.front_tracking.has_material_contrast() ?
-                "GMRES, tolerance " + std::to_string(f.stokes_tolerance) :
-                std::string("direct solve"))
-          << " per step), dt " << f.time_step;
+      {
+        log << "Stokes flow (";
+        if (parameters.front_tracking.viscosity_ratio != 1.)
+          log << "GMRES, tolerance " << f.stokes_tolerance;
+        else
+          log << "direct solve";
+        log << " per step), dt " << f.time_step;
+      }
     else
       log << "Re " << f.reynolds_number << ", dt " << f.time_step
           << " (convective limit " << fluid_solver->convective_time_step_limit()
@@ -538,7 +541,10 @@ namespace Capsule
                           s.taylor_deformation,
                           s.theta / M_PI,
                           s.volume_ratio,
-                          parameters.fluid.stokes() ? "GMRES" : "CG",
+                          parameters.fluid.stokes() &&
+                              parameters.front_tracking.viscosity_ratio != 1. ?
+                            "GMRES" :
+                            "CG",
                           report.pressure_iterations,
                           report.pressure_residual,
                           fluid_solver->max_divergence(),
