@@ -4,7 +4,9 @@ epsilon the steady D_xy and theta/pi at h = 10R/64, 10R/96, 10R/128 in the
 10R x 20R x 10R box, the observed order, and the extrapolation to h -> 0
 (Richardson with the observed order, and with order 1; the error bar of
 the finest grid is the larger distance), then the box's effects at 96 and
-64 cells. Usage: stokes_fit.py STORE
+64 cells. A 96-cell run missing from STORE is taken from SWEEP_STORE
+(stokes_sweep.runs, the same settings sampled every 20 steps).
+Usage: stokes_fit.py STORE [SWEEP_STORE]
 """
 import os
 import sys
@@ -37,10 +39,12 @@ def extrapolate(d, h, p):
     return d[2] + (d[2] - d[1]) / ((h[1] / h[2])**p - 1.)
 
 
-def main(store):
+def main(store, sweep=None):
     h = [10. / n for n in CELLS]
     for eps in ("0.0375", "0.075", "0.15", "0.3", "0.6"):
         files = [os.path.join(store, f"sg_e{eps}_{n}.summary") for n in CELLS]
+        if sweep and not os.path.exists(files[1]):
+            files[1] = os.path.join(sweep, f"sw_e{eps}_96.summary")
         if not all(os.path.exists(f) for f in files):
             continue
         d = [steady(f, "steady D_xy") for f in files]
@@ -66,6 +70,6 @@ def main(store):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
-    main(sys.argv[1])
+    main(*sys.argv[1:])
