@@ -9,7 +9,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "staggered_helpers.h"
+
 using namespace Capsule;
+using CapsuleTest::max_error;
+using CapsuleTest::sample;
 
 namespace
 {
@@ -31,46 +35,6 @@ namespace
     p.reynolds_number = 1.;
     p.time_step       = 1e-3;
     return staggered(p);
-  }
-
-  /** Max over the faces off the walls of |u_c - exact_c(x)|. */
-  template <typename Exact>
-  double
-  max_error(const StaggeredStepper &fluid, const Exact &exact)
-  {
-    double error = 0;
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        const auto &l = fluid.velocity_layout(c);
-        for (unsigned int k = 0; k < l.n_points(2); ++k)
-          for (unsigned int j = 0; j < l.n_points(1); ++j)
-            for (unsigned int i = 0; i < l.n_points(0); ++i)
-              if (!l.on_wall({{i, j, k}}))
-                error =
-                  std::max(error,
-                           std::abs(fluid.velocity[c][l.index(i, j, k)] -
-                                    exact(fluid.position(c, {{i, j, k}}))[c]));
-      }
-    return error;
-  }
-
-  /** Sets every face value of @p target (ghosts included) to @p field at
-   * its position. */
-  template <typename Field>
-  void
-  sample(const StaggeredStepper             &fluid,
-         std::array<std::vector<double>, 3> &target,
-         const Field                        &field)
-  {
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        const auto &l = fluid.velocity_layout(c);
-        for (unsigned int k = 0; k < l.n_points(2); ++k)
-          for (unsigned int j = 0; j < l.n_points(1); ++j)
-            for (unsigned int i = 0; i < l.n_points(0); ++i)
-              target[c][l.index(i, j, k)] =
-                field(fluid.position(c, {{i, j, k}}))[c];
-      }
   }
 
   template <typename Field>
@@ -307,36 +271,20 @@ TEST(StaggeredStepper, CgAndFftPressureAgreeToSolverTolerance)
 
 TEST(StaggeredStepper, TwoLayerCouetteWithViscosityJump)
 {
-  // mu1 for y < 0, mu2 for y > 0 between the shear walls: the steady
-  // piecewise-linear profile with mu1 u'_1 = mu2 u'_2, at first order (the
-  // jump is smeared over a cell by the vertex means).
-  const double mu1 = 1., mu2 = 4.;
-  const double slope1 = 2. / (1. + mu1 / mu2), slope2 = slope1 * mu1 / mu2;
-  std::vector<double> errors;
+  // The steady profile at first order (the jump is smeared over a cell by
+  // the vertex means).
+  const CapsuleTest::TwoLayerCouette exact;
+  std::vector<double>                errors;
   for (const unsigned int n : {8u, 16u, 32u})
     {
       FluidParameters p = shear_box(n);
       p.n_cells         = {{8, n, 8}};
       p.time_step       = 0.02;
       StaggeredStepper fluid(MPI_COMM_WORLD, p);
-      // Indicator 1 below y = 0 (1/2 on it), lambda = mu1 / mu2 inside.
-      const auto         &v = fluid.layout();
-      std::vector<double> indicator(v.size());
-      for (unsigned int k = 0; k < v.n_points(2); ++k)
-        for (unsigned int j = 0; j < v.n_points(1); ++j)
-          for (unsigned int i = 0; i < v.n_points(0); ++i)
-            indicator[v.index(i, j, k)] = 2 * j < n  ? 1. :
-                                          2 * j == n ? 0.5 :
-                                                       0.;
-      fluid.set_material(MaterialModel(mu2, p.density(), mu1 / mu2, 1.),
-                         indicator);
+      exact.set_material(fluid, n, p.density());
       for (unsigned int step = 0; step < 400; ++step)
         fluid.step();
-      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
-        const double y = x[1];
-        return std::array<double, 3>{
-          {y < 0 ? -1. + slope1 * (y + 1.) : 1. - slope2 * (1. - y), 0., 0.}};
-      }));
+      errors.push_back(max_error(fluid, exact));
       std::cout << "two-layer Couette, n = " << n << ": max error "
                 << errors.back() << std::endl;
     }

@@ -16,7 +16,10 @@
 #include <iostream>
 #include <random>
 
+#include "staggered_helpers.h"
+
 using namespace Capsule;
+using CapsuleTest::max_error;
 
 namespace
 {
@@ -42,37 +45,45 @@ namespace
   void
   set_force(StaggeredStepper &fluid, const Field &field)
   {
-    auto &force = fluid.reset_force();
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        const auto &l = fluid.velocity_layout(c);
-        for (unsigned int k = 0; k < l.n_points(2); ++k)
-          for (unsigned int j = 0; j < l.n_points(1); ++j)
-            for (unsigned int i = 0; i < l.n_points(0); ++i)
-              force[c][l.index(i, j, k)] =
-                field(fluid.position(c, {{i, j, k}}))[c];
-      }
+    CapsuleTest::sample(fluid, fluid.reset_force(), field);
   }
 
-  /** Max over the interior faces of |u_c - exact_c(x)|. */
-  template <typename Exact>
+  /** Steps @p fluid under @p force until no velocity changes by more than
+   * @p change_limit in a step (at most @p max_steps); returns the last
+   * change. */
+  template <typename Field>
   double
-  max_error(const StaggeredStepper &fluid, const Exact &exact)
+  run_to_steady(StaggeredStepper  &fluid,
+                const Field       &force,
+                const double       change_limit,
+                const unsigned int max_steps)
   {
-    double error = 0;
-    for (unsigned int c = 0; c < 3; ++c)
+    double change = 1;
+    for (unsigned int step = 0; step < max_steps && change > change_limit;
+         ++step)
       {
-        const auto &l = fluid.velocity_layout(c);
-        for (unsigned int k = 0; k < l.n_points(2); ++k)
-          for (unsigned int j = 0; j < l.n_points(1); ++j)
-            for (unsigned int i = 0; i < l.n_points(0); ++i)
-              if (!l.on_wall({{i, j, k}}))
-                error =
-                  std::max(error,
-                           std::abs(fluid.velocity[c][l.index(i, j, k)] -
-                                    exact(fluid.position(c, {{i, j, k}}))[c]));
+        const auto previous = fluid.velocity;
+        set_force(fluid, force);
+        fluid.step();
+        change = 0;
+        for (unsigned int c = 0; c < 3; ++c)
+          for (std::size_t q = 0; q < previous[c].size(); ++q)
+            change =
+              std::max(change, std::abs(fluid.velocity[c][q] - previous[c][q]));
       }
-    return error;
+    return change;
+  }
+
+  /** Max over every face of |a_c - b_c|. */
+  double
+  max_difference(const StaggeredStepper &a, const StaggeredStepper &b)
+  {
+    double difference = 0;
+    for (unsigned int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < a.velocity[c].size(); ++q)
+        difference =
+          std::max(difference, std::abs(a.velocity[c][q] - b.velocity[c][q]));
+    return difference;
   }
 
   /** Max over the interior faces of |mu Lap_h u_c - G_c p + f_c|, the
@@ -236,28 +247,9 @@ TEST(StaggeredStokes, ProjectionMethodConvergesToItAsReynoldsNumberVanishes)
       p.reynolds_number = re;
       p.time_step       = 0.05 * re; // nu dt / h^2 = 3.3 at both
       StaggeredStepper fluid(MPI_COMM_WORLD, p);
-      double           change = 1;
-      unsigned int     steps  = 0;
-      for (; steps < 3000 && change > 1e-13; ++steps)
-        {
-          const auto previous = fluid.velocity;
-          set_force(fluid, force);
-          fluid.step();
-          change = 0;
-          for (unsigned int c = 0; c < 3; ++c)
-            for (std::size_t q = 0; q < previous[c].size(); ++q)
-              change =
-                std::max(change,
-                         std::abs(fluid.velocity[c][q] - previous[c][q]));
-        }
-      ASSERT_LE(change, 1e-13) << "Re " << re << " not steady";
-      double difference = 0;
-      for (unsigned int c = 0; c < 3; ++c)
-        for (std::size_t q = 0; q < fluid.velocity[c].size(); ++q)
-          difference =
-            std::max(difference,
-                     std::abs(fluid.velocity[c][q] - stokes.velocity[c][q]));
-      differences.push_back(difference);
+      ASSERT_LE(run_to_steady(fluid, force, 1e-13, 3000), 1e-13)
+        << "Re " << re << " not steady";
+      differences.push_back(max_difference(fluid, stokes));
     }
   EXPECT_GT(differences[0] / differences[1], 9.) << differences[0];
   EXPECT_LT(differences[0] / differences[1], 11.) << differences[1];
@@ -266,37 +258,24 @@ TEST(StaggeredStokes, ProjectionMethodConvergesToItAsReynoldsNumberVanishes)
 
 
 // mu1 = 1 below y = 0 and mu2 = 4 above between the shear walls: the
-// Krylov solve gives the piecewise-linear profile with mu1 u'_1 = mu2 u'_2
-// at first order (the vertex means smear the jump over a cell), the same
-// errors as the projection method's steady state in staggered_stepper_test.
+// Krylov solve gives the piecewise-linear profile at first order (the vertex
+// means smear the jump over a cell), the errors of the projection method's
+// steady state in staggered_stepper_test.
 TEST(StaggeredStokes, TwoLayerCouetteByKrylovAtFirstOrder)
 {
-  const double mu1 = 1., mu2 = 4.;
-  const double slope1 = 2. / (1. + mu1 / mu2), slope2 = slope1 * mu1 / mu2;
-  std::vector<double> errors;
+  const CapsuleTest::TwoLayerCouette exact;
+  std::vector<double>                errors;
   for (const unsigned int n : {8u, 16u, 32u})
     {
       auto p      = stokes_box(n);
       p.n_cells   = {{8, n, 8}};
-      p.viscosity = mu2;
-      StaggeredStepper    fluid(MPI_COMM_WORLD, p);
-      const auto         &v = fluid.layout();
-      std::vector<double> indicator(v.size());
-      for (unsigned int k = 0; k < v.n_points(2); ++k)
-        for (unsigned int j = 0; j < v.n_points(1); ++j)
-          for (unsigned int i = 0; i < v.n_points(0); ++i)
-            indicator[v.index(i, j, k)] = 2 * j < n  ? 1. :
-                                          2 * j == n ? 0.5 :
-                                                       0.;
-      fluid.set_material(MaterialModel(mu2, 1., mu1 / mu2, 1.), indicator);
+      p.viscosity = exact.mu2;
+      StaggeredStepper fluid(MPI_COMM_WORLD, p);
+      exact.set_material(fluid, n, 1.);
       fluid.reset_force();
       const auto report = fluid.step();
       EXPECT_GT(report.pressure_iterations, 0u);
-      errors.push_back(max_error(fluid, [&](const std::array<double, 3> &x) {
-        const double y = x[1];
-        return std::array<double, 3>{
-          {y < 0 ? -1. + slope1 * (y + 1.) : 1. - slope2 * (1. - y), 0., 0.}};
-      }));
+      errors.push_back(max_error(fluid, exact));
     }
   EXPECT_NEAR(errors[0], 0.066, 0.002);
   EXPECT_LT(errors.back(), 0.02);
@@ -345,32 +324,14 @@ TEST(StaggeredStokes, KrylovSolveAgreesWithTheProjectionMethodWithContrast)
   p.time_step       = 5e-3;
   StaggeredStepper fluid(MPI_COMM_WORLD, p);
   material(fluid, p);
-  double       change = 1;
-  unsigned int steps  = 0;
-  for (; steps < 3000 && change > 1e-14; ++steps)
-    {
-      const auto previous = fluid.velocity;
-      set_force(fluid, force);
-      fluid.step();
-      change = 0;
-      for (unsigned int c = 0; c < 3; ++c)
-        for (std::size_t q = 0; q < previous[c].size(); ++q)
-          change =
-            std::max(change, std::abs(fluid.velocity[c][q] - previous[c][q]));
-    }
-  ASSERT_LE(change, 1e-14) << "not steady after " << steps << " steps";
-  double difference = 0, size = 0;
-  for (unsigned int c = 0; c < 3; ++c)
-    for (std::size_t q = 0; q < fluid.velocity[c].size(); ++q)
-      {
-        difference =
-          std::max(difference,
-                   std::abs(fluid.velocity[c][q] - stokes.velocity[c][q]));
-        size = std::max(size, std::abs(stokes.velocity[c][q]));
-      }
-  std::cout << report.pressure_iterations << " GMRES iterations; " << steps
-            << " projection steps; difference " << difference << " of " << size
-            << std::endl;
+  ASSERT_LE(run_to_steady(fluid, force, 1e-14, 3000), 1e-14) << "not steady";
+  double size = 0;
+  for (const auto &component : stokes.velocity)
+    for (const double u : component)
+      size = std::max(size, std::abs(u));
+  const double difference = max_difference(fluid, stokes);
+  std::cout << report.pressure_iterations << " GMRES iterations; difference "
+            << difference << " of " << size << std::endl;
   EXPECT_LT(difference, 1e-9 * size);
 }
 
