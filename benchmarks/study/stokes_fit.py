@@ -51,11 +51,16 @@ def main(store, sweep=None):
         th = [steady(f, "steady theta/pi") for f in files]
         p = observed_order(d, h)
         d1 = extrapolate(d, h, 1.)
+        # Below 0.5 the differences are too small for an order (the grid
+        # errors of opposite sign at small and large eps nearly cancel).
+        if p is not None and p < 0.5:
+            print(f"eps {eps}: observed order {p:.2f} not used")
+            p = None
         dp = extrapolate(d, h, p) if p else d1
         bar = max(abs(d1 - d[2]), abs(dp - d[2]))
         print(f"eps {eps}: D_xy " + ", ".join(f"{x:.5f}" for x in d) +
               f"; theta/pi " + ", ".join(f"{x:.4f}" for x in th))
-        print(f"   observed order {p:.2f}" if p else "   no monotone order",
+        print(f"   observed order {p:.2f}" if p else "   no order",
               f"; h -> 0: {dp:.4f} (order {p:.2f})" if p else "",
               f", {d1:.4f} (order 1); finest grid {100 * (d[2] / dp - 1):+.2f}%"
               f", error bar of the finest +-{100 * bar / d[2]:.1f}%")
