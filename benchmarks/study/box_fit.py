@@ -8,9 +8,10 @@ sums the two corrections: D_unbounded = D(H 10, P 20) - c_H / 10^3 - c_P /
 20^3. The x period (10R) is not varied.
 Usage: box_fit.py STORE
 """
-import csv
 import os
 import sys
+
+from capsule_csv import read_columns
 
 
 def steady(store, name):
@@ -18,14 +19,10 @@ def steady(store, name):
     path = os.path.join(store, name + ".csv")
     if not os.path.exists(path):
         return None
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    head = rows[0]
-    t = head.index("t [1/gamma_dot]")
-    d, p = head.index("D_xy [-]"), head.index("D_profile [-]")
-    late = [r for r in rows[1:] if 4 <= float(r[t]) <= 5 + 1e-9]
-    return (sum(float(r[d]) for r in late) / len(late),
-            sum(float(r[p]) for r in late) / len(late))
+    t, d, p = read_columns(path, "t", "D_xy", "D_profile")
+    late = [k for k, s in enumerate(t) if 4 <= s <= 5 + 1e-9]
+    return (sum(d[k] for k in late) / len(late),
+            sum(p[k] for k in late) / len(late))
 
 
 def fit(points):

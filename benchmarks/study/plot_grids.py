@@ -6,7 +6,6 @@ planar extension at epsilon = 0.12, 64 cells; and the staggered grid's
 leak with Adams-Bashforth 2 nodes against the grid.
 Usage: plot_grids.py STORE OUT.png
 """
-import csv
 import os
 import sys
 
@@ -14,18 +13,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from capsule_csv import read_columns
+
 
 def series(store, name):
     path = os.path.join(store, name + ".csv")
     if not os.path.exists(path):
         return None
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    header = rows[0]
-    data = [[float(v) for v in row] for row in rows[1:] if row]
-    column = lambda key: [r[header.index(key)] for r in data]
-    return column("t [1/gamma_dot]"), column("D_xy [-]"), \
-        [v - 1 for v in column("V/V0 [-]")]
+    t, d, v = read_columns(path, "t", "D_xy", "V/V0")
+    return t, d, [x - 1 for x in v]
 
 
 def main():

@@ -6,13 +6,14 @@ in the store, with the published steady values as horizontal lines, and a
 table of the means over t in [4, 5].
 Usage: plot_reference_setup.py STORE OUT.png
 """
-import csv
 import os
 import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+
+from capsule_csv import read_columns
 
 # Steady profile D of the published runs, read from the result files the
 # authors distribute with their code (Huet & Wachs 2023, JCP 492, 112424:
@@ -31,11 +32,7 @@ REFERENCES = {
 
 
 def read(path):
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    head = rows[0]
-    t, d = head.index("t [1/gamma_dot]"), head.index("D_profile [-]")
-    return [(float(r[t]), float(r[d])) for r in rows[1:]]
+    return list(zip(*read_columns(path, "t", "D_profile")))
 
 
 def runs(store, eps):
