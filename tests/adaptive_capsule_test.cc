@@ -23,7 +23,7 @@ namespace
   Capsule::RunParameters
   shear_case(const bool adaptive)
   {
-    return CapsuleTest::adaptive_shear_case(adaptive, "capsule_adaptive");
+    return CapsuleTest::adaptive_shear_case(adaptive, "adaptive_capsule");
   }
 
   struct History

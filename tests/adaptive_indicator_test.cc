@@ -31,7 +31,7 @@ namespace
   shear_case(const bool adaptive)
   {
     RunParameters p =
-      CapsuleTest::adaptive_shear_case(adaptive, "capsule_adaptive_indicator");
+      CapsuleTest::adaptive_shear_case(adaptive, "adaptive_indicator");
     p.front_tracking.viscosity_ratio = 5.;
     // mu(I) every fifth step on both grids (a node moves less than 0.02 h
     // per step), which keeps the runs short.

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include "scratch_folder.h"
+
 namespace CapsuleTest
 {
   /** NH epsilon = 0.2 in shear, 642 nodes, box 8 x 8 x 4, gamma_dot dt =
@@ -20,8 +22,7 @@ namespace CapsuleTest
   adaptive_shear_case(const bool adaptive, const std::string &folder)
   {
     Capsule::RunParameters p;
-    p.output_folder =
-      (std::filesystem::temp_directory_path() / folder).string();
+    p.output_folder                 = CapsuleTest::scratch_folder(folder);
     p.membrane.icosphere_level      = 3;
     p.membrane.capillary_number     = 0.2;
     p.fluid.imposed_flow            = "simple shear";

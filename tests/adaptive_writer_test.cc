@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scratch_folder.h"
 #include "test_helpers.h"
 
 using namespace Capsule;
@@ -30,17 +31,9 @@ namespace
 
 TEST(AdaptiveWriter, RecordsFieldsLevelsAndRanks)
 {
-  const std::string folder =
-    (std::filesystem::temp_directory_path() / "capsule_adaptive_writer")
-      .string();
+  const std::string  folder = CapsuleTest::scratch_folder("adaptive_writer");
   const unsigned int ranks =
     dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-    {
-      std::filesystem::remove_all(folder);
-      std::filesystem::create_directories(folder);
-    }
-  MPI_Barrier(MPI_COMM_WORLD);
 
   FluidParameters p;
   p.extent          = {{10., 10., 5.}};

@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <string>
 
+#include "scratch_folder.h"
+
 using namespace Capsule;
 
 namespace
@@ -27,9 +29,7 @@ namespace
   run(const unsigned int n, const unsigned int level)
   {
     RunParameters p;
-    p.output_folder =
-      (std::filesystem::temp_directory_path() / "capsule_shear").string();
-    std::filesystem::create_directories(p.output_folder);
+    p.output_folder             = CapsuleTest::scratch_folder("shear");
     p.membrane.icosphere_level  = level;
     p.membrane.capillary_number = 0.0375;
     p.fluid.n_cells             = {{n, n, n / 2}};
@@ -83,16 +83,13 @@ namespace
                    double            *volume_ratio = nullptr)
   {
     RunParameters p;
-    p.output_folder =
-      (std::filesystem::temp_directory_path() / "capsule_shear_stokes")
-        .string();
-    std::filesystem::create_directories(p.output_folder);
-    p.membrane.icosphere_level      = level;
-    p.membrane.capillary_number     = 0.02;
-    p.fluid.n_cells                 = {{n, n, n / 2}};
-    p.fluid.reynolds_number         = 0.01;
-    p.fluid.time_step               = 1e-3;
-    p.fluid.pressure_solver         = "finite element";
+    p.output_folder             = CapsuleTest::scratch_folder("shear_stokes");
+    p.membrane.icosphere_level  = level;
+    p.membrane.capillary_number = 0.02;
+    p.fluid.n_cells             = {{n, n, n / 2}};
+    p.fluid.reynolds_number     = 0.01;
+    p.fluid.time_step           = 1e-3;
+    p.fluid.pressure_solver     = "finite element";
     p.fluid.pressure_preconditioner = "FFT";
     if (staggered)
       {

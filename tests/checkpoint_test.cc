@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "scratch_folder.h"
+
 using Capsule::Checkpoint;
 
 namespace
@@ -20,10 +22,8 @@ namespace
   std::string
   scratch(const std::string &name)
   {
-    const auto dir =
-      std::filesystem::temp_directory_path() / "capsule_checkpoint_test";
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
+    static const std::string dir = CapsuleTest::scratch_folder("checkpoint");
+    return dir + "/" + name;
   }
 
   Checkpoint

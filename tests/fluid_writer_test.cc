@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scratch_folder.h"
+
 using namespace Capsule;
 
 namespace
@@ -39,10 +41,7 @@ namespace
 
 TEST(FluidWriter, FieldsOnAllVerticesAndTheCollection)
 {
-  const std::string folder =
-    (std::filesystem::temp_directory_path() / "capsule_fluid_writer").string();
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
+  const std::string folder = CapsuleTest::scratch_folder("fluid_writer");
   // x, z periodic (4 and 2 cells: 4 and 2 points), y walls (3 cells, 4
   // points).
   const LatticeLayout layout({{4, 3, 2}}, {{true, false, true}}, {{1, 2, 3}});
@@ -100,11 +99,7 @@ TEST(FluidWriter, FieldsOnAllVerticesAndTheCollection)
 
 TEST(FluidWriter, CellFieldsOfTheStaggeredGridAsCellData)
 {
-  const std::string folder =
-    (std::filesystem::temp_directory_path() / "capsule_fluid_writer_cells")
-      .string();
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
+  const std::string folder = CapsuleTest::scratch_folder("fluid_writer_cells");
   // 4 x 3 x 2 cells, y walls: 4 x 4 x 2 vertex points, 4 x 3 x 2 cells.
   const LatticeLayout layout({{4, 3, 2}}, {{true, false, true}}, {{1, 2, 3}});
   const LatticeLayout cells =

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "scratch_folder.h"
+
 using namespace Capsule;
 
 TEST(FrontTrackingMpi, ParallelEqualsSerial)
@@ -20,8 +22,7 @@ TEST(FrontTrackingMpi, ParallelEqualsSerial)
          {"finite difference FFT", "staggered"}})
     {
       RunParameters p;
-      p.output_folder =
-        (std::filesystem::temp_directory_path() / "capsule_ft_mpi").string();
+      p.output_folder = CapsuleTest::scratch_folder("front_tracking_mpi");
       p.membrane.icosphere_level  = 3;
       p.membrane.capillary_number = 0.1;
       p.fluid.n_cells             = {{32, 32, 16}};

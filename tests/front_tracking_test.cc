@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "scratch_folder.h"
+
 using namespace Capsule;
 
 namespace
@@ -21,10 +23,7 @@ namespace
   small_case(const std::string &flow)
   {
     RunParameters p;
-    p.output_folder =
-      (std::filesystem::temp_directory_path() / "capsule_front_tracking")
-        .string();
-    std::filesystem::create_directories(p.output_folder);
+    p.output_folder             = CapsuleTest::scratch_folder("front_tracking");
     p.membrane.icosphere_level  = 3;
     p.membrane.capillary_number = 0.1;
     p.fluid.imposed_flow        = flow;

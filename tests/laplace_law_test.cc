@@ -28,6 +28,8 @@
 
 #include <filesystem>
 
+#include "scratch_folder.h"
+
 using namespace Capsule;
 
 namespace
@@ -54,17 +56,16 @@ namespace
   run(const double dt, const std::string &form)
   {
     RunParameters p;
-    p.output_folder =
-      (std::filesystem::temp_directory_path() / "capsule_laplace").string();
-    p.membrane.icosphere_level             = 3;
-    p.membrane.capillary_number            = 0.5;
-    p.membrane.prestretch                  = 1.05;
-    p.fluid.imposed_flow                   = "periodic box";
-    p.fluid.extent                         = {{6., 6., 6.}};
-    p.fluid.n_cells                        = {{32, 32, 32}};
-    p.fluid.time_step                      = dt;
-    p.fluid.pressure_solver                = "finite difference FFT";
-    p.fluid.pressure_form                  = form;
+    p.output_folder             = CapsuleTest::scratch_folder("laplace");
+    p.membrane.icosphere_level  = 3;
+    p.membrane.capillary_number = 0.5;
+    p.membrane.prestretch       = 1.05;
+    p.fluid.imposed_flow        = "periodic box";
+    p.fluid.extent              = {{6., 6., 6.}};
+    p.fluid.n_cells             = {{32, 32, 32}};
+    p.fluid.time_step           = dt;
+    p.fluid.pressure_solver     = "finite difference FFT";
+    p.fluid.pressure_form       = form;
     p.front_tracking.fluid_output_interval = 0.;
     FrontTrackingSimulation simulation(p);
     auto &fluid = dynamic_cast<ProjectionStepper &>(simulation.fluid());

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scratch_folder.h"
+
 using namespace Capsule;
 
 namespace
@@ -18,10 +20,7 @@ namespace
   demo_parameters(const std::string &map, const std::string &folder)
   {
     RunParameters p;
-    p.output_folder =
-      (std::filesystem::temp_directory_path() / folder).string();
-    std::filesystem::remove_all(p.output_folder);
-    std::filesystem::create_directories(p.output_folder);
+    p.output_folder             = CapsuleTest::scratch_folder(folder);
     p.membrane.icosphere_level  = 4;
     p.membrane.capillary_number = 0.5;
     p.deformation.map           = map;
@@ -32,7 +31,7 @@ namespace
 
 TEST(MembraneDemo, SimpleShearGivesTheExactEllipsoid)
 {
-  const RunParameters p = demo_parameters("simple shear", "capsule_demo_shear");
+  const RunParameters p = demo_parameters("simple shear", "demo_shear");
   MembraneDemo        demo(p);
   std::ostringstream  log;
   demo.run(log);
@@ -81,10 +80,9 @@ TEST(MembraneDemo, SimpleShearGivesTheExactEllipsoid)
 
 TEST(MembraneDemo, PlanarExtensionGivesTanh)
 {
-  const RunParameters p =
-    demo_parameters("planar extension", "capsule_demo_extension");
-  MembraneDemo       demo(p);
-  std::ostringstream log;
+  const RunParameters p = demo_parameters("planar extension", "demo_extension");
+  MembraneDemo        demo(p);
+  std::ostringstream  log;
   demo.run(log);
   for (const auto &row : demo.results())
     {

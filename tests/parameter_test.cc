@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "scratch_folder.h"
+
 using Capsule::Application;
 
 namespace
@@ -39,12 +41,8 @@ namespace
   {
     // Emptied once per run of the tests: the executable refuses an output
     // folder that holds an earlier run's results.
-    static const auto dir = [] {
-      const auto d = std::filesystem::temp_directory_path() / "capsule_prm";
-      std::filesystem::remove_all(d);
-      std::filesystem::create_directories(d);
-      return d;
-    }();
+    static const std::filesystem::path dir =
+      CapsuleTest::scratch_folder("parameter");
     return dir / name;
   }
 

@@ -14,6 +14,8 @@
 #include <fstream>
 #include <string>
 
+#include "scratch_folder.h"
+
 using namespace Capsule;
 using Triangles = std::vector<std::array<unsigned int, 3>>;
 
@@ -26,9 +28,9 @@ namespace
             const Eigen::Matrix3Xd &vertices,
             const Triangles        &triangles)
   {
-    const std::string filename =
-      (std::filesystem::temp_directory_path() / name).string();
-    std::ofstream out(filename);
+    static const std::string folder = CapsuleTest::scratch_folder("shell_mesh");
+    const std::string        filename = folder + "/" + name;
+    std::ofstream            out(filename);
     out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n"
         << vertices.cols() + 1 << "\n";
     out << "1 100 100 100\n";
@@ -196,7 +198,7 @@ TEST(ShellMesh, ReaderRejectsDefectsWithTheirNames)
 TEST(ShellMesh, ReaderRejectsOtherFormats)
 {
   const std::string file =
-    (std::filesystem::temp_directory_path() / "capsule_v4.msh").string();
+    CapsuleTest::scratch_folder("shell_mesh_v4") + "/capsule_v4.msh";
   std::ofstream(file) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   try
     {
