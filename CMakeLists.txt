@@ -50,8 +50,11 @@ if(CAPSULE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Every source below source/ but the executable's main.cc (the fluid's
+# discretizations sit one folder deeper, source/fluid/<arrangement>/).
 file(GLOB_RECURSE CAPSULE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+  ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM CAPSULE_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(capsuleft ${CAPSULE_SOURCES})
 target_include_directories(capsuleft PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(capsuleft PUBLIC ${FFTW3_INCLUDE_DIR})

@@ -6,7 +6,7 @@
 //
 //   fluid_benchmark NX NY NZ "finite difference|finite element" ADI|implicit
 //   STEPS
-#include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/lattice/projection_stepper.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>

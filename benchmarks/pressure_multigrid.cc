@@ -13,7 +13,7 @@
 // zero to 1e-8, and how far its solution is from the other's.
 //
 //   pressure_multigrid N LEVEL [SOLVES [DEGREE [COARSE]]]
-#include <capsule/fluid/adaptive_grid.h>
+#include <capsule/fluid/adaptive/adaptive_grid.h>
 #include <capsule/fluid/finite_element_pressure.h>
 #include <capsule/membrane/shell_mesh.h>
 #include <capsule/membrane/shell_mesh_factory.h>

@@ -2,8 +2,8 @@
 // adaptive): at rest it stays at rest; in shear its D_xy follows the
 // uniform Q1 grid of the same finest spacing, it keeps its volume and shape
 // across the re-meshes, and two ranks give the serial run's numbers.
-#include <capsule/fluid/adaptive_fluid_solver.h>
-#include <capsule/fluid/lattice_fluid_solver.h>
+#include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
+#include <capsule/fluid/lattice/lattice_fluid_solver.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 
 #include <deal.II/base/mpi.h>

@@ -4,7 +4,7 @@
 // interpolation are adjoint, a uniform flow is interpolated exactly, and a
 // node whose stencil left the refined band is named. Serial and
 // mpirun -np 2 (where each DoF is spread into and read by its owner).
-#include <capsule/coupling/adaptive_coupling.h>
+#include <capsule/fluid/adaptive/adaptive_coupling.h>
 
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>

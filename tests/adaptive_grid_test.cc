@@ -4,7 +4,7 @@
 // re-meshes in between, the check reports a node that left its band, and
 // solution transfer keeps a smooth field at second order. Serial and
 // mpirun -np 2.
-#include <capsule/fluid/adaptive_grid.h>
+#include <capsule/fluid/adaptive/adaptive_grid.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>

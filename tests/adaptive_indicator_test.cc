@@ -3,8 +3,8 @@
 // integral is the enclosed volume, serial and mpirun -np 2 alike; a capsule
 // with lambda = 5 in shear follows the uniform Q1 grid of the same finest
 // spacing, whose indicator is the lattice's.
-#include <capsule/coupling/adaptive_indicator.h>
-#include <capsule/coupling/adaptive_node_coupling.h>
+#include <capsule/fluid/adaptive/adaptive_indicator.h>
+#include <capsule/fluid/adaptive/adaptive_node_coupling.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/fluid/finite_element_pressure.h>
 #include <capsule/membrane/shape_diagnostics.h>

@@ -2,7 +2,7 @@
 // nodes and periodicity together: steady Couette flow is kept to
 // round-off, Taylor-Green decay converges at second order on a uniform
 // and on a banded mesh. Serial and mpirun -np 2.
-#include <capsule/fluid/adaptive_stepper.h>
+#include <capsule/fluid/adaptive/adaptive_stepper.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>

@@ -2,7 +2,7 @@
 // rank with u, v, w, pressure, and the refinement level and owning rank
 // per cell, and a PVD collection of the outputs. Serial and
 // mpirun -np 2.
-#include <capsule/simulation/adaptive_writer.h>
+#include <capsule/fluid/adaptive/adaptive_writer.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -3,7 +3,7 @@
 // FFT solve on every kind of box (its line path with z periodic and y
 // walls, x periodic or between walls; its three-dimensional transform
 // otherwise), CG + AMG to its tolerance; both return mean-free fields.
-#include <capsule/fluid/cell_centred_poisson.h>
+#include <capsule/fluid/staggered/cell_centred_poisson.h>
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // lattice fields on every grid vertex (periodic copies repeat the first
 // point), the XDMF collection names each file and time, and no temporary
 // file is left behind.
-#include <capsule/simulation/fluid_writer.h>
+#include <capsule/fluid/lattice/fluid_writer.h>
 
 #include <gtest/gtest.h>
 #include <hdf5.h>

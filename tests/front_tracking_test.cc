@@ -2,8 +2,8 @@
 // capsule carried by a uniform stream across the periodic box neither
 // deforms nor loses volume.
 #include <capsule/base/checkpoint.h>
-#include <capsule/fluid/projection_stepper.h>
-#include <capsule/fluid/staggered_stepper.h>
+#include <capsule/fluid/lattice/projection_stepper.h>
+#include <capsule/fluid/staggered/staggered_stepper.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 
 #include <gtest/gtest.h>

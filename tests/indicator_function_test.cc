@@ -2,7 +2,7 @@
 // from the interface, and its integral is the enclosed volume. Its Poisson
 // solve by FFT (x periodic), by FFT with cosine modes (walls in x) and by
 // CG (walls in z too).
-#include <capsule/coupling/indicator_function.h>
+#include <capsule/fluid/lattice/indicator_function.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 

@@ -19,7 +19,7 @@
 // - No checkerboard in either: the share of the odd-even mode
 //   (-1)^(i+j+k) in the pressure (LatticeLayout::checkerboard) stays below
 //   1e-3, where a decoupled collocated pressure gives a share of order 1.
-#include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/lattice/projection_stepper.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/simulation/front_tracking_simulation.h>

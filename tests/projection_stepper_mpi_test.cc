@@ -1,7 +1,7 @@
 // The projection step under MPI equals the serial one to solver tolerance:
 // a perturbed shear flow run on all ranks and, for reference, on each rank
 // alone.
-#include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/lattice/projection_stepper.h>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The finite-difference projection step: exact and analytic flows, the
 // divergence left by the approximate projection, refused time steps.
 #include <capsule/base/input_error.h>
-#include <capsule/fluid/projection_stepper.h>
+#include <capsule/fluid/lattice/projection_stepper.h>
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #define capsule_tests_staggered_helpers_h
 
 #include <capsule/fluid/material_model.h>
-#include <capsule/fluid/staggered_stepper.h>
+#include <capsule/fluid/staggered/staggered_stepper.h>
 
 #include <algorithm>
 #include <array>

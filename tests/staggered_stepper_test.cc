@@ -2,7 +2,7 @@
 // flows at their orders, the divergence after the projection at
 // round-off, variable viscosity, refused time steps.
 #include <capsule/base/input_error.h>
-#include <capsule/fluid/staggered_stepper.h>
+#include <capsule/fluid/staggered/staggered_stepper.h>
 
 #include <gtest/gtest.h>
 

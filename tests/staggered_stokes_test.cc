@@ -5,7 +5,7 @@
 // Krylov solve), two ranks giving the serial bits.
 #include <capsule/base/input_error.h>
 #include <capsule/fluid/material_model.h>
-#include <capsule/fluid/staggered_stepper.h>
+#include <capsule/fluid/staggered/staggered_stepper.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -3,8 +3,8 @@
 // properties of the vertex coupling (partition of unity, total force,
 // adjointness, periodic wrap, wall refusal), for every kernel.
 #include <capsule/coupling/kernel.h>
-#include <capsule/coupling/velocity_coupling.h>
-#include <capsule/fluid/staggered_stepper.h>
+#include <capsule/fluid/lattice/velocity_coupling.h>
+#include <capsule/fluid/staggered/staggered_stepper.h>
 
 #include <gtest/gtest.h>
 

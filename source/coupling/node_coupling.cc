@@ -1,8 +1,8 @@
-#include <capsule/coupling/adaptive_node_coupling.h>
+#include <capsule/fluid/adaptive/adaptive_node_coupling.h>
 #include <capsule/coupling/node_coupling.h>
-#include <capsule/coupling/velocity_coupling.h>
-#include <capsule/fluid/adaptive_fluid_solver.h>
-#include <capsule/fluid/lattice_fluid_solver.h>
+#include <capsule/fluid/lattice/velocity_coupling.h>
+#include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
+#include <capsule/fluid/lattice/lattice_fluid_solver.h>
 
 namespace Capsule
 {

@@ -1,9 +1,9 @@
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
-#include <capsule/fluid/adaptive_fluid_solver.h>
+#include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
 #include <capsule/fluid/fluid_solver.h>
-#include <capsule/fluid/projection_stepper.h>
-#include <capsule/fluid/staggered_stepper.h>
+#include <capsule/fluid/lattice/projection_stepper.h>
+#include <capsule/fluid/staggered/staggered_stepper.h>
 
 #include <algorithm>
 #include <limits>

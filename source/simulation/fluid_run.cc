@@ -1,5 +1,5 @@
 #include <capsule/base/atomic_output_file.h>
-#include <capsule/fluid/lattice_fluid_solver.h>
+#include <capsule/fluid/lattice/lattice_fluid_solver.h>
 #include <capsule/simulation/fluid_run.h>
 
 #include <deal.II/base/mpi.h>

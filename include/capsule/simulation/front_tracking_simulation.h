@@ -6,7 +6,7 @@
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/shell_mesh.h>
 #include <capsule/simulation/capsule_series.h>
-#include <capsule/simulation/fluid_output.h>
+#include <capsule/fluid/fluid_output.h>
 #include <capsule/simulation/front_tracking_coupling.h>
 #include <capsule/simulation/membrane_writer.h>
 #include <capsule/simulation/run_parameters.h>

@@ -1,0 +1,49 @@
+#ifndef capsule_fluid_adaptive_adaptive_node_coupling_h
+#define capsule_fluid_adaptive_adaptive_node_coupling_h
+
+#include <capsule/fluid/adaptive/adaptive_coupling.h>
+#include <capsule/coupling/node_coupling.h>
+#include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
+
+namespace Capsule
+{
+  /**
+   * The NodeCoupling of an AdaptiveFluidSolver: AdaptiveCoupling on its
+   * finest vertices, into its force and from its velocity. The stencils
+   * are looked up in the grid's index at every update (the DoFs change
+   * with a re-mesh); whether every stencil vertex exists is proven once
+   * per mesh, since between re-meshes the band's margin guarantees it.
+   */
+  class AdaptiveNodeCoupling : public NodeCoupling
+  {
+  public:
+    /** Couples to @p fluid, which must outlive this. */
+    AdaptiveNodeCoupling(AdaptiveFluidSolver &fluid, const Kernel &kernel);
+
+    void
+    update(const Eigen::Matrix3Xd &positions, bool with_vertices) override;
+
+    void
+    spread(const Eigen::Matrix3Xd &forces) override;
+
+    void
+    interpolate(Eigen::Matrix3Xd &velocities) const override;
+
+    /** The weights of the last update(), which the indicator spreads
+     * with. */
+    const AdaptiveCoupling &
+    weights() const;
+
+    /** An AdaptiveCapsuleIndicator with weights(). */
+    std::unique_ptr<CapsuleIndicator>
+    make_indicator() override;
+
+  private:
+    AdaptiveFluidSolver &fluid;
+    AdaptiveCoupling     coupling;
+    /** The fluid's mesh_changes() at the last proven update (none yet: -1). */
+    long long proven_mesh = -1;
+  };
+} // namespace Capsule
+
+#endif

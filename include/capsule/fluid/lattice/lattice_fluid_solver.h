@@ -1,0 +1,91 @@
+#ifndef capsule_fluid_lattice_lattice_fluid_solver_h
+#define capsule_fluid_lattice_lattice_fluid_solver_h
+
+#include <capsule/fluid/cartesian_grid.h>
+#include <capsule/fluid/fluid_solver.h>
+#include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/material_model.h>
+
+#include <array>
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * A FluidSolver on the uniform lattice of 'Cells' (the collocated and
+   * the staggered grid). The coupling spreads into the arrays of
+   * reset_force() and interpolates velocity_field() on the points of
+   * velocity_layout(c) from velocity_origin(c), one lattice per component
+   * (the vertex lattice for all three on the collocated grid, the faces on
+   * the staggered one); the indicator and the output live on layout().
+   */
+  class LatticeFluidSolver : public FluidSolver
+  {
+  public:
+    /** Output fields on the points of layout(). */
+    struct OutputFields
+    {
+      const std::array<std::vector<double>, 3> &velocity;
+      const std::vector<double>                &pressure;
+      const std::vector<double>                &viscosity;
+      /** On the points of cell_layout() when it exists: the pressure where
+       * it is computed and the discrete divergence (net face flux per
+       * volume), so that the output shows the unknowns, not averages. */
+      const std::vector<double> *cell_pressure   = nullptr;
+      const std::vector<double> *cell_divergence = nullptr;
+    };
+
+    /** The box and its deal.II mesh (the indicator's Poisson solve). */
+    virtual const CartesianGrid &
+    grid() const = 0;
+
+    /** The grid vertices: the indicator, the material and the output live
+     * there. */
+    virtual const LatticeLayout &
+    layout() const = 0;
+
+    /** The cell centres where the pressure lives, or null if it lives on
+     * layout() (the collocated grid). */
+    virtual const LatticeLayout *
+    cell_layout() const;
+
+    /** The points of velocity (and force) component @p c: layout() on a
+     * collocated grid, the faces normal to e_c on the staggered one. */
+    virtual const LatticeLayout &
+    velocity_layout(unsigned int c) const;
+
+    /** Position of point (0, 0, 0) of velocity_layout(@p c). */
+    virtual std::array<double, 3>
+    velocity_origin(unsigned int c) const;
+
+    /** The Eulerian force per volume of the next step, component c on the
+     * points of velocity_layout(c), reset to the imposed body force: the
+     * coupling adds the membrane's force to it. */
+    virtual std::array<std::vector<double>, 3> &
+    reset_force() = 0;
+
+    /** Sets mu and rho from @p indicator on the points of layout(); the
+     * operators that depend on them are rebuilt here, not in step(). */
+    virtual void
+    set_material(const MaterialModel       &material,
+                 const std::vector<double> &indicator) = 0;
+
+    /** The velocity, component c on the points of velocity_layout(c). */
+    virtual const std::array<std::vector<double>, 3> &
+    velocity_field() const = 0;
+
+    virtual OutputFields
+    output_fields() const = 0;
+
+    std::string
+    mesh_summary() const override;
+
+    MPI_Comm
+    get_communicator() const override;
+
+  protected:
+    using FluidSolver::FluidSolver;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,53 @@
+#include <capsule/fluid/adaptive/adaptive_capsule_indicator.h>
+#include <capsule/fluid/adaptive/adaptive_node_coupling.h>
+
+namespace Capsule
+{
+  AdaptiveNodeCoupling::AdaptiveNodeCoupling(AdaptiveFluidSolver &fluid,
+                                             const Kernel        &kernel)
+    : fluid(fluid)
+    , coupling(fluid.grid(), kernel)
+  {}
+
+
+
+  void
+  AdaptiveNodeCoupling::update(const Eigen::Matrix3Xd &positions, bool)
+  {
+    const bool prove = proven_mesh != fluid.mesh_changes();
+    coupling.update(positions, prove);
+    proven_mesh = fluid.mesh_changes();
+  }
+
+
+
+  void
+  AdaptiveNodeCoupling::spread(const Eigen::Matrix3Xd &forces)
+  {
+    coupling.spread(forces, fluid.reset_force());
+  }
+
+
+
+  void
+  AdaptiveNodeCoupling::interpolate(Eigen::Matrix3Xd &velocities) const
+  {
+    coupling.interpolate(fluid.stepper().velocity, velocities);
+  }
+
+
+
+  const AdaptiveCoupling &
+  AdaptiveNodeCoupling::weights() const
+  {
+    return coupling;
+  }
+
+
+
+  std::unique_ptr<CapsuleIndicator>
+  AdaptiveNodeCoupling::make_indicator()
+  {
+    return std::make_unique<AdaptiveCapsuleIndicator>(fluid, coupling);
+  }
+} // namespace Capsule
