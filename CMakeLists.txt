@@ -55,7 +55,9 @@ endif()
 file(GLOB_RECURSE CAPSULE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM CAPSULE_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
-add_library(capsuleft ${CAPSULE_SOURCES})
+# Shared, so that each discretization's registration (a static object in
+# its own folder that nothing else refers to) is always loaded.
+add_library(capsuleft SHARED ${CAPSULE_SOURCES})
 target_include_directories(capsuleft PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(capsuleft PUBLIC ${FFTW3_INCLUDE_DIR})
 target_link_libraries(capsuleft Eigen3::Eigen ${FFTW3_LIBRARY} ${LAPACK_LIBRARIES})

@@ -50,7 +50,8 @@ for mesh in "$@"; do
     echo "  set Box extent       = 10, 10, 5"
     echo "  set Cells            = $n, $n, $((n / 2))"
     echo "  set Grid arrangement = $arrangement"
-    [ "$level" -gt 0 ] && echo "  set Finest level     = $level"
+    [ "$level" -gt 0 ] && printf '%s\n' "  subsection Adaptive mesh" \
+      "    set Finest level = $level" "  end"
     echo "  set Reynolds number  = 0.1"
     echo "  set Time step        = ${TIME_STEP:-1e-3}"
     echo "  set End time         = ${END_TIME:-8}"

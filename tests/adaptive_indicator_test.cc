@@ -3,9 +3,9 @@
 // integral is the enclosed volume, serial and mpirun -np 2 alike; a capsule
 // with lambda = 5 in shear follows the uniform Q1 grid of the same finest
 // spacing, whose indicator is the lattice's.
+#include <capsule/coupling/kernel.h>
 #include <capsule/fluid/adaptive/adaptive_indicator.h>
 #include <capsule/fluid/adaptive/adaptive_node_coupling.h>
-#include <capsule/coupling/kernel.h>
 #include <capsule/fluid/finite_element_pressure.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
@@ -56,7 +56,7 @@ namespace
     p.fluid.extent       = {{5., 5., 5.}};
     p.fluid.n_cells      = {{4, 4, 4}};
     p.fluid.finest_level = 3;
-    AdaptiveFluidSolver fluid(comm, p.fluid);
+    AdaptiveFluidSolver fluid(comm, p.fluid, 2);
     const ShellMesh     mesh = ShellMeshFactory::icosphere(4, 1.);
     fluid.refine(mesh.current_positions);
     const auto           kernel = Kernel::create("cosine");

@@ -1,6 +1,7 @@
 // Bad fluid input is refused with a message naming the entry and the
 // allowed range, before anything is built.
 #include <capsule/base/input_error.h>
+#include <capsule/fluid/discretization.h>
 #include <capsule/fluid/fluid_parameters.h>
 
 #include <gtest/gtest.h>
@@ -145,7 +146,7 @@ TEST(FluidParameters, OptionsAreEnumsReadOnceFromTheirNames)
                               "  set Pressure solver = finite difference FFT\n"
                               "  set Imposed flow = planar extension\n"
                               "end\n");
-  EXPECT_EQ(p.grid_arrangement, GridArrangement::staggered);
+  EXPECT_EQ(p.grid_arrangement, "staggered");
   EXPECT_EQ(p.pressure_solver, PressureSolver::finite_difference_fft);
   EXPECT_EQ(p.imposed_flow, ImposedFlow::planar_extension);
   EXPECT_EQ(p.viscous_solver, ViscousSolver::adi); // the default
@@ -165,4 +166,68 @@ TEST(FluidParameters, OptionsAreEnumsReadOnceFromTheirNames)
         << e.what();
     }
   EXPECT_EQ(p.viscous_solver, ViscousSolver::adi);
+}
+
+
+TEST(FluidParameters, ArrangementsComeFromTheRegistry)
+{
+  EXPECT_EQ(Discretization::selection(), "adaptive|collocated|staggered");
+  EXPECT_EQ(Discretization::named("staggered").name(), "staggered");
+  EXPECT_TRUE(Discretization::named("staggered").solves_stokes());
+  EXPECT_FALSE(Discretization::named("collocated").solves_stokes());
+  EXPECT_TRUE(Discretization::named("adaptive").follows_membrane());
+  try
+    {
+      Discretization::named("octree");
+      ADD_FAILURE() << "an unregistered arrangement was accepted";
+    }
+  catch (const InputError &e)
+    {
+      const std::string text = e.what();
+      EXPECT_NE(text.find("Grid arrangement"), std::string::npos) << text;
+      EXPECT_NE(text.find("adaptive|collocated|staggered"), std::string::npos)
+        << text;
+    }
+  // Each arrangement checks its own entries.
+  EXPECT_NE(error_of("set Grid arrangement = staggered\n"
+                     "set Viscous solver = implicit")
+              .find("'Grid arrangement = staggered' needs 'ADI'"),
+            std::string::npos);
+  EXPECT_NE(error_of("set Grid arrangement = adaptive")
+              .find("'Grid arrangement = adaptive' needs 'implicit finite "
+                    "element'"),
+            std::string::npos);
+  EXPECT_NE(error_of("set Flow regime = Stokes\nset Grid arrangement = "
+                     "collocated")
+              .find("solved on 'Grid arrangement = staggered'"),
+            std::string::npos);
+}
+
+TEST(FluidParameters, AdaptiveEntriesInTheirSubsectionAndTheOldPlace)
+{
+  const auto read = [](const std::string &body) {
+    dealii::ParameterHandler prm;
+    FluidParameters          p;
+    p.add_parameters(prm);
+    prm.parse_input_from_string("subsection Fluid\n"
+                                "  set Grid arrangement = adaptive\n" +
+                                body + "end\n");
+    return p;
+  };
+  const FluidParameters moved =
+    read("  subsection Adaptive mesh\n    set Finest level = 3\n"
+         "    set Band margin = 4\n  end\n");
+  EXPECT_EQ(moved.finest_level, 3u);
+  EXPECT_EQ(moved.band_margin, 4u);
+  EXPECT_TRUE(moved.moved_entries.empty());
+  EXPECT_EQ(moved.finest_cells()[0], 32u * 8u);
+
+  const FluidParameters old =
+    read("  set Finest level = 3\n  set Band margin = 4\n");
+  EXPECT_EQ(old.finest_level, 3u);
+  EXPECT_EQ(old.band_margin, 4u);
+  ASSERT_EQ(old.moved_entries.size(), 2u);
+  EXPECT_NE(old.moved_entries[0].find("'Fluid/Adaptive mesh/Finest level'"),
+            std::string::npos)
+    << old.moved_entries[0];
 }

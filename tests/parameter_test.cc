@@ -1,13 +1,16 @@
 // The command line and parameter files: every bad input is one clear
 // message and a non-zero exit before any work starts; --print-parameters
 // writes a complete file that reads back.
+#include <capsule/base/parameter_reader.h>
 #include <capsule/simulation/application.h>
+#include <capsule/simulation/run_parameters.h>
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -286,4 +289,25 @@ TEST(Parameters, StepsOptionShortensTheRun)
         << refused.err;
     }
   EXPECT_EQ(run({"--steps", "3"}).code, 2);
+}
+
+TEST(Parameters, ResumableEntriesSaySoWhereTheyAreDeclared)
+{
+  dealii::ParameterHandler prm;
+  Capsule::RunParameters   p;
+  p.add_parameters(prm);
+  const std::set<std::string> expected = {
+    "Checkpoint interval",
+    "Checkpoint wall interval",
+    "Fluid/End time",
+    "Front tracking/Averaging window",
+    "Front tracking/Fluid output interval",
+    "Front tracking/Membrane output interval",
+    "Log every",
+    "Output folder"};
+  EXPECT_EQ(Capsule::ParameterReader::entries_resumable(prm), expected);
+  // Each is an entry of the file, under the same key.
+  const auto entries = Capsule::ParameterReader::entries(prm);
+  for (const auto &key : expected)
+    EXPECT_EQ(entries.count(key), 1u) << key;
 }

@@ -50,11 +50,13 @@ namespace Capsule
 
 
   void
-  ParameterReader::scan(std::istream                                 &input,
-                        const std::function<void(const std::string &path,
-                                                 const std::string &key,
-                                                 const std::string &value,
-                                                 unsigned int line)> &visit)
+  ParameterReader::scan(
+    std::istream                                          &input,
+    const std::function<void(const std::string &path,
+                             const std::string &key,
+                             const std::string &value,
+                             unsigned int       line,
+                             const std::string &comment)> &visit)
   {
     const auto trim = [](const std::string &s) {
       const auto a = s.find_first_not_of(" \t");
@@ -62,7 +64,7 @@ namespace Capsule
       return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
     };
     std::vector<std::string> sections;
-    std::string              line, joined;
+    std::string              line, joined, comment;
     unsigned int             number = 0, start = 0;
     while (std::getline(input, line))
       {
@@ -78,11 +80,22 @@ namespace Capsule
           }
         joined += line;
         const std::string text = joined.substr(0, joined.find('#'));
+        const std::string note = joined.find('#') == std::string::npos ?
+                                   std::string() :
+                                   trim(joined.substr(joined.find('#') + 1));
         joined.clear();
         std::istringstream words(text);
         std::string        keyword, rest;
         if (!(words >> keyword))
-          continue;
+          {
+            // A comment line adds to the documentation of the next entry;
+            // a blank line ends it.
+            comment = note.empty() && trim(text).empty() &&
+                          line.find('#') == std::string::npos ?
+                        std::string() :
+                        comment + " " + note;
+            continue;
+          }
         std::getline(words, rest);
         if (keyword == "subsection")
           sections.push_back(trim(rest));
@@ -96,8 +109,10 @@ namespace Capsule
             visit(path,
                   trim(rest.substr(0, rest.find('='))),
                   trim(rest.substr(rest.find('=') + 1)),
-                  start);
+                  start,
+                  comment);
           }
+        comment.clear();
       }
   }
 
@@ -114,7 +129,8 @@ namespace Capsule
          [&](const std::string &path,
              const std::string &key,
              const std::string &,
-             const unsigned int line) {
+             const unsigned int line,
+             const std::string &) {
            const auto [it, inserted] =
              first_line.emplace(path + "/" + key, line);
            if (!inserted)
@@ -139,10 +155,46 @@ namespace Capsule
          [&](const std::string &path,
              const std::string &key,
              const std::string &value,
-             unsigned int) {
+             unsigned int,
+             const std::string &) {
            values[path.empty() ? key : path + "/" + key] = value;
          });
     return values;
+  }
+
+
+
+  const std::string ParameterReader::resumable_note =
+    " May change when the run is resumed (--resume).";
+
+
+
+  std::set<std::string>
+  ParameterReader::entries_resumable(const dealii::ParameterHandler &prm)
+  {
+    std::stringstream text;
+    prm.print_parameters(text, dealii::ParameterHandler::PRM);
+    // The documentation is wrapped into lines: compare it with its spaces
+    // collapsed.
+    const auto collapsed = [](const std::string &s) {
+      std::istringstream words(s);
+      std::string        word, out;
+      while (words >> word)
+        out += (out.empty() ? "" : " ") + word;
+      return out;
+    };
+    const std::string     note = collapsed(resumable_note);
+    std::set<std::string> keys;
+    scan(text,
+         [&](const std::string &path,
+             const std::string &key,
+             const std::string &,
+             unsigned int,
+             const std::string &comment) {
+           if (collapsed(comment).find(note) != std::string::npos)
+             keys.insert(path.empty() ? key : path + "/" + key);
+         });
+    return keys;
   }
 
 

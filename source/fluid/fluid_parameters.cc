@@ -1,5 +1,6 @@
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
+#include <capsule/fluid/discretization.h>
 #include <capsule/fluid/fluid_parameters.h>
 
 #include <deal.II/base/utilities.h>
@@ -92,43 +93,18 @@ namespace Capsule
     prm.add_parameter("End time",
                       end_time,
                       "Simulated time at which the run stops, in units of "
-                      "1/gamma_dot.",
+                      "1/gamma_dot." +
+                        ParameterReader::resumable_note,
                       Patterns::Double(0.));
-    prm.add_parameter("Grid arrangement",
-                      grid_arrangement,
-                      "Where the unknowns live. collocated: velocity and "
-                      "pressure on the grid vertices (an approximate "
-                      "projection: a small divergence remains, see "
-                      "max |div u| in the log). staggered: the paper's "
-                      "marker-and-cell grid, u, v, w on the x-, y-, z-faces "
-                      "of the cells and p at their centres; the projection "
-                      "is exact (div u = 0 to round-off) and each force and "
-                      "velocity component is spread and interpolated on its "
-                      "own faces. staggered needs 'Viscous solver = ADI' "
-                      "and 'ADI form = increment'; its cell-centred Poisson "
-                      "equation is solved by 'Pressure solver = finite "
-                      "difference FFT' (FFT and cosine transforms, direct) "
-                      "or 'finite difference' (CG with ML AMG). adaptive: "
-                      "Q1 velocity and pressure on a p4est mesh with 'Cells' "
-                      "as its coarse cells, refined 'Finest level' times in "
-                      "a band that follows the membrane (the kernel support "
-                      "plus 'Band margin'), re-meshed when a node has moved "
-                      "farther than the margin; it needs 'Viscous solver = "
-                      "implicit finite element', 'Pressure solver = finite "
-                      "element' with AMG and 'Density ratio = 1' "
-                      "(doc/adaptive.md).");
-    prm.add_parameter("Finest level",
-                      finest_level,
-                      "'Grid arrangement = adaptive': refinement levels of "
-                      "the band around the membrane above 'Cells'; the "
-                      "kernel sees the finest spacing, extent/(Cells 2^level).",
-                      Patterns::Integer(1, 6));
-    prm.add_parameter("Band margin",
-                      band_margin,
-                      "'Grid arrangement = adaptive': finest cells the band "
-                      "reaches beyond each node's kernel support; the mesh "
-                      "is adapted again when a node has moved that far.",
-                      Patterns::Integer(1, 16));
+    {
+      std::string arrangements;
+      for (const Discretization *d : Discretization::all())
+        arrangements += " " + d->name() + ": " + d->description();
+      prm.add_parameter("Grid arrangement",
+                        grid_arrangement,
+                        "Where the unknowns live." + arrangements,
+                        Patterns::Selection(Discretization::selection()));
+    }
     prm.add_parameter("Viscous solver",
                       viscous_solver,
                       "Implicit part of the viscous term: ADI (three "
@@ -197,6 +173,8 @@ namespace Capsule
                       "iterations at lambda = 5 and leaves a velocity "
                       "error far below the grid's.",
                       Patterns::Double(1e-14, 1e-2));
+    for (const Discretization *d : Discretization::all())
+      d->add_parameters(prm, *this);
     prm.leave_subsection();
   }
 
@@ -246,15 +224,21 @@ namespace Capsule
         wall_needed(0, "planar extension prescribes u on the x faces");
         wall_needed(1, "planar extension prescribes u on the y faces");
       }
+    const Discretization &arrangement = Discretization::named(grid_arrangement);
     if (stokes())
       {
-        if (grid_arrangement != GridArrangement::staggered)
-          throw InputError(ParameterReader::entry_error(
-            "Fluid",
-            "Flow regime",
-            "is 'Stokes', which is solved on 'Grid arrangement = "
-            "staggered', not '" +
-              grid_arrangement.name() + "'."));
+        if (!arrangement.solves_stokes())
+          {
+            std::string solving;
+            for (const Discretization *d : Discretization::all())
+              if (d->solves_stokes())
+                solving += (solving.empty() ? "" : "' or '") + d->name();
+            throw InputError(ParameterReader::entry_error(
+              "Fluid",
+              "Flow regime",
+              "is 'Stokes', which is solved on 'Grid arrangement = " + solving +
+                "', not '" + grid_arrangement + "'."));
+          }
         if (!p[0] || p[1] || !p[2])
           throw InputError(ParameterReader::entry_error(
             "Fluid",
@@ -263,13 +247,6 @@ namespace Capsule
             "walls in y ('Imposed flow = simple shear' or 'channel', "
             "'Periodic directions = auto' or 'x, z')."));
       }
-    if (pressure_solver == PressureSolver::finite_difference_fft && !p[2] &&
-        grid_arrangement == GridArrangement::collocated)
-      throw InputError(ParameterReader::entry_error(
-        "Fluid",
-        "Pressure solver",
-        "'finite difference FFT' needs z periodic ('Periodic "
-        "directions'); use 'finite difference' or 'finite element'."));
     if (pressure_preconditioner == PressurePreconditioner::fft &&
         pressure_solver != PressureSolver::finite_element)
       throw InputError(ParameterReader::entry_error(
@@ -278,60 +255,12 @@ namespace Capsule
         "FFT serves 'Pressure solver = finite element'; for the finite "
         "difference operator choose 'finite difference FFT', its direct "
         "solve."));
-    // An entry whose value the grid arrangement cannot take, and why.
-    const auto needs = [this](const char        *entry,
-                              const std::string &value,
-                              const char        *required,
-                              const std::string &why) {
-      if (value != required)
-        throw InputError(ParameterReader::entry_error(
-          "Fluid",
-          entry,
-          "is '" + value + "'; 'Grid arrangement = " + grid_arrangement.name() +
-            "' needs '" + required + "'" + why));
-    };
-    if (grid_arrangement == GridArrangement::staggered)
-      {
-        const char *collocated = " (the other choices are the collocated "
-                                 "grid's, kept for comparison there).";
-        needs("Viscous solver", viscous_solver.name(), "ADI", collocated);
-        needs("ADI form", adi_form.name(), "increment", collocated);
-        if (pressure_solver == PressureSolver::finite_element)
-          throw InputError(ParameterReader::entry_error(
-            "Fluid",
-            "Pressure solver",
-            "is 'finite element'; 'Grid arrangement = staggered' needs "
-            "'finite difference FFT' (direct) or 'finite difference' (CG "
-            "with ML AMG) for its cell-centred pressure."));
-      }
-    if (grid_arrangement == GridArrangement::adaptive)
-      {
-        const char *lattice = ": the other choices work on the uniform "
-                              "lattice, which an adaptive mesh with hanging "
-                              "nodes is not.";
-        needs("Viscous solver",
-              viscous_solver.name(),
-              "implicit finite element",
-              lattice);
-        needs("Pressure solver",
-              pressure_solver.name(),
-              "finite element",
-              lattice);
-        needs("Pressure preconditioner",
-              pressure_preconditioner.name(),
-              "AMG",
-              ": the FFT inverse is the uniform lattice's.");
-        needs("Pressure form",
-              pressure_form.name(),
-              "incremental",
-              ": the adaptive step carries the pressure gradient in its "
-              "predictor.");
-      }
     if (pressure_preconditioner == PressurePreconditioner::fft && !p[2])
       throw InputError(ParameterReader::entry_error(
         "Fluid",
         "Pressure preconditioner",
         "FFT needs z periodic ('Periodic directions'); use AMG."));
+    arrangement.check(*this);
   }
 
 
@@ -412,9 +341,7 @@ namespace Capsule
   std::array<unsigned int, 3>
   FluidParameters::finest_cells() const
   {
-    const unsigned int scale =
-      grid_arrangement == GridArrangement::adaptive ? 1u << finest_level : 1u;
-    return {{n_cells[0] * scale, n_cells[1] * scale, n_cells[2] * scale}};
+    return Discretization::named(grid_arrangement).finest_cells(*this);
   }
 
 

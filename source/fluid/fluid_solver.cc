@@ -1,13 +1,11 @@
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
-#include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
 #include <capsule/fluid/fluid_solver.h>
-#include <capsule/fluid/lattice/projection_stepper.h>
-#include <capsule/fluid/staggered/staggered_stepper.h>
 
 #include <algorithm>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace Capsule
 {
@@ -20,24 +18,6 @@ namespace Capsule
                                      dealii::TimerOutput::wall_times))
     , timer_output(timer != nullptr ? *timer : *own_timer)
   {}
-
-
-
-  std::unique_ptr<FluidSolver>
-  FluidSolver::create(MPI_Comm               communicator,
-                      const FluidParameters &parameters,
-                      dealii::TimerOutput   *timer)
-  {
-    if (parameters.grid_arrangement == GridArrangement::adaptive)
-      return std::make_unique<AdaptiveFluidSolver>(communicator,
-                                                   parameters,
-                                                   timer);
-    if (parameters.grid_arrangement == GridArrangement::staggered)
-      return std::make_unique<StaggeredStepper>(communicator,
-                                                parameters,
-                                                timer);
-    return std::make_unique<ProjectionStepper>(communicator, parameters, timer);
-  }
 
 
 
@@ -93,6 +73,24 @@ namespace Capsule
   void
   FluidSolver::refine(const Eigen::Matrix3Xd &)
   {}
+
+
+
+  FluidSolver::FlowStatistics
+  FluidSolver::flow_statistics(const FluidParameters &) const
+  {
+    throw std::logic_error("flow_statistics(): not offered by this "
+                           "discretization (a run without a capsule)");
+  }
+
+
+
+  std::vector<std::array<double, 4>>
+  FluidSolver::centre_line_profile() const
+  {
+    throw std::logic_error("centre_line_profile(): not offered by this "
+                           "discretization (a run without a capsule)");
+  }
 
 
 

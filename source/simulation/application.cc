@@ -15,6 +15,8 @@
 #include <cctype>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -109,6 +111,266 @@ namespace Capsule
           << "# Written by 'capsule-ft --print-parameters'.\n";
       prm.print_parameters(out, dealii::ParameterHandler::PRM);
     }
+
+
+    /** What the command line asks for a run. */
+    struct Command
+    {
+      std::string  filename;
+      unsigned int max_steps = 0;
+      bool         resume = false, overwrite = false;
+    };
+
+
+
+    /** --help and --print-parameters, which need no parameter file: the
+     * exit code, or nothing for a run. */
+    std::optional<int>
+    answer_without_a_run(const int     argc,
+                         char        **argv,
+                         std::ostream &out,
+                         std::ostream &err,
+                         const bool    root)
+    {
+      const std::string first = argc > 1 ? argv[1] : "";
+      if (argc < 2 || first == "--help" || first == "-h")
+        {
+          if (root)
+            (argc < 2 ? err : out) << usage;
+          return argc < 2 ? 2 : 0;
+        }
+      if (first != "--print-parameters")
+        return std::nullopt;
+      if (argc > 3)
+        throw InputError("--print-parameters takes at most one file "
+                         "name.\n" +
+                         std::string(usage));
+      if (!root)
+        return 0;
+      if (argc == 3)
+        {
+          AtomicOutputFile file(argv[2]);
+          print_defaults(file.stream());
+          file.commit();
+          out << "Wrote the default parameters to " << argv[2] << "\n";
+        }
+      else
+        print_defaults(out);
+      return 0;
+    }
+
+
+
+    Command
+    parse_command(const int argc, char **argv)
+    {
+      Command command;
+      for (int a = 1; a < argc; ++a)
+        {
+          const std::string arg = argv[a];
+          if (arg == "--resume")
+            command.resume = true;
+          else if (arg == "--overwrite")
+            command.overwrite = true;
+          else if (arg == "--steps")
+            {
+              const std::string n = a + 1 < argc ? argv[++a] : "";
+              if (n.empty() ||
+                  n.find_first_not_of("0123456789") != std::string::npos ||
+                  n.size() > 9 || std::stoul(n) == 0)
+                throw InputError("--steps takes a positive number of "
+                                 "steps and a parameter file.\n" +
+                                 std::string(usage));
+              command.max_steps = std::stoul(n);
+            }
+          else if (arg.rfind("-", 0) == 0 || !command.filename.empty())
+            throw InputError("unknown option or extra argument <" + arg +
+                             ">.\n" + usage);
+          else
+            command.filename = arg;
+        }
+      if (command.filename.empty())
+        throw InputError("no parameter file given.\n" + std::string(usage));
+      if (command.resume && command.overwrite)
+        throw InputError("--resume continues the results in the output "
+                         "folder and --overwrite replaces them: give one.");
+      return command;
+    }
+
+
+
+    /** The file of @p command read into @p parameters (declared in @p prm)
+     * and checked; the notes of moved entries on @p out. */
+    void
+    read_parameters(const Command            &command,
+                    dealii::ParameterHandler &prm,
+                    RunParameters            &parameters,
+                    std::ostream             &out,
+                    const bool                root)
+    {
+      parameters.add_parameters(prm);
+      ParameterReader::read(prm, command.filename);
+      parameters.check();
+      parameters.entries           = ParameterReader::entries(prm);
+      parameters.resumable_entries = ParameterReader::entries_resumable(prm);
+      if (root)
+        for (const std::string &note : parameters.fluid.moved_entries)
+          out << "Note: " << note << "\n";
+      if (command.resume && parameters.problem != ProblemType::capsule_in_flow)
+        throw InputError("--resume continues a 'capsule in flow' run; <" +
+                         command.filename +
+                         "> has Problem = " + parameters.problem.name() + ".");
+    }
+
+
+
+    /** The output folder, refused if it holds an earlier run that
+     * @p command neither resumes nor overwrites, created if missing (then
+     * named in @p created_folder), cleared of killed writes on a resume and
+     * of the earlier checkpoint on --overwrite. */
+    void
+    prepare_output_folder(const Command         &command,
+                          const RunParameters   &parameters,
+                          const bool             root,
+                          std::filesystem::path &created_folder)
+    {
+      const std::filesystem::path folder(parameters.output_folder);
+      if (!command.resume && !command.overwrite)
+        {
+          std::string found;
+          for (const auto &name : result_files)
+            if (std::filesystem::exists(folder / name))
+              found += (found.empty() ? "" : ", ") + name;
+          if (!found.empty())
+            throw InputError(ParameterReader::entry_error(
+              "(top level)",
+              "Output folder",
+              "the folder <" + parameters.output_folder +
+                "> holds the results of an earlier run (" + found +
+                "). Choose another folder, continue that run with "
+                "'capsule-ft --resume " +
+                command.filename + "', or replace it with --overwrite."));
+        }
+      std::error_code ec;
+      if (!std::filesystem::exists(folder))
+        created_folder = folder;
+      std::filesystem::create_directories(folder, ec);
+      if (ec || !std::filesystem::is_directory(folder))
+        throw InputError(
+          ParameterReader::entry_error("(top level)",
+                                       "Output folder",
+                                       "cannot create the folder <" +
+                                         parameters.output_folder +
+                                         ">: " + ec.message() + "."));
+      // Left by a write that was killed: never a complete file.
+      if (command.resume && root)
+        for (const auto &file : std::filesystem::directory_iterator(folder))
+          if (file.path().extension() == ".partial")
+            std::filesystem::remove(file.path(), ec);
+      // An earlier run's checkpoint must not be resumed into this one.
+      if (command.overwrite && root)
+        std::filesystem::remove(folder / "checkpoint.h5", ec);
+    }
+
+
+
+    /** The capsule run of @p parameters, resumed from the folder's
+     * checkpoint if @p command asks, its end time shortened by --steps;
+     * null if a resumed run has reached its end time already (said on
+     * @p out). Everything is checked before the folder is touched. */
+    std::unique_ptr<FrontTrackingSimulation>
+    build_simulation(const Command &command,
+                     RunParameters &parameters,
+                     std::ostream  &out,
+                     const bool     root)
+    {
+      const std::filesystem::path folder(parameters.output_folder);
+      const Checkpoint            checkpoint =
+        command.resume ? Checkpoint::read((folder / "checkpoint.h5").string()) :
+                                    Checkpoint();
+      // --steps shortens the run before the simulation is built from the
+      // parameters (from the checkpoint's time on a resume).
+      if (command.max_steps > 0)
+        parameters.fluid.end_time =
+          std::min(parameters.fluid.end_time,
+                   (command.resume ? checkpoint.get_scalar("fluid.time") : 0.) +
+                     command.max_steps * parameters.fluid.time_step);
+      auto simulation = std::make_unique<FrontTrackingSimulation>(parameters);
+      if (!command.resume)
+        return simulation;
+      // Refused here, the simulation is destroyed before the error
+      // propagates (its timers would complain otherwise).
+      std::string refused;
+      try
+        {
+          simulation->resume(checkpoint);
+        }
+      catch (const std::exception &e)
+        {
+          refused = e.what();
+        }
+      if (!refused.empty())
+        {
+          simulation.reset();
+          throw InputError(refused);
+        }
+      const double t  = simulation->fluid().time();
+      const double dt = parameters.fluid.time_step;
+      if (t >= parameters.fluid.end_time - 1e-9 * dt)
+        {
+          if (root)
+            out << "The run in " << parameters.output_folder
+                << " has reached its End time " << t
+                << "; raise 'End time' to extend it.\n";
+          return nullptr;
+        }
+      return simulation;
+    }
+
+
+
+    /** Once everything is checked: --overwrite removes the earlier run's
+     * results, so that none of its files (a summary, numbered snapshots
+     * beyond this run's last) outlives it in the folder; then the
+     * parameters of this run, defaults filled in, go to parameters.prm. */
+    void
+    replace_earlier_results(const Command                  &command,
+                            const RunParameters            &parameters,
+                            const dealii::ParameterHandler &prm,
+                            const bool                      root)
+    {
+      if (!root)
+        return;
+      const std::filesystem::path folder(parameters.output_folder);
+      std::error_code             ec;
+      if (command.overwrite)
+        for (const auto &file : std::filesystem::directory_iterator(folder))
+          if (is_result_file(file.path().filename().string()))
+            std::filesystem::remove(file.path(), ec);
+      AtomicOutputFile used(parameters.output_folder + "/parameters.prm");
+      used.stream() << "# Parameters of this run, as read from "
+                    << command.filename << " (defaults filled in).\n";
+      prm.print_parameters(used.stream(), dealii::ParameterHandler::ShortPRM);
+      used.commit();
+    }
+
+
+
+    /** The exit code of a run that ended as @p outcome (see usage). */
+    int
+    exit_code(const RunOutcome outcome)
+    {
+      switch (outcome)
+        {
+          case RunOutcome::finished:
+            break;
+          case RunOutcome::failed:
+            return 1;
+          case RunOutcome::interrupted:
+            return 3;
+        }
+      return 0;
+    }
   } // namespace
 
 
@@ -123,208 +385,44 @@ namespace Capsule
     std::filesystem::path created_folder;
     try
       {
-        const std::string first = argc > 1 ? argv[1] : "";
-        if (argc < 2 || first == "--help" || first == "-h")
-          {
-            if (root)
-              (argc < 2 ? err : out) << usage;
-            return argc < 2 ? 2 : 0;
-          }
-        if (first == "--print-parameters")
-          {
-            if (argc > 3)
-              throw InputError("--print-parameters takes at most one file "
-                               "name.\n" +
-                               std::string(usage));
-            if (!root)
-              return 0;
-            if (argc == 3)
-              {
-                AtomicOutputFile file(argv[2]);
-                print_defaults(file.stream());
-                file.commit();
-                out << "Wrote the default parameters to " << argv[2] << "\n";
-              }
-            else
-              print_defaults(out);
-            return 0;
-          }
-        std::string  filename;
-        unsigned int max_steps = 0;
-        bool         resume = false, overwrite = false;
-        for (int a = 1; a < argc; ++a)
-          {
-            const std::string arg = argv[a];
-            if (arg == "--resume")
-              resume = true;
-            else if (arg == "--overwrite")
-              overwrite = true;
-            else if (arg == "--steps")
-              {
-                const std::string n = a + 1 < argc ? argv[++a] : "";
-                if (n.empty() ||
-                    n.find_first_not_of("0123456789") != std::string::npos ||
-                    n.size() > 9 || std::stoul(n) == 0)
-                  throw InputError("--steps takes a positive number of "
-                                   "steps and a parameter file.\n" +
-                                   std::string(usage));
-                max_steps = std::stoul(n);
-              }
-            else if (arg.rfind("-", 0) == 0 || !filename.empty())
-              throw InputError("unknown option or extra argument <" + arg +
-                               ">.\n" + usage);
-            else
-              filename = arg;
-          }
-        if (filename.empty())
-          throw InputError("no parameter file given.\n" + std::string(usage));
-        if (resume && overwrite)
-          throw InputError("--resume continues the results in the output "
-                           "folder and --overwrite replaces them: give one.");
-
+        if (const auto answered =
+              answer_without_a_run(argc, argv, out, err, root))
+          return *answered;
+        const Command            command = parse_command(argc, argv);
         dealii::ParameterHandler prm;
         RunParameters            parameters;
-        parameters.add_parameters(prm);
-        ParameterReader::read(prm, filename);
-        parameters.check();
-        parameters.entries = ParameterReader::entries(prm);
-        if (resume && parameters.problem != ProblemType::capsule_in_flow)
-          throw InputError(
-            "--resume continues a 'capsule in flow' run; <" + filename +
-            "> has Problem = " + parameters.problem.name() + ".");
+        read_parameters(command, prm, parameters, out, root);
+        prepare_output_folder(command, parameters, root, created_folder);
 
-        const std::filesystem::path folder(parameters.output_folder);
-        if (!resume && !overwrite)
-          {
-            std::string found;
-            for (const auto &name : result_files)
-              if (std::filesystem::exists(folder / name))
-                found += (found.empty() ? "" : ", ") + name;
-            if (!found.empty())
-              throw InputError(ParameterReader::entry_error(
-                "(top level)",
-                "Output folder",
-                "the folder <" + parameters.output_folder +
-                  "> holds the results of an earlier run (" + found +
-                  "). Choose another folder, continue that run with "
-                  "'capsule-ft --resume " +
-                  filename + "', or replace it with --overwrite."));
-          }
-        std::error_code ec;
-        if (!std::filesystem::exists(folder))
-          created_folder = folder;
-        std::filesystem::create_directories(folder, ec);
-        if (ec || !std::filesystem::is_directory(folder))
-          throw InputError(
-            ParameterReader::entry_error("(top level)",
-                                         "Output folder",
-                                         "cannot create the folder <" +
-                                           parameters.output_folder +
-                                           ">: " + ec.message() + "."));
-
-        // Left by a write that was killed: never a complete file.
-        if (resume && root)
-          for (const auto &file : std::filesystem::directory_iterator(folder))
-            if (file.path().extension() == ".partial")
-              std::filesystem::remove(file.path(), ec);
-        // An earlier run's checkpoint must not be resumed into this one.
-        if (overwrite && root)
-          std::filesystem::remove(folder / "checkpoint.h5", ec);
-
-        // The checkpoint and the simulation are checked before anything in
-        // the folder is touched.
         std::unique_ptr<FrontTrackingSimulation> simulation;
         if (parameters.problem == ProblemType::capsule_in_flow)
           {
-            const Checkpoint checkpoint =
-              resume ? Checkpoint::read((folder / "checkpoint.h5").string()) :
-                       Checkpoint();
-            // --steps shortens the run before the simulation is built from
-            // the parameters (from the checkpoint's time on a resume).
-            if (max_steps > 0)
-              parameters.fluid.end_time =
-                std::min(parameters.fluid.end_time,
-                         (resume ? checkpoint.get_scalar("fluid.time") : 0.) +
-                           max_steps * parameters.fluid.time_step);
-            simulation = std::make_unique<FrontTrackingSimulation>(parameters);
-            if (resume)
-              {
-                // Refused here, the simulation is destroyed before the
-                // error propagates (its timers would complain otherwise).
-                std::string refused;
-                try
-                  {
-                    simulation->resume(checkpoint);
-                  }
-                catch (const std::exception &e)
-                  {
-                    refused = e.what();
-                  }
-                if (!refused.empty())
-                  {
-                    simulation.reset();
-                    throw InputError(refused);
-                  }
-                const double t  = simulation->fluid().time();
-                const double dt = parameters.fluid.time_step;
-                if (t >= parameters.fluid.end_time - 1e-9 * dt)
-                  {
-                    if (root)
-                      out << "The run in " << parameters.output_folder
-                          << " has reached its End time " << t
-                          << "; raise 'End time' to extend it.\n";
-                    return 0;
-                  }
-              }
+            simulation = build_simulation(command, parameters, out, root);
+            if (!simulation)
+              return 0;
           }
-        else if (max_steps > 0)
+        else if (command.max_steps > 0)
           parameters.fluid.end_time =
             std::min(parameters.fluid.end_time,
-                     max_steps * parameters.fluid.time_step);
-        // Everything is checked: --overwrite now removes the earlier run's
-        // results, so that none of its files (a summary, numbered
-        // snapshots beyond this run's last) outlives it in the folder.
-        if (overwrite && root)
-          for (const auto &file : std::filesystem::directory_iterator(folder))
-            if (is_result_file(file.path().filename().string()))
-              std::filesystem::remove(file.path(), ec);
-        if (root)
-          {
-            AtomicOutputFile used(parameters.output_folder + "/parameters.prm");
-            used.stream() << "# Parameters of this run, as read from "
-                          << filename << " (defaults filled in).\n";
-            prm.print_parameters(used.stream(),
-                                 dealii::ParameterHandler::ShortPRM);
-            used.commit();
-          }
+                     command.max_steps * parameters.fluid.time_step);
+        replace_earlier_results(command, parameters, prm, root);
 
         std::ostringstream discard;
         std::ostream      &log = root ? out : discard;
-        if (max_steps > 0)
-          log << "--steps " << max_steps
+        if (command.max_steps > 0)
+          log << "--steps " << command.max_steps
               << ": the run ends at t = " << parameters.fluid.end_time << "\n";
-        int status = 0;
-        if (simulation)
-          switch (simulation->run(log))
-            {
-              case FrontTrackingSimulation::Outcome::finished:
-                break;
-              case FrontTrackingSimulation::Outcome::failed:
-                status = 1;
-                break;
-              case FrontTrackingSimulation::Outcome::interrupted:
-                log << "Continue with: capsule-ft --resume " << filename
-                    << "\n";
-                status = 3;
-                break;
-            }
-        else if (parameters.problem == ProblemType::fluid_only)
-          status = FluidRun(parameters).run(log);
-        else
-          MembraneDemo(parameters).run(log);
+        const RunOutcome outcome =
+          simulation ? simulation->run(log) :
+          parameters.problem == ProblemType::fluid_only ?
+                       FluidRun(parameters).run(log) :
+                       MembraneDemo(parameters).run(log);
+        if (outcome == RunOutcome::interrupted)
+          log << "Continue with: capsule-ft --resume " << command.filename
+              << "\n";
         if (root)
           out << "\nResults are in " << parameters.output_folder << "/\n";
-        return status;
+        return exit_code(outcome);
       }
     catch (const InputError &e)
       {

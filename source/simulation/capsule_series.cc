@@ -59,6 +59,14 @@ namespace Capsule
 
 
 
+  CapsuleSeries::CapsuleSeries(const double       time_step,
+                               const unsigned int log_every)
+    : time_step(time_step)
+    , log_every(log_every)
+  {}
+
+
+
   void
   CapsuleSeries::reserve(const std::size_t n)
   {
@@ -172,9 +180,7 @@ namespace Capsule
 
 
   void
-  CapsuleSeries::load(const Checkpoint  &checkpoint,
-                      const double       time_step,
-                      const unsigned int log_every)
+  CapsuleSeries::load(const Checkpoint &checkpoint)
   {
     const auto &series = checkpoint.get("run.samples");
     samples.clear();

@@ -1,5 +1,6 @@
 #include <capsule/base/atomic_output_file.h>
-#include <capsule/fluid/lattice/lattice_fluid_solver.h>
+#include <capsule/fluid/discretization.h>
+#include <capsule/fluid/fluid_solver.h>
 #include <capsule/simulation/fluid_run.h>
 
 #include <deal.II/base/mpi.h>
@@ -18,19 +19,19 @@ namespace Capsule
 
 
 
-  int
+  RunOutcome
   FluidRun::run(std::ostream &log)
   {
     const FluidParameters &p = parameters.fluid;
     const bool             root =
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    dealii::Timer                      setup;
+    dealii::Timer setup;
+    // RunParameters::check() leaves only the fixed lattices to a run
+    // without a capsule (no kernel: no band to resolve).
     const std::unique_ptr<FluidSolver> solver =
-      FluidSolver::create(MPI_COMM_WORLD, p);
-    // RunParameters::check() leaves only the lattices to a fluid-only run.
-    auto       &fluid = dynamic_cast<LatticeFluidSolver &>(*solver);
-    const auto &l     = fluid.layout();
-    const auto &lower = fluid.grid().lower_corner();
+      Discretization::named(p.grid_arrangement)
+        .create(MPI_COMM_WORLD, p, 0, nullptr);
+    FluidSolver &fluid = *solver;
     log << "Fluid: " << p.n_cells[0] << " x " << p.n_cells[1] << " x "
         << p.n_cells[2] << " cells (" << p.grid_arrangement << "), "
         << p.imposed_flow << ", ";
@@ -46,9 +47,6 @@ namespace Capsule
 
     const unsigned int n_steps =
       static_cast<unsigned int>(std::ceil(p.end_time / p.time_step - 1e-9));
-    const double cell_volume =
-      p.extent[0] * p.extent[1] * p.extent[2] /
-      (double(p.n_cells[0]) * p.n_cells[1] * p.n_cells[2]);
     std::ostringstream csv;
     csv << "step,t,pressure_iterations,pressure_residual,max_divergence,"
            "kinetic_energy,max_speed\n"
@@ -63,23 +61,12 @@ namespace Capsule
     };
 
     dealii::Timer clock;
-    int           status = 0;
+    RunOutcome    outcome = RunOutcome::finished;
     for (unsigned int step = 1; step <= n_steps; ++step)
       {
-        const auto report = fluid.step();
-        // On the vertices (the staggered grid averages its faces there);
-        // without a capsule the density is uniform.
-        const auto &u      = fluid.output_fields().velocity;
-        double      energy = 0, speed = 0;
-        for (std::size_t q = 0; q < l.size(); ++q)
-          {
-            const double u2 =
-              u[0][q] * u[0][q] + u[1][q] * u[1][q] + u[2][q] * u[2][q];
-            energy += 0.5 * p.density() * u2 * cell_volume;
-            speed = std::max(speed, u2);
-          }
-        speed               = std::sqrt(speed);
-        const bool blown_up = !std::isfinite(energy) ||
+        const auto report          = fluid.step();
+        const auto [energy, speed] = fluid.flow_statistics(p);
+        const bool blown_up        = !std::isfinite(energy) ||
                               speed > 1e3 * (1. + p.shear_rate * p.extent[1]);
         if (step % parameters.log_every == 0 || step == n_steps || blown_up)
           {
@@ -109,7 +96,7 @@ namespace Capsule
                 << " (t = " << fluid.time() << "): max speed " << speed
                 << ". Try a smaller time step. Output so far is in "
                 << parameters.output_folder << "/.\n";
-            status = 1;
+            outcome = RunOutcome::failed;
             break;
           }
       }
@@ -120,17 +107,12 @@ namespace Capsule
         // u(y) on the grid line nearest x = z = 0.
         AtomicOutputFile file(parameters.output_folder + "/profile.csv");
         file.stream() << "y,u_x,u_y,u_z\n" << std::setprecision(10);
-        const auto        &u = fluid.output_fields().velocity;
-        const unsigned int i = l.n_points(0) / 2, k = l.n_points(2) / 2;
-        for (unsigned int j = 0; j < l.n_points(1); ++j)
-          {
-            const auto q = l.index(i, j, k);
-            file.stream() << lower[1] + j * l.spacing(1) << ',' << u[0][q]
-                          << ',' << u[1][q] << ',' << u[2][q] << '\n';
-          }
+        for (const auto &row : fluid.centre_line_profile())
+          file.stream() << row[0] << ',' << row[1] << ',' << row[2] << ','
+                        << row[3] << '\n';
         file.commit();
       }
     fluid.timer().print_summary();
-    return status;
+    return outcome;
   }
 } // namespace Capsule

@@ -6,7 +6,8 @@ namespace Capsule
 {
   FrontTrackingCoupling::FrontTrackingCoupling(const RunParameters &parameters,
                                                const ShellMesh     &mesh,
-                                               FluidSolver         &fluid)
+                                               FluidSolver         &fluid,
+                                               const Kernel        &kernel)
     : parameters(parameters)
     , mesh(mesh)
     , constitutive_law(ConstitutiveLaw::create(parameters.membrane))
@@ -15,8 +16,7 @@ namespace Capsule
                parameters.fluid.density(),
                parameters.front_tracking.viscosity_ratio,
                parameters.front_tracking.density_ratio)
-    , kernel(Kernel::create(parameters.front_tracking.kernel))
-    , coupling(NodeCoupling::create(fluid, *kernel))
+    , coupling(fluid.make_coupling(kernel))
     , advection(parameters.front_tracking.node_advection)
   {
     // The indicator serves the viscosity field and the fluid output.
@@ -85,10 +85,11 @@ namespace Capsule
 
 
 
-  const CapsuleIndicator *
-  FrontTrackingCoupling::indicator() const
+  std::unique_ptr<FluidOutput>
+  FrontTrackingCoupling::make_output(const std::string &folder,
+                                     const std::string &file_base) const
   {
-    return indicator_function.get();
+    return coupling->make_output(folder, file_base);
   }
 
 

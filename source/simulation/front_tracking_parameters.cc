@@ -1,3 +1,4 @@
+#include <capsule/base/parameter_reader.h>
 #include <capsule/simulation/front_tracking_parameters.h>
 
 namespace Capsule
@@ -47,19 +48,22 @@ namespace Capsule
     prm.add_parameter("Membrane output interval",
                       vtu_interval,
                       "Simulated time (units of 1/gamma_dot) between "
-                      "ParaView files of the membrane; 0 writes none.",
+                      "ParaView files of the membrane; 0 writes none." +
+                        ParameterReader::resumable_note,
                       Patterns::Double(0.));
     prm.add_parameter("Fluid output interval",
                       fluid_output_interval,
                       "Simulated time between outputs of the fluid velocity, "
                       "pressure, viscosity and indicator function "
                       "(fluid.xdmf + fluid_NNNN.h5, for ParaView); 0 writes "
-                      "none.",
+                      "none." +
+                        ParameterReader::resumable_note,
                       Patterns::Double(0.));
     prm.add_parameter("Averaging window",
                       averaging_window,
                       "Fraction of the run, at its end, over which the "
-                      "steady D_xy and theta of summary.txt are averaged.",
+                      "steady D_xy and theta of summary.txt are averaged." +
+                        ParameterReader::resumable_note,
                       Patterns::Double(0.01, 1.));
     prm.leave_subsection();
   }

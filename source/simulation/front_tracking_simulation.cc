@@ -3,6 +3,7 @@
 #include <capsule/base/stop_request.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
+#include <capsule/fluid/discretization.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -83,11 +84,10 @@ namespace Capsule
      * before the fluid is built, so that a refused case costs nothing.
      */
     ShellMesh
-    fitting_membrane(const RunParameters &p)
+    fitting_membrane(const RunParameters &p, const Kernel &kernel)
     {
-      ShellMesh              mesh   = ShellMeshFactory::create(p.membrane);
-      const FluidParameters &f      = p.fluid;
-      const auto             kernel = Kernel::create(p.front_tracking.kernel);
+      ShellMesh              mesh = ShellMeshFactory::create(p.membrane);
+      const FluidParameters &f    = p.fluid;
       // The lattice the kernel sees (the finest level of an adaptive mesh).
       const std::array<unsigned int, 3> n = f.finest_cells();
       const std::array<double, 3>       h = f.spacing();
@@ -99,7 +99,7 @@ namespace Capsule
         "move 'Center' or reduce 'Radius' (subsection Membrane).";
       try
         {
-          MarkerCoupling(LatticeLayout(n, f.periodic(), h), lower, *kernel)
+          MarkerCoupling(LatticeLayout(n, f.periodic(), h), lower, kernel)
             .update(mesh.current_positions);
         }
       catch (const std::runtime_error &e)
@@ -112,7 +112,7 @@ namespace Capsule
         {
           const double span = mesh.current_positions.row(d).maxCoeff() -
                               mesh.current_positions.row(d).minCoeff() +
-                              2. * kernel->support() * h[d];
+                              2. * kernel.support() * h[d];
           if (f.periodic()[d] && span >= f.extent[d])
             throw InputError(
               "the capsule with its kernel support spans " +
@@ -125,15 +125,18 @@ namespace Capsule
 
 
 
-    /** The fluid of @p p, its mesh adapted to @p mesh (the coupling's
-     * stencils must exist before the first spreading). */
+    /** The fluid of @p p ('Grid arrangement'), its mesh adapted to @p mesh
+     * and @p kernel (the coupling's stencils must exist before the first
+     * spreading). */
     std::unique_ptr<FluidSolver>
     fluid_around(MPI_Comm             communicator,
                  const RunParameters &p,
                  const ShellMesh     &mesh,
+                 const Kernel        &kernel,
                  dealii::TimerOutput &timer)
     {
-      auto fluid = FluidSolver::create(communicator, p.fluid, &timer);
+      auto fluid = Discretization::named(p.fluid.grid_arrangement)
+                     .create(communicator, p.fluid, kernel.support(), &timer);
       fluid->refine(mesh.current_positions);
       return fluid;
     }
@@ -150,15 +153,22 @@ namespace Capsule
             std::cout,
             dealii::TimerOutput::never,
             dealii::TimerOutput::wall_times)
-    , mesh(fitting_membrane(parameters))
-    , fluid_solver(fluid_around(communicator, parameters, mesh, timer))
-    , coupling(parameters, mesh, *fluid_solver)
+    , kernel(Kernel::create(parameters.front_tracking.kernel))
+    , mesh(fitting_membrane(parameters, *kernel))
+    , fluid_solver(fluid_around(communicator, parameters, mesh, *kernel, timer))
+    , coupling(parameters, mesh, *fluid_solver, *kernel)
     , membrane_writer(parameters.output_folder, "membrane")
-    , fluid_output(FluidOutput::create(*fluid_solver,
-                                       coupling.indicator(),
-                                       parameters.output_folder,
-                                       "fluid"))
+    , fluid_output(coupling.make_output(parameters.output_folder, "fluid"))
+    , series(parameters.fluid.time_step, parameters.log_every)
+    , stateful_parts{&series,
+                     fluid_solver.get(),
+                     &coupling,
+                     &tank_treading,
+                     fluid_output.get()}
   {
+    // The membrane series' collection file is the root's alone.
+    if (root)
+      stateful_parts.push_back(&membrane_writer);
     const ShapeDiagnostics shape(mesh, mesh.current_positions);
     reference_volume = shape.volume;
     reference_area   = shape.area;
@@ -176,17 +186,6 @@ namespace Capsule
 
   namespace
   {
-    /** Entries that may change between a run and its resumption. */
-    const std::set<std::string> resumable_changes = {
-      "Fluid/End time",
-      "Log every",
-      "Output folder",
-      "Checkpoint interval",
-      "Checkpoint wall interval",
-      "Front tracking/Membrane output interval",
-      "Front tracking/Fluid output interval",
-      "Front tracking/Averaging window"};
-
     std::string
     entries_text(const std::map<std::string, std::string> &entries)
     {
@@ -310,17 +309,13 @@ namespace Capsule
     checkpoint.set_scalar("run.wall_time",
                           earlier_wall_time + clock.wall_time());
     checkpoint.set_scalar("run.segment_steps", n_steps_done - earlier_steps);
-    series.save(checkpoint);
     const Eigen::Matrix3Xd &reference = mesh.reference_positions();
     checkpoint.set("membrane.reference", reference.data(), reference.size());
     checkpoint.set("membrane.positions",
                    mesh.current_positions.data(),
                    mesh.current_positions.size());
-    fluid_solver->save(checkpoint);
-    coupling.save(checkpoint);
-    tank_treading.save(checkpoint);
-    membrane_writer.save(checkpoint);
-    fluid_output->save(checkpoint);
+    for (const Resumable *part : stateful_parts)
+      part->save(checkpoint);
   }
 
 
@@ -365,7 +360,7 @@ namespace Capsule
         std::string differences;
         for (const auto &[key, value] : parameters.entries)
           {
-            if (resumable_changes.count(key) > 0)
+            if (parameters.resumable_entries.count(key) > 0)
               continue;
             const auto        it = saved.find(key);
             const std::string old =
@@ -375,11 +370,15 @@ namespace Capsule
                              ">, this file <" + value + ">";
           }
         if (!differences.empty())
-          throw InputError("the checkpoint in <" + parameters.output_folder +
-                           "> was written with other settings; only the end "
-                           "time, the output and checkpoint cadences and the "
-                           "averaging window may change on --resume:" +
-                           differences);
+          {
+            std::string resumable;
+            for (const std::string &key : parameters.resumable_entries)
+              resumable += (resumable.empty() ? "" : ", ") + key;
+            throw InputError("the checkpoint in <" + parameters.output_folder +
+                             "> was written with other settings; only " +
+                             resumable +
+                             " may change on --resume:" + differences);
+          }
       }
     const Eigen::Matrix3Xd &reference = mesh.reference_positions();
     const auto             &saved_reference =
@@ -401,14 +400,9 @@ namespace Capsule
     // A segment that ended off the 'Log every' cadence (--steps, the end
     // time of the first segment) sampled its last step; the whole run
     // would not have: load() drops that row.
-    const double dt = parameters.fluid.time_step;
-    series.load(checkpoint, dt, parameters.log_every);
-    fluid_solver->load(checkpoint);
-    coupling.load(checkpoint);
-    tank_treading.load(checkpoint);
-    fluid_output->load(checkpoint);
-    if (root)
-      membrane_writer.load(checkpoint);
+    for (Resumable *part : stateful_parts)
+      part->load(checkpoint);
+    const double      dt = parameters.fluid.time_step;
     const std::size_t n_steps_planned =
       static_cast<std::size_t>(std::ceil(parameters.fluid.end_time / dt)) + 2;
     tank_treading.reserve(n_steps_planned);

@@ -46,7 +46,7 @@ namespace Capsule
 
 
 
-  void
+  RunOutcome
   MembraneDemo::run(std::ostream &log)
   {
     const bool writer_rank =
@@ -149,6 +149,7 @@ namespace Capsule
                       r.compressive_area_fraction);
         log << line;
       }
+    return RunOutcome::finished;
   }
 
 

@@ -1,5 +1,6 @@
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
+#include <capsule/fluid/discretization.h>
 #include <capsule/simulation/run_parameters.h>
 
 namespace Capsule
@@ -25,7 +26,8 @@ namespace Capsule
                       output_folder,
                       "Folder for all output (created if missing). Files of "
                       "an earlier run there are replaced one by one, each "
-                      "only once its new version is complete.",
+                      "only once its new version is complete." +
+                        ParameterReader::resumable_note,
                       Patterns::FileName(Patterns::FileName::output));
     prm.add_parameter("Write VTU",
                       write_vtu,
@@ -38,7 +40,8 @@ namespace Capsule
     prm.add_parameter("Log every",
                       log_every,
                       "Time steps between progress lines (and rows of the "
-                      "time-series CSV).",
+                      "time-series CSV)." +
+                        ParameterReader::resumable_note,
                       Patterns::Integer(1));
     prm.add_parameter("Checkpoint interval",
                       checkpoint_interval,
@@ -47,12 +50,14 @@ namespace Capsule
                       "checkpoint.h5, replaced atomically); 0: only the "
                       "wall-clock cadence, a stop by SIGINT/SIGTERM and the "
                       "end of the run write one. Continue or extend a run "
-                      "with 'capsule-ft --resume FILE.prm'.",
+                      "with 'capsule-ft --resume FILE.prm'." +
+                        ParameterReader::resumable_note,
                       Patterns::Double(0.));
     prm.add_parameter("Checkpoint wall interval",
                       checkpoint_wall_interval,
                       "Wall-clock minutes between checkpoints of a capsule "
-                      "run (0: none by the clock).",
+                      "run (0: none by the clock)." +
+                        ParameterReader::resumable_note,
                       Patterns::Double(0.));
     membrane.add_parameters(prm);
     fluid.add_parameters(prm);
@@ -84,13 +89,16 @@ namespace Capsule
                                                     "must not be empty."));
     membrane.check();
     fluid.check();
-    if (fluid.grid_arrangement == GridArrangement::adaptive)
+    if (Discretization::named(fluid.grid_arrangement).follows_membrane())
       {
-        const auto refuse =
-          [](const char *section, const char *entry, const std::string &why) {
-            throw InputError(ParameterReader::entry_error(
-              section, entry, why + " on 'Grid arrangement = adaptive'."));
-          };
+        const auto refuse = [this](const char        *section,
+                                   const char        *entry,
+                                   const std::string &why) {
+          throw InputError(ParameterReader::entry_error(
+            section,
+            entry,
+            why + " on 'Grid arrangement = " + fluid.grid_arrangement + "'."));
+        };
         if (problem != ProblemType::capsule_in_flow)
           refuse("(top level)",
                  "Problem",

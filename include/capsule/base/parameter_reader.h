@@ -6,6 +6,7 @@
 #include <functional>
 #include <istream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,15 +40,28 @@ namespace Capsule
     static std::map<std::string, std::string>
     entries(const dealii::ParameterHandler &prm);
 
+    /** Ends the documentation of every entry a resumed run may change, so
+     * that the entry says so where it is declared and entries_resumable()
+     * finds it. */
+    static const std::string resumable_note;
+
+    /** The keys (as entries()) whose documentation holds
+     * resumable_note. */
+    static std::set<std::string>
+    entries_resumable(const dealii::ParameterHandler &prm);
+
   private:
     /** Calls @p visit for each 'set' line of a parameter file with the
-     * subsection path ("A/B"), key, value and line number. */
+     * subsection path ("A/B"), key, value, line number and the text of
+     * the comment lines right above it (its documentation in deal.II's
+     * PRM format). */
     static void
-    scan(std::istream                            &input,
+    scan(std::istream                                   &input,
          const std::function<void(const std::string &,
                                   const std::string &,
                                   const std::string &,
-                                  unsigned int)> &visit);
+                                  unsigned int,
+                                  const std::string &)> &visit);
 
     /** Throws InputError naming both lines if one key is set twice in the
      * same subsection. */

@@ -6,26 +6,24 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <string>
 
 namespace Capsule
 {
-  class FluidSolver;
-  class Kernel;
+  class FluidOutput;
 
   /**
    * The kernel coupling between the membrane nodes and the points where a
    * FluidSolver keeps its force and velocity (paper eq. 10): the lattice's
    * (VelocityCoupling) or an adaptive mesh's finest vertices
-   * (AdaptiveNodeCoupling). FrontTrackingCoupling calls update() once per
-   * step, then spread() and interpolate() with its weights.
+   * (AdaptiveNodeCoupling), made by FluidSolver::make_coupling(); it makes
+   * the indicator and the fluid output of the same kind.
+   * FrontTrackingCoupling calls update() once per step, then spread() and
+   * interpolate() with its weights.
    */
   class NodeCoupling
   {
   public:
-    /** The coupling for the kind of @p fluid, which must outlive it. */
-    static std::unique_ptr<NodeCoupling>
-    create(FluidSolver &fluid, const Kernel &kernel);
-
     virtual ~NodeCoupling() = default;
 
     /** Stencils and weights for @p positions; throws std::runtime_error
@@ -48,6 +46,13 @@ namespace Capsule
      * coupling's weights (which must outlive it). */
     virtual std::unique_ptr<CapsuleIndicator>
     make_indicator() = 0;
+
+    /** The fluid's output as @p folder/@p file_base.*, with the values of
+     * the indicator make_indicator() made (which must outlive it; without
+     * one, write() must not be called). */
+    virtual std::unique_ptr<FluidOutput>
+    make_output(const std::string &folder,
+                const std::string &file_base) const = 0;
   };
 } // namespace Capsule
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace Capsule
 {
@@ -43,24 +44,6 @@ namespace Capsule
     static const OptionNames<FlowRegime> names = {
       {FlowRegime::navier_stokes, "Navier-Stokes"},
       {FlowRegime::stokes, "Stokes"}};
-    return names;
-  }
-
-  /** 'Grid arrangement': where the unknowns live. */
-  enum class GridArrangement
-  {
-    collocated,
-    staggered,
-    adaptive
-  };
-
-  inline const OptionNames<GridArrangement> &
-  option_names(GridArrangement)
-  {
-    static const OptionNames<GridArrangement> names = {
-      {GridArrangement::collocated, "collocated"},
-      {GridArrangement::staggered, "staggered"},
-      {GridArrangement::adaptive, "adaptive"}};
     return names;
   }
 
@@ -176,16 +159,17 @@ namespace Capsule
     Option<ImposedFlow>         imposed_flow = ImposedFlow::simple_shear;
     double                      shear_rate   = 1.;
     /** Body force per volume (the "channel" drive). */
-    std::array<double, 3>   body_force       = {{0., 0., 0.}};
-    Option<FlowRegime>      flow_regime      = FlowRegime::navier_stokes;
-    double                  reynolds_number  = 0.1;
-    double                  viscosity        = 1.;
-    double                  time_step        = 5e-4;
-    double                  end_time         = 1.;
-    Option<GridArrangement> grid_arrangement = GridArrangement::collocated;
-    Option<ViscousSolver>   viscous_solver   = ViscousSolver::adi;
-    Option<AdiForm>         adi_form         = AdiForm::increment;
-    Option<PressureSolver>  pressure_solver = PressureSolver::finite_difference;
+    std::array<double, 3> body_force      = {{0., 0., 0.}};
+    Option<FlowRegime>    flow_regime     = FlowRegime::navier_stokes;
+    double                reynolds_number = 0.1;
+    double                viscosity       = 1.;
+    double                time_step       = 5e-4;
+    double                end_time        = 1.;
+    /** 'Grid arrangement': the name of a registered Discretization. */
+    std::string            grid_arrangement = "collocated";
+    Option<ViscousSolver>  viscous_solver   = ViscousSolver::adi;
+    Option<AdiForm>        adi_form         = AdiForm::increment;
+    Option<PressureSolver> pressure_solver  = PressureSolver::finite_difference;
     Option<PressurePreconditioner> pressure_preconditioner =
       PressurePreconditioner::amg;
     Option<PressureForm> pressure_form = PressureForm::incremental;
@@ -195,11 +179,16 @@ namespace Capsule
      * residual against the force's norm. */
     double stokes_tolerance = 1e-6;
 
-    /** 'Grid arrangement = adaptive': refinement levels above 'Cells' in
-     * the band around the membrane, and the band's margin in finest cells
-     * beyond the kernel support (the motion allowed before a re-mesh). */
+    /** 'Grid arrangement = adaptive' (its subsection 'Adaptive mesh'):
+     * refinement levels above 'Cells' in the band around the membrane, and
+     * the band's margin in finest cells beyond the kernel support (the
+     * motion allowed before a re-mesh). */
     unsigned int finest_level = 2;
     unsigned int band_margin  = 2;
+
+    /** A note per entry read from the place it had before it moved
+     * (Discretization::add_parameters()), for the log. */
+    std::vector<std::string> moved_entries;
 
     /** "auto" (from the imposed flow) or a list of x, y, z. */
     std::string periodic_directions = "auto";
@@ -231,8 +220,8 @@ namespace Capsule
     double
     viscous_number() const;
 
-    /** Cells per direction at the finest spacing: 'Cells', refined
-     * 'Finest level' times on the adaptive mesh. */
+    /** Cells per direction at the finest spacing, the lattice the kernel
+     * sees (Discretization::finest_cells()). */
     std::array<unsigned int, 3>
     finest_cells() const;
 

@@ -1,7 +1,7 @@
 #ifndef capsule_fluid_fluid_solver_h
 #define capsule_fluid_fluid_solver_h
 
-#include <capsule/base/checkpoint.h>
+#include <capsule/base/resumable.h>
 #include <capsule/fluid/fluid_parameters.h>
 
 #include <deal.II/base/mpi.h>
@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -16,20 +17,23 @@
 
 namespace Capsule
 {
+  class Kernel;
+  class NodeCoupling;
+
   /**
    * The fluid as the front-tracking simulation sees it: a discretization
    * of the incompressible Navier-Stokes equations in the box of
    * FluidParameters that advances by one time step under the Eulerian
-   * force the coupling spread onto it. A new discretization is a new
-   * implementation and one line in create(); the simulation does not
-   * change. Where the force and velocity live is the implementation's:
+   * force the coupling spread onto it. The registered Discretization that
+   * 'Grid arrangement' names builds it; the simulation does not change.
+   * Where the force and velocity live is the implementation's:
    * LatticeFluidSolver (the collocated and staggered grids) or
-   * AdaptiveFluidSolver (a p4est mesh around the membrane); NodeCoupling
-   * spreads and interpolates on either. What the imposed flow means
-   * (walls, periodicity, boundary and initial values, body force) is the
-   * implementation's business too.
+   * AdaptiveFluidSolver (a p4est mesh around the membrane), and so is the
+   * NodeCoupling that spreads and interpolates there (make_coupling()).
+   * What the imposed flow means (walls, periodicity, boundary and initial
+   * values, body force) is the implementation's business too.
    */
-  class FluidSolver
+  class FluidSolver : public Resumable
   {
   public:
     /** What one step's pressure solve did. */
@@ -48,17 +52,20 @@ namespace Capsule
       using std::runtime_error::runtime_error;
     };
 
+    /** Kinetic energy and largest speed of the velocity. */
+    struct FlowStatistics
+    {
+      double kinetic_energy;
+      double max_speed;
+    };
+
     virtual ~FluidSolver() = default;
 
-    /** The discretization the parameters name ('Grid arrangement':
-     * collocated ProjectionStepper, StaggeredStepper or
-     * AdaptiveFluidSolver), timing its
-     * sections into @p timer (see the constructor); throws InputError for
-     * a time step above the imposed flow's convective limit. */
-    static std::unique_ptr<FluidSolver>
-    create(MPI_Comm               communicator,
-           const FluidParameters &parameters,
-           dealii::TimerOutput   *timer = nullptr);
+    /** The coupling of this discretization's kind with @p kernel: the
+     * only way to one, so that fluid and coupling always match. This
+     * solver and @p kernel must outlive it. */
+    virtual std::unique_ptr<NodeCoupling>
+    make_coupling(const Kernel &kernel) = 0;
 
     /** The explicit-convection limit min(h / |u|, 2 mu / (rho |u|^2)) for
      * a speed @p u_max; unlimited for fluid at rest. */
@@ -103,14 +110,26 @@ namespace Capsule
     virtual double
     max_divergence() = 0;
 
+    /** For a run of @p parameters without a capsule (uniform density): the
+     * kinetic energy and largest speed of the velocity. Offered by the
+     * fixed lattices; a Discretization that follows_membrane() never runs
+     * without one (RunParameters::check()), and this throws there. */
+    virtual FlowStatistics
+    flow_statistics(const FluidParameters &parameters) const;
+
+    /** For a run without a capsule: y, u_x, u_y, u_z along the grid line
+     * nearest x = z = 0 (as flow_statistics()). */
+    virtual std::vector<std::array<double, 4>>
+    centre_line_profile() const;
+
     /** The fluid state as "fluid.*" entries of @p checkpoint. */
-    virtual void
-    save(Checkpoint &checkpoint) const = 0;
+    void
+    save(Checkpoint &checkpoint) const override = 0;
 
     /** Restores what save() stored; throws if the discretization differs.
      * Collective. */
-    virtual void
-    load(const Checkpoint &checkpoint) = 0;
+    void
+    load(const Checkpoint &checkpoint) override = 0;
 
     /** The state spread over the ranks, which the root's save() cannot
      * hold: written collectively to files in @p folder for the checkpoint

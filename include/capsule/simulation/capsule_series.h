@@ -1,7 +1,7 @@
 #ifndef capsule_simulation_capsule_series_h
 #define capsule_simulation_capsule_series_h
 
-#include <capsule/base/checkpoint.h>
+#include <capsule/base/resumable.h>
 
 #include <Eigen/Core>
 
@@ -16,7 +16,7 @@ namespace Capsule
    * keeps so that a resumed run writes the same file as an uninterrupted
    * one.
    */
-  class CapsuleSeries
+  class CapsuleSeries : public Resumable
   {
   public:
     /** One row of the time series. */
@@ -38,6 +38,9 @@ namespace Capsule
       unsigned int n_samples;
       double       peak_deformation, peak_time;
     };
+
+    /** A series sampled every @p log_every steps of @p time_step. */
+    CapsuleSeries(double time_step, unsigned int log_every);
 
     void
     reserve(std::size_t n);
@@ -70,17 +73,18 @@ namespace Capsule
 
     /** The samples as "run.samples". */
     void
-    save(Checkpoint &checkpoint) const;
+    save(Checkpoint &checkpoint) const override;
 
-    /** The samples of save(), without a last one off the cadence of
-     * @p log_every steps of @p time_step (a segment that ended there
-     * sampled its last step; the whole run would not have). */
+    /** The samples of save(), without a last one off the cadence of the
+     * constructor's sampling (a segment that ended there sampled its last
+     * step; the whole run would not have). */
     void
-    load(const Checkpoint &checkpoint,
-         double            time_step,
-         unsigned int      log_every);
+    load(const Checkpoint &checkpoint) override;
 
   private:
+    /** Sampled every @p log_every steps of @p time_step. */
+    double              time_step;
+    unsigned int        log_every;
     std::vector<Sample> samples;
   };
 } // namespace Capsule

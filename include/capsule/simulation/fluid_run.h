@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_fluid_run_h
 #define capsule_simulation_fluid_run_h
 
+#include <capsule/simulation/run_outcome.h>
 #include <capsule/simulation/run_parameters.h>
 
 #include <ostream>
@@ -23,8 +24,8 @@ namespace Capsule
   public:
     explicit FluidRun(const RunParameters &parameters);
 
-    /** Returns 0, or 1 if the run blew up. */
-    int
+    /** finished, or failed if the run blew up. */
+    RunOutcome
     run(std::ostream &log);
 
   private:

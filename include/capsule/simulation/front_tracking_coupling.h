@@ -1,10 +1,11 @@
 #ifndef capsule_simulation_front_tracking_coupling_h
 #define capsule_simulation_front_tracking_coupling_h
 
-#include <capsule/base/checkpoint.h>
+#include <capsule/base/resumable.h>
 #include <capsule/coupling/capsule_indicator.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/node_coupling.h>
+#include <capsule/fluid/fluid_output.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/material_model.h>
 #include <capsule/membrane/constitutive_law.h>
@@ -32,13 +33,15 @@ namespace Capsule
    * reused by update_material() and interpolate_velocity(): the nodes do
    * not move in between.
    */
-  class FrontTrackingCoupling
+  class FrontTrackingCoupling : public Resumable
   {
   public:
-    /** Couples @p mesh to @p fluid; both must outlive this object. */
+    /** Couples @p mesh to @p fluid with @p kernel; all three must outlive
+     * this object. */
     FrontTrackingCoupling(const RunParameters &parameters,
                           const ShellMesh     &mesh,
-                          FluidSolver         &fluid);
+                          FluidSolver         &fluid,
+                          const Kernel        &kernel);
 
     /** The elastic nodal forces of the current positions; throws
      * std::runtime_error if they are not finite. */
@@ -72,12 +75,12 @@ namespace Capsule
     void
     advance(Eigen::Matrix3Xd &positions, double time_step);
 
-    /** The indicator function on the fluid's points, the CapsuleIndicator
-     * of the fluid's kind; null without material contrast and fluid
-     * output. Its values are those of the last update_material() or
+    /** The fluid's output as @p folder/@p file_base.*, of the fluid's kind,
+     * with the indicator function (there is one with fluid output): its
+     * values are those of the last update_material() or
      * compute_indicator(). */
-    const CapsuleIndicator *
-    indicator() const;
+    std::unique_ptr<FluidOutput>
+    make_output(const std::string &folder, const std::string &file_base) const;
 
     /** The indicator of the current positions, for output (collective:
      * its Poisson solve); there must be one (indicator()). */
@@ -92,10 +95,10 @@ namespace Capsule
 
     /** The integrator's history as "advection.*" entries. */
     void
-    save(Checkpoint &checkpoint) const;
+    save(Checkpoint &checkpoint) const override;
 
     void
-    load(const Checkpoint &checkpoint);
+    load(const Checkpoint &checkpoint) override;
 
   private:
     const RunParameters             &parameters;
@@ -103,7 +106,6 @@ namespace Capsule
     std::unique_ptr<ConstitutiveLaw> constitutive_law;
     ElasticForce                     elastic;
     const MaterialModel              material;
-    std::unique_ptr<Kernel>          kernel;
     std::unique_ptr<NodeCoupling>    coupling;
     NodeAdvection                    advection;
     /** With a material contrast or fluid output. */

@@ -2,13 +2,15 @@
 #define capsule_simulation_front_tracking_simulation_h
 
 #include <capsule/base/checkpoint.h>
+#include <capsule/coupling/kernel.h>
+#include <capsule/fluid/fluid_output.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/shell_mesh.h>
 #include <capsule/simulation/capsule_series.h>
-#include <capsule/fluid/fluid_output.h>
 #include <capsule/simulation/front_tracking_coupling.h>
 #include <capsule/simulation/membrane_writer.h>
+#include <capsule/simulation/run_outcome.h>
 #include <capsule/simulation/run_parameters.h>
 #include <capsule/simulation/tank_treading_tracker.h>
 
@@ -50,15 +52,7 @@ namespace Capsule
                             MPI_Comm             communicator = MPI_COMM_WORLD);
 
     /** How run() ended. */
-    enum class Outcome
-    {
-      /** The end time was reached. */
-      finished,
-      /** The run became unstable or a solve failed (see the log). */
-      failed,
-      /** SIGINT or SIGTERM: a checkpoint was written. */
-      interrupted
-    };
+    using Outcome = RunOutcome;
 
     /**
      * Runs from the current state to the end time with progress lines on
@@ -148,12 +142,14 @@ namespace Capsule
     const bool           root;
     /** The whole step's breakdown: the coupling's sections and the
      * fluid's. */
-    dealii::TimerOutput          timer;
-    ShellMesh                    mesh;
-    std::unique_ptr<FluidSolver> fluid_solver;
-    FrontTrackingCoupling        coupling;
-    TankTreadingTracker          tank_treading;
-    MembraneWriter               membrane_writer;
+    dealii::TimerOutput timer;
+    /** The coupling's kernel: the fit check's and the coupling's. */
+    const std::unique_ptr<Kernel> kernel;
+    ShellMesh                     mesh;
+    std::unique_ptr<FluidSolver>  fluid_solver;
+    FrontTrackingCoupling         coupling;
+    TankTreadingTracker           tank_treading;
+    MembraneWriter                membrane_writer;
     /** XDMF on a lattice, PVTU on an adaptive mesh. */
     std::unique_ptr<FluidOutput>            fluid_output;
     unsigned int                            n_steps_done = 0;
@@ -161,6 +157,9 @@ namespace Capsule
     unsigned int                            tracked_node;
     std::vector<ElasticForce::ElementState> states;
     CapsuleSeries                           series;
+    /** Every part whose state a checkpoint holds besides the membrane and
+     * the run's counters, in the order they are saved and loaded. */
+    std::vector<Resumable *> stateful_parts;
     /** Wall time and steps of the run's segments before a resume. */
     double       earlier_wall_time = 0;
     unsigned int earlier_steps     = 0;

@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_membrane_demo_h
 #define capsule_simulation_membrane_demo_h
 
+#include <capsule/simulation/run_outcome.h>
 #include <capsule/simulation/run_parameters.h>
 
 #include <ostream>
@@ -38,8 +39,8 @@ namespace Capsule
     explicit MembraneDemo(const RunParameters &parameters);
 
     /** Runs every amplitude, writes the files (rank 0 only under MPI) and
-     * prints a table to @p log. */
-    void
+     * prints a table to @p log; finished. */
+    RunOutcome
     run(std::ostream &log);
 
     const std::vector<Row> &

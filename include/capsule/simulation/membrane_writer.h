@@ -1,7 +1,7 @@
 #ifndef capsule_simulation_membrane_writer_h
 #define capsule_simulation_membrane_writer_h
 
-#include <capsule/base/checkpoint.h>
+#include <capsule/base/resumable.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/shell_mesh.h>
 
@@ -20,7 +20,7 @@ namespace Capsule
    * DataOut, because DataOut in 9.4 has no vector-valued cell data. Every
    * file is written atomically.
    */
-  class MembraneWriter
+  class MembraneWriter : public Resumable
   {
   public:
     /** Files go to @p folder, named @p basename_NNNN.vtu and
@@ -36,11 +36,11 @@ namespace Capsule
     /** Puts the state into @p checkpoint (entries named "membrane_writer.*").
      */
     void
-    save(Checkpoint &checkpoint) const;
+    save(Checkpoint &checkpoint) const override;
 
     /** Restores the state saved by save(); throws if it does not fit. */
     void
-    load(const Checkpoint &checkpoint);
+    load(const Checkpoint &checkpoint) override;
 
   private:
     /** The file name of output number @p n. */

@@ -8,6 +8,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,9 @@ namespace Capsule
     /** Every entry as read ("Subsection/Entry" -> value), not a parameter:
      * a checkpoint keeps it to refuse a resume with different settings. */
     std::map<std::string, std::string> entries;
+    /** The keys of entries a resumed run may change (their documentation
+     * says so: ParameterReader::entries_resumable()). */
+    std::set<std::string> resumable_entries;
 
     MembraneParameters      membrane;
     FluidParameters         fluid;

@@ -1,7 +1,7 @@
 #ifndef capsule_simulation_tank_treading_tracker_h
 #define capsule_simulation_tank_treading_tracker_h
 
-#include <capsule/base/checkpoint.h>
+#include <capsule/base/resumable.h>
 
 #include <Eigen/Dense>
 
@@ -21,7 +21,7 @@ namespace Capsule
    * half-turn (x, y) -> (-x, -y) of the shear flow, so both halves take
    * equally long.
    */
-  class TankTreadingTracker
+  class TankTreadingTracker : public Resumable
   {
   public:
     /** The estimate and the time interval it was measured over. */
@@ -51,11 +51,11 @@ namespace Capsule
 
     /** Puts the state into @p checkpoint (entries named "tank_treading.*"). */
     void
-    save(Checkpoint &checkpoint) const;
+    save(Checkpoint &checkpoint) const override;
 
     /** Restores the state saved by save(); throws if it does not fit. */
     void
-    load(const Checkpoint &checkpoint);
+    load(const Checkpoint &checkpoint) override;
 
   private:
     /** The time at which the recorded phase last was @p phi (phases

@@ -1,4 +1,5 @@
 #include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
+#include <capsule/fluid/adaptive/adaptive_node_coupling.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
@@ -13,10 +14,6 @@ namespace Capsule
 {
   namespace
   {
-    /** The largest kernel support (cosine, Peskin, B-spline): the band
-     * serves every kernel. */
-    constexpr unsigned int band_half_width = 2;
-
     /** The files AdaptiveGrid::save() may write for @p base. */
     std::vector<std::string>
     mesh_files(const std::string &base)
@@ -32,7 +29,8 @@ namespace Capsule
 
   AdaptiveFluidSolver::AdaptiveFluidSolver(MPI_Comm               communicator,
                                            const FluidParameters &parameters,
-                                           dealii::TimerOutput   *timer)
+                                           const unsigned int   kernel_support,
+                                           dealii::TimerOutput *timer)
     : FluidSolver(communicator, timer)
     , parameters(checked_time_step(parameters))
     , mesh(communicator,
@@ -40,10 +38,24 @@ namespace Capsule
            parameters.n_cells,
            parameters.periodic(),
            parameters.finest_level,
-           band_half_width,
+           kernel_support,
            parameters.band_margin)
     , adaptive_stepper(mesh, this->parameters, &timer_output)
+    , kernel_support(kernel_support)
   {}
+
+
+
+  std::unique_ptr<NodeCoupling>
+  AdaptiveFluidSolver::make_coupling(const Kernel &kernel)
+  {
+    if (kernel.support() > kernel_support)
+      throw std::logic_error(
+        "AdaptiveFluidSolver::make_coupling: the kernel's support " +
+        std::to_string(kernel.support()) + " is wider than the band's " +
+        std::to_string(kernel_support) + " it was built for");
+    return std::make_unique<AdaptiveNodeCoupling>(*this, kernel);
+  }
 
 
 

@@ -1,4 +1,5 @@
 #include <capsule/fluid/adaptive/adaptive_capsule_indicator.h>
+#include <capsule/fluid/adaptive/adaptive_fluid_output.h>
 #include <capsule/fluid/adaptive/adaptive_node_coupling.h>
 
 namespace Capsule
@@ -48,6 +49,20 @@ namespace Capsule
   std::unique_ptr<CapsuleIndicator>
   AdaptiveNodeCoupling::make_indicator()
   {
-    return std::make_unique<AdaptiveCapsuleIndicator>(fluid, coupling);
+    auto made = std::make_unique<AdaptiveCapsuleIndicator>(fluid, coupling);
+    indicator = made.get();
+    return made;
+  }
+
+
+
+  std::unique_ptr<FluidOutput>
+  AdaptiveNodeCoupling::make_output(const std::string &folder,
+                                    const std::string &file_base) const
+  {
+    return std::make_unique<AdaptiveFluidOutput>(fluid,
+                                                 indicator,
+                                                 folder,
+                                                 file_base);
   }
 } // namespace Capsule

@@ -1,4 +1,5 @@
 #include <capsule/fluid/lattice/lattice_capsule_indicator.h>
+#include <capsule/fluid/lattice/lattice_fluid_output.h>
 #include <capsule/fluid/lattice/velocity_coupling.h>
 
 namespace Capsule
@@ -95,6 +96,21 @@ namespace Capsule
   std::unique_ptr<CapsuleIndicator>
   VelocityCoupling::make_indicator()
   {
-    return std::make_unique<LatticeCapsuleIndicator>(fluid, vertex_coupling);
+    auto made =
+      std::make_unique<LatticeCapsuleIndicator>(fluid, vertex_coupling);
+    indicator = made.get();
+    return made;
+  }
+
+
+
+  std::unique_ptr<FluidOutput>
+  VelocityCoupling::make_output(const std::string &folder,
+                                const std::string &file_base) const
+  {
+    return std::make_unique<LatticeFluidOutput>(fluid,
+                                                indicator,
+                                                folder,
+                                                file_base);
   }
 } // namespace Capsule

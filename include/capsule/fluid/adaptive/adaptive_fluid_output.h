@@ -17,8 +17,8 @@ namespace Capsule
   class AdaptiveFluidOutput : public FluidOutput
   {
   public:
-    /** For @p fluid and @p indicator (may be null, see
-     * FluidOutput::create()); both must outlive this. */
+    /** For @p fluid and @p indicator (null without fluid output, see
+     * NodeCoupling::make_output()); both must outlive this. */
     AdaptiveFluidOutput(const AdaptiveFluidSolver      &fluid,
                         const AdaptiveCapsuleIndicator *indicator,
                         const std::string              &folder,

@@ -34,12 +34,19 @@ namespace Capsule
   public:
     using Vector = AdaptiveStepper::Vector;
 
-    /** @p timer: see FluidSolver's constructor. Throws InputError for a
-     * time step above the imposed flow's convective limit at the finest
-     * spacing. */
+    /** The band resolves @p kernel_support finest cells (the coupling
+     * kernel's half width) plus 'Band margin' around each node. @p timer:
+     * see FluidSolver's constructor. Throws InputError for a time step
+     * above the imposed flow's convective limit at the finest spacing. */
     AdaptiveFluidSolver(MPI_Comm               communicator,
                         const FluidParameters &parameters,
+                        unsigned int           kernel_support,
                         dealii::TimerOutput   *timer = nullptr);
+
+    /** An AdaptiveNodeCoupling; @p kernel must not be wider than the
+     * kernel support this mesh was built for (throws std::logic_error). */
+    std::unique_ptr<NodeCoupling>
+    make_coupling(const Kernel &kernel) override;
 
     StepReport
     step() override;
@@ -112,6 +119,8 @@ namespace Capsule
     const FluidParameters parameters;
     AdaptiveGrid          mesh;
     AdaptiveStepper       adaptive_stepper;
+    /** The kernel half width the band resolves. */
+    const unsigned int kernel_support;
     /** set_material()'s mu(I), kept for the time loop. */
     Vector       viscosity;
     bool         refined  = false;

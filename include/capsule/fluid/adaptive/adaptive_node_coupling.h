@@ -1,12 +1,14 @@
 #ifndef capsule_fluid_adaptive_adaptive_node_coupling_h
 #define capsule_fluid_adaptive_adaptive_node_coupling_h
 
-#include <capsule/fluid/adaptive/adaptive_coupling.h>
 #include <capsule/coupling/node_coupling.h>
+#include <capsule/fluid/adaptive/adaptive_coupling.h>
 #include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
 
 namespace Capsule
 {
+  class AdaptiveCapsuleIndicator;
+
   /**
    * The NodeCoupling of an AdaptiveFluidSolver: AdaptiveCoupling on its
    * finest vertices, into its force and from its velocity. The stencils
@@ -38,9 +40,16 @@ namespace Capsule
     std::unique_ptr<CapsuleIndicator>
     make_indicator() override;
 
+    /** An AdaptiveFluidOutput. */
+    std::unique_ptr<FluidOutput>
+    make_output(const std::string &folder,
+                const std::string &file_base) const override;
+
   private:
     AdaptiveFluidSolver &fluid;
-    AdaptiveCoupling     coupling;
+    /** The one make_indicator() made, for the output (not owned). */
+    const AdaptiveCapsuleIndicator *indicator = nullptr;
+    AdaptiveCoupling                coupling;
     /** The fluid's mesh_changes() at the last proven update (none yet: -1). */
     long long proven_mesh = -1;
   };

@@ -17,8 +17,8 @@ namespace Capsule
   class LatticeFluidOutput : public FluidOutput
   {
   public:
-    /** For @p fluid and @p indicator (may be null, see
-     * FluidOutput::create()); both must outlive this. */
+    /** For @p fluid and @p indicator (null without fluid output, see
+     * NodeCoupling::make_output()); both must outlive this. */
     LatticeFluidOutput(const LatticeFluidSolver      &fluid,
                        const LatticeCapsuleIndicator *indicator,
                        const std::string             &folder,

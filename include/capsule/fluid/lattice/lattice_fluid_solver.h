@@ -77,6 +77,18 @@ namespace Capsule
     virtual OutputFields
     output_fields() const = 0;
 
+    /** A VelocityCoupling. */
+    std::unique_ptr<NodeCoupling>
+    make_coupling(const Kernel &kernel) override;
+
+    /** On the points of layout() (the staggered grid averages its faces
+     * there), summed with the cell volume. */
+    FlowStatistics
+    flow_statistics(const FluidParameters &parameters) const override;
+
+    std::vector<std::array<double, 4>>
+    centre_line_profile() const override;
+
     std::string
     mesh_summary() const override;
 

@@ -13,6 +13,8 @@
 
 namespace Capsule
 {
+  class LatticeCapsuleIndicator;
+
   /**
    * The kernel coupling between the membrane nodes and a
    * LatticeFluidSolver, one
@@ -65,9 +67,16 @@ namespace Capsule
     std::unique_ptr<CapsuleIndicator>
     make_indicator() override;
 
+    /** A LatticeFluidOutput. */
+    std::unique_ptr<FluidOutput>
+    make_output(const std::string &folder,
+                const std::string &file_base) const override;
+
   private:
     LatticeFluidSolver &fluid;
-    MarkerCoupling      vertex_coupling;
+    /** The one make_indicator() made, for the output (not owned). */
+    const LatticeCapsuleIndicator *indicator = nullptr;
+    MarkerCoupling                 vertex_coupling;
     /** One per component on the staggered grid; empty when every component
      * lives on the vertices. */
     std::vector<MarkerCoupling> component_couplings;
