@@ -6,6 +6,7 @@
 // checkerboard.
 #include <capsule/fluid/fft_pressure.h>
 #include <capsule/fluid/finite_difference_pressure.h>
+#include <capsule/fluid/lattice/vertex_projection.h>
 #include <capsule/fluid/lattice_transfer.h>
 #include <capsule/fluid/pressure_projection.h>
 
@@ -47,14 +48,14 @@ namespace
                    const bool         y_periodic         = false,
                    const bool         x_periodic         = true)
   {
-    const std::array<unsigned int, 3> cells    = {{n, n / 2, n / 2}};
-    const std::array<bool, 3> periodic = {{x_periodic, y_periodic, true}};
+    const std::array<unsigned int, 3> cells = {{n, n / 2, n / 2}};
+    const std::array<bool, 3> periodic      = {{x_periodic, y_periodic, true}};
     const CartesianGrid grid(MPI_COMM_WORLD, {{Lx, Ly, Lz}}, cells, periodic);
     const LatticeLayout layout(cells,
                                periodic,
                                {{Lx / n, 2 * Ly / n, 2 * Lz / n}});
-    auto projection = PressureProjection::create(
-      solver, grid, layout, 1e-12, fft_preconditioner);
+    auto                projection =
+      make_vertex_projection(solver, grid, layout, 1e-12, fft_preconditioner);
 
     std::array<std::vector<double>, 3> u;
     std::vector<double>        exact(layout.size()), pressure(layout.size());
@@ -156,14 +157,14 @@ TEST(PressureProjection, FiniteElementFftPreconditionerMatchesAmg)
           project_gradient("finite element", n, false, y_periodic, x_periodic);
         const auto fft =
           project_gradient("finite element", n, true, y_periodic, x_periodic);
-        double     max = 0;
+        double max = 0;
         for (std::size_t p = 0; p < amg.pressure.size(); ++p)
           max = std::max(max, std::abs(amg.pressure[p] - fft.pressure[p]));
         if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
           std::cout << "x periodic " << x_periodic << ", y periodic "
-                    << y_periodic << ", n = " << n
-                    << ": CG steps AMG " << amg.iterations << ", FFT "
-                    << fft.iterations << "; max |phi_AMG - phi_FFT| / (rho/dt) "
+                    << y_periodic << ", n = " << n << ": CG steps AMG "
+                    << amg.iterations << ", FFT " << fft.iterations
+                    << "; max |phi_AMG - phi_FFT| / (rho/dt) "
                     << max / (rho / dt) << std::endl;
         EXPECT_LT(max / (rho / dt), 1e-9);
         EXPECT_LE(fft.iterations, 6u);

@@ -1,10 +1,10 @@
 #ifndef capsule_base_resumable_h
 #define capsule_base_resumable_h
 
-#include <capsule/base/checkpoint.h>
-
 namespace Capsule
 {
+  class Checkpoint;
+
   /**
    * State kept across time steps that a checkpoint holds: each part writes
    * and reads entries under its own prefix. FrontTrackingSimulation saves

@@ -8,6 +8,8 @@
 
 namespace Capsule
 {
+  class Checkpoint;
+
   /**
    * A run's fluid fields for ParaView in the format of the fluid's kind:
    * the lattices' XDMF series (LatticeFluidOutput) or the adaptive mesh's

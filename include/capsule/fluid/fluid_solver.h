@@ -1,6 +1,7 @@
 #ifndef capsule_fluid_fluid_solver_h
 #define capsule_fluid_fluid_solver_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/base/resumable.h>
 #include <capsule/fluid/fluid_parameters.h>
 

@@ -63,16 +63,6 @@ namespace Capsule
     max_divergence(const std::array<std::vector<double>, 3> &u,
                    const std::vector<unsigned char>         &on_wall) = 0;
 
-    /** The projection of @p solver (finite element with
-     * @p fft_preconditioner: CG preconditioned by the FFT inverse instead of
-     * AMG). Add a discretization here (one file and one case). */
-    static std::unique_ptr<PressureProjection>
-    create(const Option<PressureSolver> &solver,
-           const CartesianGrid          &grid,
-           const LatticeLayout          &layout,
-           double                        relative_tolerance,
-           bool                          fft_preconditioner = false);
-
   protected:
     /** max |values| over the points off the walls. */
     static double

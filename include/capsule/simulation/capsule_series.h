@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_capsule_series_h
 #define capsule_simulation_capsule_series_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/base/resumable.h>
 
 #include <Eigen/Core>

@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_front_tracking_coupling_h
 #define capsule_simulation_front_tracking_coupling_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/base/resumable.h>
 #include <capsule/coupling/capsule_indicator.h>
 #include <capsule/coupling/kernel.h>

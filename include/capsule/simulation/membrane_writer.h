@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_membrane_writer_h
 #define capsule_simulation_membrane_writer_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/base/resumable.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/shell_mesh.h>

@@ -1,6 +1,7 @@
 #ifndef capsule_simulation_tank_treading_tracker_h
 #define capsule_simulation_tank_treading_tracker_h
 
+#include <capsule/base/checkpoint.h>
 #include <capsule/base/resumable.h>
 
 #include <Eigen/Dense>

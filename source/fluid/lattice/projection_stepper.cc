@@ -1,6 +1,7 @@
 #include <capsule/base/input_error.h>
 #include <capsule/base/parameter_reader.h>
 #include <capsule/fluid/lattice/projection_stepper.h>
+#include <capsule/fluid/lattice/vertex_projection.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -32,13 +33,12 @@ namespace Capsule
     , lattice(parameters.n_cells, parameters.periodic(), parameters.spacing())
     , slabs(lattice, communicator)
     , viscous(ViscousSolve::create(parameters, cartesian_grid, lattice, slabs))
-    , projection(
-        PressureProjection::create(parameters.pressure_solver,
-                                   cartesian_grid,
-                                   lattice,
-                                   parameters.pressure_tolerance,
-                                   parameters.pressure_preconditioner ==
-                                     PressurePreconditioner::fft))
+    , projection(make_vertex_projection(parameters.pressure_solver,
+                                        cartesian_grid,
+                                        lattice,
+                                        parameters.pressure_tolerance,
+                                        parameters.pressure_preconditioner ==
+                                          PressurePreconditioner::fft))
   {
     const std::size_t n = lattice.size();
     for (unsigned int c = 0; c < 3; ++c)

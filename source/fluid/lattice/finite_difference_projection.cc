@@ -1,4 +1,4 @@
-#include <capsule/fluid/finite_difference_projection.h>
+#include <capsule/fluid/lattice/finite_difference_projection.h>
 
 #include <cmath>
 

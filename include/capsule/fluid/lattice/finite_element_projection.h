@@ -1,5 +1,5 @@
-#ifndef capsule_fluid_finite_element_projection_h
-#define capsule_fluid_finite_element_projection_h
+#ifndef capsule_fluid_lattice_finite_element_projection_h
+#define capsule_fluid_lattice_finite_element_projection_h
 
 #include <capsule/fluid/fft_pressure.h>
 #include <capsule/fluid/finite_element_pressure.h>

@@ -1,4 +1,4 @@
-#include <capsule/fluid/finite_element_projection.h>
+#include <capsule/fluid/lattice/finite_element_projection.h>
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
