@@ -3,9 +3,6 @@
 
 #include <capsule/base/resumable.h>
 
-#include <memory>
-#include <string>
-
 namespace Capsule
 {
   class Checkpoint;

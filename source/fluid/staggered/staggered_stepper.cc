@@ -10,11 +10,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 namespace Capsule
 {
@@ -22,11 +22,13 @@ namespace Capsule
 
   namespace
   {
-    /** A linear map given by a function: the operator and the
-     * preconditioner of the Krylov Stokes solve. */
+    /** A linear map given by a callable: the operator and the
+     * preconditioner of the Krylov Stokes solve (held directly, so a step
+     * allocates nothing for them). */
+    template <typename Apply>
     struct LinearMap
     {
-      std::function<void(Vector<double> &, const Vector<double> &)> apply;
+      Apply apply;
 
       void
       vmult(Vector<double> &dst, const Vector<double> &src) const
@@ -34,6 +36,13 @@ namespace Capsule
         apply(dst, src);
       }
     };
+
+    template <typename Apply>
+    LinearMap<Apply>
+    linear_map(Apply apply)
+    {
+      return {std::move(apply)};
+    }
 
     /** Faces of component @p c: n (periodic) or n + 1 (walls) along c, n
      * (periodic) or n + 2 (one ghost layer beyond each wall) across. */
@@ -723,8 +732,8 @@ namespace Capsule
 
     // L (du, dp) = (-div(mu (grad du + grad du^T)) + G dp, D du) with the
     // walls at rest; the identity on ghosts and wall faces.
-    const LinearMap stokes_operator{
-      [&](Vector<double> &dst, const Vector<double> &src) {
+    const auto stokes_operator =
+      linear_map([&](Vector<double> &dst, const Vector<double> &src) {
         w.unpack(src);
         for (unsigned int c = 0; c < 3; ++c)
           for (const Ghost &g : ghosts[c])
@@ -738,10 +747,10 @@ namespace Capsule
         std::copy(w.divergence.begin(),
                   w.divergence.end(),
                   dst.begin() + w.start[3]);
-      }};
+      });
     // The uniform-viscosity direct solve at mu_ref.
-    const LinearMap preconditioner{[&](Vector<double>       &dst,
-                                       const Vector<double> &src) {
+    const auto preconditioner = linear_map([&](Vector<double>       &dst,
+                                               const Vector<double> &src) {
       w.unpack(src);
       for (std::size_t q = 0; q < w.pressure.size(); ++q)
         w.divergence[q] = w.pressure[q] / scale;
@@ -753,7 +762,7 @@ namespace Capsule
           dst[w.start[c] + q] =
             interior[c][q] ? scale * w.terms[c][q] : src[w.start[c] + q];
       std::copy(w.pressure.begin(), w.pressure.end(), dst.begin() + w.start[3]);
-    }};
+    });
 
     // The residual of the previous step's solution: the correction's
     // right-hand side.
