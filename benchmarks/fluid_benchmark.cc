@@ -38,7 +38,8 @@ main(int argc, char **argv)
 
   dealii::Timer              setup;
   Capsule::ProjectionStepper fluid(MPI_COMM_WORLD, p);
-  const auto                &l = fluid.layout();
+  const auto                &l     = fluid.layout();
+  auto                      &force = fluid.reset_force();
   for (unsigned int k = 0; k < l.n_points(2); ++k)
     for (unsigned int j = 0; j < l.n_points(1); ++j)
       for (unsigned int i = 0; i < l.n_points(0); ++i)
@@ -48,7 +49,7 @@ main(int argc, char **argv)
           const double g =
             r > 0 ? 10. * std::exp(-std::pow((r - 1.) / 0.2, 2)) / r : 0.;
           for (unsigned int c = 0; c < 3; ++c)
-            fluid.force[c][l.index(i, j, k)] = -g * x[c];
+            force[c][l.index(i, j, k)] = -g * x[c];
         }
   setup.stop();
   fluid.step(); // warm-up: first solves, caches

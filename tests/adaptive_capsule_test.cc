@@ -64,7 +64,7 @@ TEST(AdaptiveCapsule, CapsuleAtRestStaysAtRest)
   const auto &fluid =
     dynamic_cast<const AdaptiveFluidSolver &>(simulation.fluid());
   double speed = 0;
-  for (const auto &u : fluid.stepper().velocity)
+  for (const auto &u : fluid.stepper().velocity_field())
     speed = std::max(speed, u.linfty_norm());
   EXPECT_LT(speed, 1e-12);
   EXPECT_LT(

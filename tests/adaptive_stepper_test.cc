@@ -60,9 +60,9 @@ TEST(AdaptiveStepper,
     fluid.step();
   const auto shear = [](const dealii::Point<3> &x) { return x[1]; };
   const auto zero  = [](const dealii::Point<3> &) { return 0.; };
-  EXPECT_LT(max_error(grid, fluid.velocity[0], shear), 1e-11);
-  EXPECT_LT(max_error(grid, fluid.velocity[1], zero), 1e-11);
-  EXPECT_LT(max_error(grid, fluid.velocity[2], zero), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[0], shear), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[1], zero), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[2], zero), 1e-11);
   EXPECT_LT(fluid.max_divergence(), 1e-11);
 
   // The band moves on, re-meshing five times: the flow is carried over
@@ -77,9 +77,9 @@ TEST(AdaptiveStepper,
       fluid.step();
     }
   EXPECT_GE(remeshes, 5u);
-  EXPECT_LT(max_error(grid, fluid.velocity[0], shear), 1e-11);
-  EXPECT_LT(max_error(grid, fluid.velocity[1], zero), 1e-11);
-  EXPECT_LT(max_error(grid, fluid.velocity[2], zero), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[0], shear), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[1], zero), 1e-11);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[2], zero), 1e-11);
   EXPECT_LT(fluid.max_divergence(), 1e-11);
 }
 
@@ -118,23 +118,10 @@ namespace
                                     0.);
     grid.adapt(ring);
     AdaptiveStepper fluid(grid, p);
-    for (const auto &cell : grid.dof_handler().active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const unsigned int i : cell->vertex_indices())
-          {
-            const auto dof = cell->vertex_dof_index(i, 0);
-            if (!grid.locally_owned_dofs().is_element(dof))
-              continue;
-            const auto &x          = cell->vertex(i);
-            fluid.velocity[0][dof] = std::sin(x[0]) * std::cos(x[1]);
-            fluid.velocity[1][dof] = -std::cos(x[0]) * std::sin(x[1]);
-            fluid.velocity[2][dof] = 0.;
-          }
-    for (auto &u : fluid.velocity)
-      {
-        u.compress(dealii::VectorOperation::insert);
-        grid.constraints().distribute(u); // hanging values conforming
-      }
+    fluid.set_velocity([](const dealii::Point<3> &x) {
+      return std::array<double, 3>{
+        {std::sin(x[0]) * std::cos(x[1]), -std::cos(x[0]) * std::sin(x[1]), 0.}};
+    });
     const unsigned int steps = std::lround(0.05 / p.time_step);
     for (unsigned int s = 0; s < steps; ++s)
       fluid.step();
@@ -165,9 +152,9 @@ namespace
     const auto f = [&](const dealii::Function<3> &exact) {
       return [&exact](const dealii::Point<3> &x) { return exact.value(x); };
     };
-    return {std::max(max_error(grid, fluid.velocity[0], f(u)),
-                     max_error(grid, fluid.velocity[1], f(v))),
-            std::hypot(l2(fluid.velocity[0], u), l2(fluid.velocity[1], v))};
+    return {std::max(max_error(grid, fluid.velocity_field()[0], f(u)),
+                     max_error(grid, fluid.velocity_field()[1], f(v))),
+            std::hypot(l2(fluid.velocity_field()[0], u), l2(fluid.velocity_field()[1], v))};
   }
 } // namespace
 

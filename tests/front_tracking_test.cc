@@ -69,12 +69,10 @@ TEST(FrontTracking, UniformStreamCarriesTheCapsuleUndeformed)
       p.fluid.time_step        = 0.02;
       p.fluid.grid_arrangement = arrangement;
       FrontTrackingSimulation simulation(p);
-      // The stepper's own arrays set the stream.
-      auto &u =
-        arrangement == "collocated" ?
-          dynamic_cast<ProjectionStepper &>(simulation.fluid()).velocity[0] :
-          dynamic_cast<StaggeredStepper &>(simulation.fluid()).velocity[0];
-      std::fill(u.begin(), u.end(), 1.);
+      dynamic_cast<LatticeFluidSolver &>(simulation.fluid())
+        .set_velocity([](const std::array<double, 3> &) {
+          return std::array<double, 3>{{1., 0., 0.}};
+        });
       const auto start = simulation.sample();
       while (simulation.fluid().time() < 5. - 1e-9)
         simulation.step();
@@ -127,9 +125,10 @@ TEST(FrontTracking, DenseInteriorIsCarriedWithTheCapsule)
   RunParameters p                = small_case("periodic box");
   p.front_tracking.density_ratio = 3.;
   FrontTrackingSimulation simulation(p);
-  auto &fluid = dynamic_cast<ProjectionStepper &>(simulation.fluid());
-  for (auto &u : fluid.velocity[0])
-    u = 1.;
+  auto &fluid = dynamic_cast<LatticeFluidSolver &>(simulation.fluid());
+  fluid.set_velocity([](const std::array<double, 3> &) {
+    return std::array<double, 3>{{1., 0., 0.}};
+  });
   while (fluid.time() < 1. - 1e-9)
     simulation.step();
   const auto  end = simulation.sample();
@@ -143,10 +142,11 @@ TEST(FrontTracking, DenseInteriorIsCarriedWithTheCapsule)
                    l.n_points(2) / 2);
   };
   EXPECT_NEAR(end.centroid[0], 1., 1e-6);
-  EXPECT_NEAR(fluid.density[centre(1.)],
+  const auto &density = fluid.output_fields().density;
+  EXPECT_NEAR(density[centre(1.)],
               3. * p.fluid.density(),
               0.05 * p.fluid.density());
-  EXPECT_NEAR(fluid.density[l.index(0, 0, 0)], p.fluid.density(), 1e-12);
+  EXPECT_NEAR(density[l.index(0, 0, 0)], p.fluid.density(), 1e-12);
   EXPECT_LT(end.taylor_deformation, 1e-3);
   EXPECT_NEAR(end.volume_ratio, 1., 1e-3);
 }

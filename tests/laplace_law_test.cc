@@ -42,12 +42,12 @@ namespace
   double
   max_speed(const ProjectionStepper &fluid)
   {
-    double s = 0;
-    for (std::size_t q = 0; q < fluid.pressure.size(); ++q)
+    const auto &u = fluid.velocity_field();
+    double      s = 0;
+    for (std::size_t q = 0; q < u[0].size(); ++q)
       s = std::max(s,
-                   std::sqrt(fluid.velocity[0][q] * fluid.velocity[0][q] +
-                             fluid.velocity[1][q] * fluid.velocity[1][q] +
-                             fluid.velocity[2][q] * fluid.velocity[2][q]));
+                   std::sqrt(u[0][q] * u[0][q] + u[1][q] * u[1][q] +
+                             u[2][q] * u[2][q]));
     return s;
   }
 
@@ -68,7 +68,8 @@ namespace
     p.fluid.pressure_form       = form;
     p.front_tracking.fluid_output_interval = 0.;
     FrontTrackingSimulation simulation(p);
-    auto &fluid = dynamic_cast<ProjectionStepper &>(simulation.fluid());
+    const auto &fluid =
+      dynamic_cast<const ProjectionStepper &>(simulation.fluid());
 
     Outcome o;
     for (unsigned int n = 1; n <= 400; ++n)
@@ -87,7 +88,8 @@ namespace
     o.tau = ConstitutiveLaw::create(p.membrane)->tensions(stretch, stretch)[0];
     o.laplace = 2. * o.tau / radius;
 
-    const LatticeLayout &layout = fluid.layout();
+    const LatticeLayout &layout   = fluid.layout();
+    const auto          &pressure = fluid.output_fields().pressure;
     double               inside = 0, outside = 0;
     unsigned int         n_inside = 0, n_outside = 0;
     for (unsigned int k = 0; k < layout.n_points(2); ++k)
@@ -97,14 +99,14 @@ namespace
             const auto   x = fluid.position(i, j, k);
             const double r =
               (Eigen::Vector3d(x[0], x[1], x[2]) - shape.centroid).norm();
-            const double q = fluid.pressure[layout.index(i, j, k)];
+            const double q = pressure[layout.index(i, j, k)];
             if (r < 0.5)
               inside += q, ++n_inside;
             else if (r > 2.)
               outside += q, ++n_outside;
           }
     o.jump         = inside / n_inside - outside / n_outside;
-    o.checkerboard = layout.checkerboard(fluid.pressure.data());
+    o.checkerboard = layout.checkerboard(pressure.data());
     std::cout << form << ", dt " << dt << ": pressure jump " << o.jump
               << ", Laplace 2 tau / R " << o.laplace << " (tau " << o.tau
               << ", R " << radius << ", stretch " << stretch << "); max |u| "

@@ -311,3 +311,40 @@ TEST(Parameters, ResumableEntriesSaySoWhereTheyAreDeclared)
   for (const auto &key : expected)
     EXPECT_EQ(entries.count(key), 1u) << key;
 }
+
+TEST(Parameters, AnEarlierVersionsCheckpointEntriesReadInTodaysTerms)
+{
+  // A checkpoint written before 'Finest level' moved to 'Adaptive mesh'
+  // and before 'Flow regime' existed compares equal to today's file with
+  // the same settings, and still differs where a setting differs.
+  dealii::ParameterHandler prm;
+  Capsule::RunParameters   p;
+  p.add_parameters(prm);
+  const auto defaults = Capsule::ParameterReader::entries(prm);
+  const auto &moved   = p.fluid.moved_keys;
+  ASSERT_EQ(moved.at("Fluid/Finest level"), "Fluid/Adaptive mesh/Finest level");
+  ASSERT_EQ(moved.at("Fluid/Band margin"), "Fluid/Adaptive mesh/Band margin");
+  ASSERT_EQ(defaults.count("Fluid/Flow regime"), 1u);
+
+  auto today                                = defaults;
+  today["Fluid/Adaptive mesh/Finest level"] = "3";
+  auto earlier = defaults;
+  earlier.erase("Fluid/Adaptive mesh/Finest level");
+  earlier.erase("Fluid/Adaptive mesh/Band margin");
+  earlier.erase("Fluid/Flow regime");
+  earlier["Fluid/Finest level"] = "3";
+  earlier["Fluid/Band margin"]  = defaults.at("Fluid/Adaptive mesh/Band margin");
+  using Capsule::ParameterReader;
+  EXPECT_EQ(ParameterReader::canonical_entries(earlier, moved, defaults),
+            ParameterReader::canonical_entries(today, moved, {}));
+  // Today's file with the old key gives the same form.
+  auto old_key                  = defaults;
+  old_key["Fluid/Finest level"] = "3";
+  EXPECT_EQ(ParameterReader::canonical_entries(old_key, moved, {}),
+            ParameterReader::canonical_entries(today, moved, {}));
+  // Another level is another setting.
+  earlier["Fluid/Finest level"] = "4";
+  EXPECT_NE(ParameterReader::canonical_entries(earlier, moved, defaults)
+              .at("Fluid/Adaptive mesh/Finest level"),
+            "3");
+}

@@ -31,31 +31,30 @@ TEST_P(ProjectionStepperMpi, ParallelEqualsSerial)
   ASSERT_GT(parallel.grid().locally_owned_dofs().n_elements(), 0u);
   ASSERT_LT(parallel.grid().locally_owned_dofs().n_elements(),
             serial.grid().locally_owned_dofs().n_elements());
-  const auto &l = parallel.layout();
-  for (unsigned int k = 0; k < l.n_points(2); ++k)
-    for (unsigned int j = 1; j + 1 < l.n_points(1); ++j)
-      for (unsigned int i = 0; i < l.n_points(0); ++i)
-        {
-          const auto   x    = parallel.position(i, j, k);
-          const double bump = 0.3 * std::sin(M_PI * x[0]) *
-                              std::cos(0.5 * M_PI * x[1]) *
-                              std::sin(2 * M_PI * x[2]);
-          parallel.velocity[1][l.index(i, j, k)] = bump;
-          serial.velocity[1][l.index(i, j, k)]   = bump;
-        }
+  // The imposed shear with a bump in v off the walls.
+  const auto initial = [&](const std::array<double, 3> &x) {
+    auto u = serial.imposed_velocity(x);
+    if (std::abs(x[1]) < 1. - 1e-9)
+      u[1] = 0.3 * std::sin(M_PI * x[0]) * std::cos(0.5 * M_PI * x[1]) *
+             std::sin(2 * M_PI * x[2]);
+    return u;
+  };
+  parallel.set_velocity(initial);
+  serial.set_velocity(initial);
   for (unsigned int step = 0; step < 20; ++step)
     {
       parallel.step();
       serial.step();
     }
-  double difference = 0, size = 0;
+  const auto &u_parallel = parallel.velocity_field();
+  const auto &u_serial   = serial.velocity_field();
+  double      difference = 0, size = 0;
   for (unsigned int c = 0; c < 3; ++c)
-    for (std::size_t n = 0; n < l.size(); ++n)
+    for (std::size_t n = 0; n < u_serial[c].size(); ++n)
       {
-        difference =
-          std::max(difference,
-                   std::abs(parallel.velocity[c][n] - serial.velocity[c][n]));
-        size = std::max(size, std::abs(serial.velocity[c][n]));
+        difference = std::max(difference,
+                              std::abs(u_parallel[c][n] - u_serial[c][n]));
+        size       = std::max(size, std::abs(u_serial[c][n]));
       }
   EXPECT_LT(difference, 1e-9 * size);
   EXPECT_GT(size, 0.5);

@@ -26,6 +26,15 @@ namespace
     return p;
   }
 
+  /** Couette flow started from rest: the walls at y = -+1 move with -+1,
+   * the fluid between them is at rest. */
+  std::array<double, 3>
+  couette_start(const std::array<double, 3> &x)
+  {
+    const double y = x[1];
+    return {{y < -1. + 1e-9 ? -1. : y > 1. - 1e-9 ? 1. : 0., 0., 0.}};
+  }
+
   /** Max over the lattice of |u_c - exact_c(x, t)|. */
   template <typename Exact>
   double
@@ -41,7 +50,8 @@ namespace
             for (unsigned int c = 0; c < 3; ++c)
               error =
                 std::max(error,
-                         std::abs(fluid.velocity[c][l.index(i, j, k)] - u[c]));
+                         std::abs(fluid.velocity_field()[c][l.index(i, j, k)] -
+                                  u[c]));
           }
     return error;
   }
@@ -140,20 +150,15 @@ mixed_flow(const std::string &viscous, const double dt, const unsigned int n)
   p.viscous_solver     = viscous;
   p.pressure_tolerance = 1e-12;
   ProjectionStepper fluid(MPI_COMM_SELF, p);
-  const auto       &l = fluid.layout();
-  for (unsigned int k = 0; k < l.n_points(2); ++k)
-    for (unsigned int j = 0; j < l.n_points(1); ++j)
-      for (unsigned int i = 0; i < l.n_points(0); ++i)
-        {
-          const auto x = fluid.position(i, j, k);
-          const auto m = l.index(i, j, k);
-          fluid.velocity[0][m] =
-            std::sin(x[0]) * std::cos(x[1]) + std::sin(x[2]) * std::cos(x[1]);
-          fluid.velocity[1][m] = -std::cos(x[0]) * std::sin(x[1]);
-        }
+  fluid.set_velocity([](const std::array<double, 3> &x) {
+    return std::array<double, 3>{
+      {std::sin(x[0]) * std::cos(x[1]) + std::sin(x[2]) * std::cos(x[1]),
+       -std::cos(x[0]) * std::sin(x[1]),
+       0.}};
+  });
   while (fluid.time() < 0.2 - 1e-12)
     fluid.step();
-  return fluid.velocity[0];
+  return fluid.velocity_field()[0];
 }
 
 double
@@ -200,13 +205,14 @@ TEST(ProjectionStepper, AdiDeltaFormSteadyStateHasNoSplittingError)
     const double h = 2 * M_PI / 16;
     p.time_step    = 5. * h * h * p.reynolds_number / p.viscosity;
     ProjectionStepper fluid(MPI_COMM_SELF, p);
-    const auto       &l = fluid.layout();
+    const auto       &l     = fluid.layout();
+    auto             &force = fluid.reset_force();
     for (unsigned int k = 0; k < l.n_points(2); ++k)
       for (unsigned int j = 0; j < l.n_points(1); ++j)
         for (unsigned int i = 0; i < l.n_points(0); ++i)
           {
-            const auto x                     = fluid.position(i, j, k);
-            fluid.force[0][l.index(i, j, k)] = std::sin(x[1]) * std::sin(x[2]);
+            const auto x               = fluid.position(i, j, k);
+            force[0][l.index(i, j, k)] = std::sin(x[1]) * std::sin(x[2]);
           }
     for (unsigned int step = 0; step < 200; ++step)
       fluid.step();
@@ -257,15 +263,7 @@ TEST(ProjectionStepper, StartUpCouetteConvergesAtSecondOrderInSpace)
           p.n_cells         = {{8, n, 8}};
           p.time_step       = 1e-4;
           ProjectionStepper fluid(MPI_COMM_WORLD, p);
-          for (auto &u : fluid.velocity[0])
-            u = 0.;
-          const auto &l = fluid.layout();
-          for (unsigned int k = 0; k < l.n_points(2); ++k)
-            for (unsigned int i = 0; i < l.n_points(0); ++i)
-              {
-                fluid.velocity[0][l.index(i, 0, k)] = -1.;
-                fluid.velocity[0][l.index(i, n, k)] = 1.;
-              }
+          fluid.set_velocity(couette_start);
           while (fluid.time() < t_end - 1e-12)
             fluid.step();
 
@@ -297,18 +295,10 @@ TEST(ProjectionStepper, StartUpCouetteFirstOrderInTime)
     p.n_cells         = {{8, 8, 8}};
     p.time_step       = dt;
     ProjectionStepper fluid(MPI_COMM_SELF, p);
-    for (auto &u : fluid.velocity[0])
-      u = 0.;
-    const auto &l = fluid.layout();
-    for (unsigned int k = 0; k < l.n_points(2); ++k)
-      for (unsigned int i = 0; i < l.n_points(0); ++i)
-        {
-          fluid.velocity[0][l.index(i, 0, k)] = -1.;
-          fluid.velocity[0][l.index(i, 8, k)] = 1.;
-        }
+    fluid.set_velocity(couette_start);
     while (fluid.time() < 0.1 - 1e-12)
       fluid.step();
-    return fluid.velocity[0];
+    return fluid.velocity_field()[0];
   };
   const auto          reference = run(1.25e-4);
   std::vector<double> errors;
@@ -342,17 +332,11 @@ TEST(ProjectionStepper, TaylorGreenVortexDecay)
             p.time_step          = 1e-3;
             p.pressure_tolerance = 1e-12;
             ProjectionStepper fluid(MPI_COMM_WORLD, p);
-            const auto       &l = fluid.layout();
-            for (unsigned int k = 0; k < l.n_points(2); ++k)
-              for (unsigned int j = 0; j < l.n_points(1); ++j)
-                for (unsigned int i = 0; i < l.n_points(0); ++i)
-                  {
-                    const auto x = fluid.position(i, j, k);
-                    fluid.velocity[0][l.index(i, j, k)] =
-                      std::sin(x[0]) * std::cos(x[1]);
-                    fluid.velocity[1][l.index(i, j, k)] =
-                      -std::cos(x[0]) * std::sin(x[1]);
-                  }
+            fluid.set_velocity([](const std::array<double, 3> &x) {
+              return std::array<double, 3>{{std::sin(x[0]) * std::cos(x[1]),
+                                            -std::cos(x[0]) * std::sin(x[1]),
+                                            0.}};
+            });
             double max_divergence = 0;
             for (unsigned int step = 0; step < 100; ++step)
               {
@@ -410,17 +394,18 @@ TEST(ProjectionStepper, TwoLayerCouetteWithViscosityJump)
           p.viscous_solver  = viscous;
           p.time_step       = 0.02;
           ProjectionStepper fluid(MPI_COMM_SELF, p);
-          const auto       &l = fluid.layout();
+          // mu1 below y = 0 (indicator 1), mu2 above, their mean on it.
+          const auto         &l = fluid.layout();
+          std::vector<double> indicator(l.size());
           for (unsigned int k = 0; k < l.n_points(2); ++k)
             for (unsigned int j = 0; j < l.n_points(1); ++j)
               for (unsigned int i = 0; i < l.n_points(0); ++i)
                 {
                   const double y = fluid.position(i, j, k)[1];
-                  fluid.viscosity[l.index(i, j, k)] = y < 0 ? mu1 :
-                                                      y > 0 ? mu2 :
-                                                              0.5 * (mu1 + mu2);
+                  indicator[l.index(i, j, k)] = y < 0 ? 1. : y > 0 ? 0. : 0.5;
                 }
-          fluid.update_material();
+          fluid.set_material(MaterialModel(mu2, p.density(), mu1 / mu2, 1.),
+                             indicator);
           for (unsigned int step = 0; step < 400; ++step)
             fluid.step();
           errors.push_back(
@@ -475,7 +460,8 @@ TEST(ProjectionStepper, NoCheckerboardAtThePapersTimeStep)
       p.n_cells         = {{32, 32, 16}};
       p.pressure_solver = solver;
       ProjectionStepper fluid(MPI_COMM_SELF, p);
-      const auto       &l = fluid.layout();
+      const auto       &l     = fluid.layout();
+      auto             &force = fluid.reset_force();
       for (unsigned int k = 0; k < l.n_points(2); ++k)
         for (unsigned int j = 0; j < l.n_points(1); ++j)
           for (unsigned int i = 0; i < l.n_points(0); ++i)
@@ -485,16 +471,17 @@ TEST(ProjectionStepper, NoCheckerboardAtThePapersTimeStep)
                 std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
               const double g = 10. * std::exp(-std::pow((r - 1.) / 0.4, 2));
               for (unsigned int c = 0; c < 3; ++c)
-                fluid.force[c][l.index(i, j, k)] = r > 0 ? -g * x[c] / r : 0.;
+                force[c][l.index(i, j, k)] = r > 0 ? -g * x[c] / r : 0.;
             }
       for (unsigned int step = 0; step < 100; ++step)
         fluid.step();
-      const double share = l.checkerboard(fluid.pressure.data());
+      const auto  &pressure = fluid.output_fields().pressure;
+      const double share    = l.checkerboard(pressure.data());
       std::cout << solver << ": checkerboard share " << share << std::endl;
       EXPECT_LT(share, 1e-6) << solver;
       // The pressure is really there: inside higher than outside.
-      const double centre = fluid.pressure[l.index(16, 16, 8)];
-      const double corner = fluid.pressure[l.index(0, 16, 0)];
+      const double centre = pressure[l.index(16, 16, 8)];
+      const double corner = pressure[l.index(0, 16, 0)];
       EXPECT_GT(centre - corner, 1.) << solver;
     }
 }
@@ -514,8 +501,10 @@ TEST(ProjectionStepper, VariableDensityHydrostaticBalance)
   const auto run = [](const std::string &form, const unsigned int n) {
     FluidParameters p = periodic_box(n, "finite difference FFT", form);
     p.time_step       = 1e-2;
-    ProjectionStepper fluid(MPI_COMM_WORLD, p);
-    const auto       &l = fluid.layout();
+    ProjectionStepper   fluid(MPI_COMM_WORLD, p);
+    const auto         &l     = fluid.layout();
+    auto               &force = fluid.reset_force();
+    std::vector<double> indicator(l.size());
     for (unsigned int k = 0; k < l.n_points(2); ++k)
       for (unsigned int j = 0; j < l.n_points(1); ++j)
         for (unsigned int i = 0; i < l.n_points(0); ++i)
@@ -523,13 +512,14 @@ TEST(ProjectionStepper, VariableDensityHydrostaticBalance)
             const auto        x = fluid.position(i, j, k);
             const std::size_t q = l.index(i, j, k);
             // phi = cos x cos 2y
-            fluid.force[0][q] = -std::sin(x[0]) * std::cos(2 * x[1]);
-            fluid.force[1][q] = -2 * std::cos(x[0]) * std::sin(2 * x[1]);
-            fluid.force[2][q] = 0;
-            fluid.density[q] =
-              p.density() * (1. + 0.5 * std::sin(x[0]) * std::sin(x[1]));
+            force[0][q] = -std::sin(x[0]) * std::cos(2 * x[1]);
+            force[1][q] = -2 * std::cos(x[0]) * std::sin(2 * x[1]);
+            force[2][q] = 0;
+            // rho = rho_c (1 + 0.5 I), I = sin x sin y.
+            indicator[q] = std::sin(x[0]) * std::sin(x[1]);
           }
-    fluid.update_material();
+    fluid.set_material(MaterialModel(p.viscosity, p.density(), 1., 1.5),
+                       indicator);
     for (unsigned int step = 0; step < 300; ++step)
       fluid.step();
     return max_error(fluid, [](const std::array<double, 3> &) {
@@ -578,9 +568,9 @@ TEST(ProjectionStepper, NonFiniteForceStopsTheStepWithTheStateKept)
       ProjectionStepper fluid(MPI_COMM_SELF, p);
       for (unsigned int n = 0; n < 3; ++n)
         fluid.step();
-      const auto   before = fluid.velocity;
+      const auto   before = fluid.velocity_field();
       const double t      = fluid.time();
-      fluid.force[1][fluid.layout().index(8, 8, 4)] =
+      fluid.reset_force()[1][fluid.layout().index(8, 8, 4)] =
         std::numeric_limits<double>::quiet_NaN();
       try
         {
@@ -594,9 +584,9 @@ TEST(ProjectionStepper, NonFiniteForceStopsTheStepWithTheStateKept)
         }
       EXPECT_EQ(fluid.time(), t) << solver;
       for (unsigned int c = 0; c < 3; ++c)
-        EXPECT_EQ(fluid.velocity[c], before[c]) << solver;
+        EXPECT_EQ(fluid.velocity_field()[c], before[c]) << solver;
       // The kept state steps on once the force is sound again.
-      std::fill(fluid.force[1].begin(), fluid.force[1].end(), 0.);
+      fluid.reset_force();
       fluid.step();
       EXPECT_LT(fluid.max_divergence(), 1e-6) << solver;
     }

@@ -28,7 +28,7 @@ namespace CapsuleTest
               if (!l.on_wall({{i, j, k}}))
                 error =
                   std::max(error,
-                           std::abs(fluid.velocity[c][l.index(i, j, k)] -
+                           std::abs(fluid.velocity_field()[c][l.index(i, j, k)] -
                                     exact(fluid.position(c, {{i, j, k}}))[c]));
       }
     return error;

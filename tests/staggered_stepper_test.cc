@@ -36,14 +36,6 @@ namespace
     p.time_step       = 1e-3;
     return staggered(p);
   }
-
-  template <typename Field>
-  void
-  set_velocity(StaggeredStepper &fluid, const Field &field)
-  {
-    sample(fluid, fluid.velocity, field);
-    fluid.fill_ghosts();
-  }
 } // namespace
 
 TEST(StaggeredStepper, SteadyLinearFlowsAreKeptToRoundOff)
@@ -73,15 +65,9 @@ TEST(StaggeredStepper, SteadyLinearFlowsAreKeptToRoundOff)
         return p.imposed_velocity(x);
       };
       if (c.flow == "planar extension")
-        for (unsigned int k = 0; k < p.n_cells[2]; ++k)
-          for (unsigned int j = 0; j < p.n_cells[1]; ++j)
-            for (unsigned int i = 0; i < p.n_cells[0]; ++i)
-              {
-                const double x = -1. + (i + 0.5) * 2. / p.n_cells[0];
-                const double y = -1. + (j + 0.5) * 2. / p.n_cells[1];
-                fluid.pressure[i + p.n_cells[0] * (j + p.n_cells[1] * k)] =
-                  -0.5 * p.density() * (x * x + y * y);
-              }
+        fluid.set_pressure([&](const std::array<double, 3> &x) {
+          return -0.5 * p.density() * (x[0] * x[0] + x[1] * x[1]);
+        });
       for (unsigned int n = 0; n < 200; ++n)
         {
           fluid.step();
@@ -103,7 +89,7 @@ TEST(StaggeredStepper, StartUpCouetteConvergesAtSecondOrderInSpace)
       p.n_cells         = {{8, n, 8}};
       p.time_step       = 1e-4;
       StaggeredStepper fluid(MPI_COMM_WORLD, p);
-      set_velocity(fluid, [](const std::array<double, 3> &) {
+      fluid.set_velocity([](const std::array<double, 3> &) {
         return std::array<double, 3>{{0., 0., 0.}};
       });
       while (fluid.time() < 0.05 - 1e-12)
@@ -145,7 +131,7 @@ TEST(StaggeredStepper, TaylorGreenDecaysAtSecondOrderDivergenceFree)
           p.time_step     = 2e-4;
           p.pressure_form = form;
           StaggeredStepper fluid(MPI_COMM_WORLD, staggered(p));
-          set_velocity(fluid, [](const std::array<double, 3> &x) {
+          fluid.set_velocity([](const std::array<double, 3> &x) {
             return std::array<double, 3>{{std::sin(x[0]) * std::cos(x[1]),
                                           -std::cos(x[0]) * std::sin(x[1]),
                                           0.}};
@@ -206,12 +192,19 @@ TEST(StaggeredStepper, ProjectionOfAnArbitraryForceIsDivergenceFree)
       // its cell pressure the unknowns.
       const auto fields = fluid.output_fields();
       ASSERT_NE(fields.cell_divergence, nullptr);
-      EXPECT_EQ(fields.cell_pressure, &fluid.pressure);
+      ASSERT_NE(fields.cell_pressure, nullptr);
+      // A vertex's pressure is the mean of its eight cells.
+      const auto &cells = *fluid.cell_layout();
+      double      mean  = 0;
+      for (unsigned int corner = 0; corner < 8; ++corner)
+        mean += (*fields.cell_pressure)[cells.index(
+          7 + (corner & 1), 7 + ((corner >> 1) & 1), 5 + (corner >> 2))];
+      EXPECT_EQ(fields.pressure[fluid.layout().index(8, 8, 6)], mean / 8.);
       double output_divergence = 0;
       for (const double d : *fields.cell_divergence)
         output_divergence = std::max(output_divergence, std::abs(d));
       EXPECT_EQ(output_divergence, fluid.max_divergence()) << flow;
-      for (const double u : fluid.velocity[2])
+      for (const double u : fluid.velocity_field()[2])
         moved = std::max(moved, std::abs(u));
       EXPECT_GT(moved, 1e-4) << flow; // the force did drive a flow
     }
@@ -247,7 +240,7 @@ TEST(StaggeredStepper, CgAndFftPressureAgreeToSolverTolerance)
         }
       if (solver == "finite difference FFT")
         {
-          fft_velocity = fluid.velocity;
+          fft_velocity = fluid.velocity_field();
           EXPECT_EQ(iterations, 0u);
           continue;
         }
@@ -259,7 +252,8 @@ TEST(StaggeredStepper, CgAndFftPressureAgreeToSolverTolerance)
           {
             difference =
               std::max(difference,
-                       std::abs(fluid.velocity[c][q] - fft_velocity[c][q]));
+                       std::abs(fluid.velocity_field()[c][q] -
+                                fft_velocity[c][q]));
             size = std::max(size, std::abs(fft_velocity[c][q]));
           }
       std::cout << "CG + AMG: " << iterations << " iterations, max |div u| "

@@ -62,14 +62,15 @@ namespace
     for (unsigned int step = 0; step < max_steps && change > change_limit;
          ++step)
       {
-        const auto previous = fluid.velocity;
+        const auto previous = fluid.velocity_field();
         set_force(fluid, force);
         fluid.step();
         change = 0;
         for (unsigned int c = 0; c < 3; ++c)
           for (std::size_t q = 0; q < previous[c].size(); ++q)
             change =
-              std::max(change, std::abs(fluid.velocity[c][q] - previous[c][q]));
+              std::max(change,
+                       std::abs(fluid.velocity_field()[c][q] - previous[c][q]));
       }
     return change;
   }
@@ -78,11 +79,11 @@ namespace
   double
   max_difference(const StaggeredStepper &a, const StaggeredStepper &b)
   {
-    double difference = 0;
+    const auto &u = a.velocity_field(), &v = b.velocity_field();
+    double      difference = 0;
     for (unsigned int c = 0; c < 3; ++c)
-      for (std::size_t q = 0; q < a.velocity[c].size(); ++q)
-        difference =
-          std::max(difference, std::abs(a.velocity[c][q] - b.velocity[c][q]));
+      for (std::size_t q = 0; q < u[c].size(); ++q)
+        difference = std::max(difference, std::abs(u[c][q] - v[c][q]));
     return difference;
   }
 
@@ -96,11 +97,12 @@ namespace
                     const double                              mu)
   {
     const auto *cells    = fluid.cell_layout();
+    const auto &pressure = *fluid.output_fields().cell_pressure;
     double      residual = 0;
     for (unsigned int c = 0; c < 3; ++c)
       {
         const auto &l  = fluid.velocity_layout(c);
-        const auto &u  = fluid.velocity[c];
+        const auto &u  = fluid.velocity_field()[c];
         const int   nx = l.n_points(0), ny = l.n_points(1), nz = l.n_points(2);
         const int   ghost = c == 1 ? 0 : 1; // storage row of cell 0
         for (int k = 0; k < nz; ++k)
@@ -126,7 +128,7 @@ namespace
                 const auto p = [&](std::array<int, 3> s) {
                   s[0] = (s[0] + nx) % nx;
                   s[2] = (s[2] + nz) % nz;
-                  return fluid.pressure[cells->index(s[0], s[1], s[2])];
+                  return pressure[cells->index(s[0], s[1], s[2])];
                 };
                 const double gradient = (p(after) - p(before)) / l.spacing(c);
                 residual              = std::max(residual,
@@ -157,7 +159,7 @@ TEST(StaggeredStokes, DiscreteEquationsHoldToRoundOffForAnArbitraryForce)
   EXPECT_LT(residual, 1e-11 * largest) << residual;
   // |div u| per volume against |u| / h.
   double speed = 0;
-  for (const auto &component : fluid.velocity)
+  for (const auto &component : fluid.velocity_field())
     for (const double u : component)
       speed = std::max(speed, std::abs(u));
   EXPECT_LT(fluid.max_divergence(), 1e-12 * speed / p.spacing()[0]);
@@ -172,8 +174,9 @@ TEST(StaggeredStokes, CouetteFlowIsExact)
   const auto       p = stokes_box(16);
   StaggeredStepper fluid(MPI_COMM_WORLD, p);
   // Start from rest: the Stokes step does not depend on the old velocity.
-  for (auto &component : fluid.velocity)
-    std::fill(component.begin(), component.end(), 0.);
+  fluid.set_velocity([](const std::array<double, 3> &) {
+    return std::array<double, 3>{{0., 0., 0.}};
+  });
   fluid.reset_force();
   fluid.step();
   EXPECT_LT(max_error(fluid,
@@ -326,7 +329,7 @@ TEST(StaggeredStokes, KrylovSolveAgreesWithTheProjectionMethodWithContrast)
   material(fluid, p);
   ASSERT_LE(run_to_steady(fluid, force, 1e-14, 3000), 1e-14) << "not steady";
   double size = 0;
-  for (const auto &component : stokes.velocity)
+  for (const auto &component : stokes.velocity_field())
     for (const double u : component)
       size = std::max(size, std::abs(u));
   const double difference = max_difference(fluid, stokes);
@@ -351,8 +354,9 @@ TEST(StaggeredStokes, TwoRanksGiveTheSerialSolutionBitForBit)
   all.step();
   one.step();
   for (unsigned int c = 0; c < 3; ++c)
-    EXPECT_EQ(all.velocity[c], one.velocity[c]);
-  EXPECT_EQ(all.pressure, one.pressure);
+    EXPECT_EQ(all.velocity_field()[c], one.velocity_field()[c]);
+  EXPECT_EQ(*all.output_fields().cell_pressure,
+            *one.output_fields().cell_pressure);
 }
 
 

@@ -207,4 +207,26 @@ namespace Capsule
     return "parameter <" + entry + "> in subsection <" + section +
            ">: " + problem;
   }
+
+
+
+  std::map<std::string, std::string>
+  ParameterReader::canonical_entries(
+    std::map<std::string, std::string>        entries,
+    const std::map<std::string, std::string> &moved,
+    const std::map<std::string, std::string> &defaults)
+  {
+    for (const auto &[old_key, new_key] : moved)
+      {
+        const auto old_entry = entries.find(old_key);
+        if (old_entry != entries.end() && !old_entry->second.empty())
+          {
+            entries[new_key]  = old_entry->second;
+            old_entry->second = "";
+          }
+      }
+    for (const auto &[key, value] : defaults)
+      entries.emplace(key, value);
+    return entries;
+  }
 } // namespace Capsule

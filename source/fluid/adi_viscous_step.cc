@@ -24,6 +24,25 @@ namespace Capsule
         return {{1, std::size_t(layout.n_points(1)) * layout.n_points(2)}};
       return {{layout.n_points(0), layout.n_points(3 - d)}};
     }
+
+    /** The lines of direction d: points n, unknowns m (from point first),
+     * lines per block nb, the stride between rows. */
+    struct Lines
+    {
+      Lines(const LatticeLayout &layout, const unsigned int d)
+        : n(layout.n_points(d))
+        , m(n_unknowns(layout, d))
+        , nb(block_shape(layout, d)[0])
+        , stride(layout.stride(d))
+        , periodic(layout.is_periodic(d))
+        , first(periodic ? 0 : 1)
+      {}
+
+      const unsigned int n, m;
+      const std::size_t  nb, stride;
+      const bool         periodic;
+      const unsigned int first;
+    };
   } // namespace
 
 
@@ -36,21 +55,22 @@ namespace Capsule
       {
         const auto        shape = block_shape(layout, d);
         const std::size_t lines = shape[0] * shape[1];
-        const std::size_t size  = lines * n_unknowns(layout, d);
         largest = std::max(largest, shape[0] * layout.n_points(d));
         for (const bool own : {false, true})
           {
             Factors &f = factors[2 * d + own];
-            for (auto *v :
-                 {&f.lower, &f.inverse_diagonal, &f.c_prime, &f.correction})
-              v->assign(size, 0.);
-            for (auto *v : {&f.upper_last, &f.ratio, &f.inverse_denominator})
-              v->assign(lines, 0.);
+            f.blocks.resize(shape[1]);
+            for (auto &block : f.blocks)
+              block.reinit(n_unknowns(layout, d),
+                           shape[0],
+                           layout.is_periodic(d),
+                           shape[0]);
+            f.lower_first.assign(lines, 0.);
+            f.upper_last.assign(lines, 0.);
             f.ready.assign(shape[1], 0);
           }
       }
     block_x.resize(largest);
-    block_c.resize(layout.n_points(0));
   }
 
 
@@ -133,22 +153,15 @@ namespace Capsule
                             const bool         own,
                             const Block       &block)
   {
-    Factors           &f        = factors[2 * d + own];
-    const unsigned int n        = layout.n_points(d);
-    const unsigned int m        = n_unknowns(layout, d);
-    const std::size_t  nb       = block_shape(layout, d)[0];
-    const std::size_t  stride   = layout.stride(d);
-    const bool         periodic = layout.is_periodic(d);
-    const unsigned int first    = periodic ? 0 : 1;
-    const double       factor =
+    Factors            &f = factors[2 * d + own];
+    TridiagonalFactors &lu = f.blocks[block.id];
+    const auto [n, m, nb, stride, periodic, first] = Lines(layout, d);
+    const double factor =
       (own ? 2. : 1.) / (layout.spacing(d) * layout.spacing(d));
-    const std::size_t s     = block.id * m * nb; // the block's factors
-    const std::size_t line  = block.id * nb;     // its first line
-    double *const     lower = f.lower.data() + s;
-    // The diagonal and upper entries first, overwritten by the factors.
-    double *const diag  = f.inverse_diagonal.data() + s;
-    double *const upper = f.c_prime.data() + s;
-    double *const z     = f.correction.data() + s;
+    const std::size_t line  = block.id * nb; // the block's first line
+    double *const     lower = lu.lower();
+    double *const     diag  = lu.diagonal();
+    double *const     upper = lu.upper();
 
     for (unsigned int r = 0; r < m; ++r)
       {
@@ -170,66 +183,11 @@ namespace Capsule
       }
     const std::size_t last = std::size_t(m - 1) * nb;
     for (std::size_t b = 0; b < nb; ++b)
-      if (periodic)
-        {
-          // A = T + u v^T, u = (gamma, 0, ..., alpha), v = (1, ...,
-          // beta/gamma).
-          const double alpha = upper[last + b], beta = lower[b];
-          const double gamma = -diag[b];
-          diag[b] -= gamma;
-          diag[last + b] -= alpha * beta / gamma;
-          f.ratio[line + b] = beta / gamma;
-          for (unsigned int r = 0; r < m; ++r)
-            z[r * nb + b] = 0.;
-          z[b]        = gamma;
-          z[last + b] = alpha;
-        }
-      else
-        f.upper_last[line + b] = upper[last + b];
-
-    // LU of T: inverse pivots and c' = upper / pivot, in place.
-    for (std::size_t b = 0; b < nb; ++b)
       {
-        diag[b]  = 1. / diag[b];
-        upper[b] = upper[b] * diag[b];
+        f.lower_first[line + b] = lower[b];
+        f.upper_last[line + b]  = upper[last + b];
       }
-    for (unsigned int r = 1; r < m; ++r)
-      for (std::size_t b = 0; b < nb; ++b)
-        {
-          const std::size_t o = r * nb + b;
-          diag[o]             = 1. / (diag[o] - lower[o] * upper[o - nb]);
-          upper[o]            = upper[o] * diag[o];
-        }
-    if (!periodic)
-      return;
-    // z = T^-1 u and the denominator 1 + v . z of the correction.
-    substitute(lower, diag, upper, m, nb, z);
-    for (std::size_t b = 0; b < nb; ++b)
-      f.inverse_denominator[line + b] =
-        1. / (1. + z[b] + f.ratio[line + b] * z[last + b]);
-  }
-
-
-
-  void
-  AdiViscousStep::substitute(const double      *lower,
-                             const double      *pivot,
-                             const double      *c_prime,
-                             const unsigned int m,
-                             const std::size_t  nb,
-                             double            *x)
-  {
-    for (std::size_t b = 0; b < nb; ++b)
-      x[b] *= pivot[b];
-    for (unsigned int r = 1; r < m; ++r)
-      for (std::size_t b = 0; b < nb; ++b)
-        {
-          const std::size_t o = r * nb + b;
-          x[o]                = (x[o] - lower[o] * x[o - nb]) * pivot[o];
-        }
-    for (unsigned int r = m - 1; r-- > 0;)
-      for (std::size_t b = 0; b < nb; ++b)
-        x[r * nb + b] -= c_prime[r * nb + b] * x[(r + 1) * nb + b];
+    lu.factorize();
   }
 
 
@@ -240,19 +198,10 @@ namespace Capsule
                         const Block       &block,
                         double            *u)
   {
-    const Factors      &f        = factors[2 * d + own];
-    const unsigned int  n        = layout.n_points(d);
-    const unsigned int  m        = n_unknowns(layout, d);
-    const std::size_t   nb       = block_shape(layout, d)[0];
-    const std::size_t   stride   = layout.stride(d);
-    const bool          periodic = layout.is_periodic(d);
-    const unsigned int  first    = periodic ? 0 : 1;
-    const std::size_t   s        = block.id * m * nb;
-    const std::size_t   line     = block.id * nb;
-    const double *const lower    = f.lower.data() + s;
-    const double *const pivot    = f.inverse_diagonal.data() + s;
-    const double *const cp       = f.c_prime.data() + s;
-    double *const       x        = block_x.data();
+    const Factors &f = factors[2 * d + own];
+    const auto [n, m, nb, stride, periodic, first] = Lines(layout, d);
+    const std::size_t line = block.id * nb;
+    double *const      x        = block_x.data();
 
     // Uniform density: one mass factor, one array less to stream.
     const double mass = density[0] * inv_dt;
@@ -271,22 +220,11 @@ namespace Capsule
       // Wall values are known: move them to the right-hand side.
       for (std::size_t b = 0; b < nb; ++b)
         {
-          x[b] -= lower[b] * u[block.base + b];
+          x[b] -= f.lower_first[line + b] * u[block.base + b];
           x[last + b] -=
             f.upper_last[line + b] * u[block.base + stride * (n - 1) + b];
         }
-    substitute(lower, pivot, cp, m, nb, x);
-    if (periodic)
-      {
-        const double *const z = f.correction.data() + s;
-        double *const       c = block_c.data();
-        for (std::size_t b = 0; b < nb; ++b)
-          c[b] = (x[b] + f.ratio[line + b] * x[last + b]) *
-                 f.inverse_denominator[line + b];
-        for (unsigned int r = 0; r < m; ++r)
-          for (std::size_t b = 0; b < nb; ++b)
-            x[r * nb + b] -= c[b] * z[r * nb + b];
-      }
+    f.blocks[block.id].solve(x, nb, nb);
     for (unsigned int r = 0; r < m; ++r)
       {
         const std::size_t row = block.base + stride * (first + r);

@@ -209,9 +209,11 @@ namespace Capsule
                     const bool                root)
     {
       parameters.add_parameters(prm);
+      parameters.default_entries = ParameterReader::entries(prm);
       ParameterReader::read(prm, command.filename);
       parameters.check();
-      parameters.entries           = ParameterReader::entries(prm);
+      parameters.entries = ParameterReader::canonical_entries(
+        ParameterReader::entries(prm), parameters.fluid.moved_keys, {});
       parameters.resumable_entries = ParameterReader::entries_resumable(prm);
       if (root)
         for (const std::string &note : parameters.fluid.moved_entries)

@@ -1,5 +1,6 @@
 #include <capsule/base/atomic_output_file.h>
 #include <capsule/base/input_error.h>
+#include <capsule/base/parameter_reader.h>
 #include <capsule/base/stop_request.h>
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
@@ -348,15 +349,19 @@ namespace Capsule
     // Settings first: a checkpoint of another case must not be half-loaded.
     if (!parameters.entries.empty())
       {
-        std::map<std::string, std::string> saved;
+        std::map<std::string, std::string> written;
         std::istringstream lines(checkpoint.get_text("run.parameters"));
         std::string        line;
         while (std::getline(lines, line))
           {
             const auto eq = line.find(" = ");
             if (eq != std::string::npos)
-              saved[line.substr(0, eq)] = line.substr(eq + 3);
+              written[line.substr(0, eq)] = line.substr(eq + 3);
           }
+        // A checkpoint of an earlier version may name a moved entry the
+        // old way and lack a new one.
+        const auto  saved = ParameterReader::canonical_entries(
+          written, parameters.fluid.moved_keys, parameters.default_entries);
         std::string differences;
         for (const auto &[key, value] : parameters.entries)
           {

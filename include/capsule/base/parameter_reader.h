@@ -50,6 +50,19 @@ namespace Capsule
     static std::set<std::string>
     entries_resumable(const dealii::ParameterHandler &prm);
 
+    /**
+     * @p entries (as entries(), of this run or of a checkpoint, perhaps of
+     * an earlier version) in the one form two runs with the same settings
+     * share: an entry that moved (@p moved: old key -> new key) and is set
+     * at its old place has its value at the new key and the old place
+     * empty; an entry missing (a version that did not declare it) has the
+     * value that version ran with, its default (@p defaults).
+     */
+    static std::map<std::string, std::string>
+    canonical_entries(std::map<std::string, std::string>        entries,
+                      const std::map<std::string, std::string> &moved,
+                      const std::map<std::string, std::string> &defaults);
+
   private:
     /** Calls @p visit for each 'set' line of a parameter file with the
      * subsection path ("A/B"), key, value, line number and the text of

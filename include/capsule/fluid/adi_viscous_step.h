@@ -2,6 +2,7 @@
 #define capsule_fluid_adi_viscous_step_h
 
 #include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/tridiagonal_factors.h>
 
 #include <array>
 #include <vector>
@@ -67,16 +68,14 @@ namespace Capsule
       std::size_t id;
     };
 
-    /** LU factors of the line systems of one direction for the components
-     * along it (own = true, coefficient 2 mu) or across it. Per block,
-     * m x nb values (row r of line b at r nb + b). */
+    /** The line systems of one direction for the components along it
+     * (own = true, coefficient 2 mu) or across it: the factors of each
+     * block, and per line the wall rows' entries outside the unknowns. */
     struct Factors
     {
-      std::vector<double> lower, inverse_diagonal, c_prime, correction;
-      /** Per line: the wall row's upper entry; the Sherman-Morrison
-       * beta/gamma and 1 / (1 + v . z). */
-      std::vector<double>        upper_last, ratio, inverse_denominator;
-      std::vector<unsigned char> ready;
+      std::vector<TridiagonalFactors> blocks;
+      std::vector<double>             lower_first, upper_last;
+      std::vector<unsigned char>      ready;
     };
 
     void
@@ -84,16 +83,6 @@ namespace Capsule
 
     void
     solve(unsigned int d, bool own, const Block &block, double *u);
-
-    /** x = (LU)^-1 x for nb interleaved systems of m rows, from the
-     * factors (lower entries, inverse pivots, c'). */
-    static void
-    substitute(const double *lower,
-               const double *pivot,
-               const double *c_prime,
-               unsigned int  m,
-               std::size_t   nb,
-               double       *x);
 
     const LatticeLayout &layout;
     /** rho and mu constant: all lines of a direction share one block's
@@ -103,8 +92,8 @@ namespace Capsule
     const double *density = nullptr, *viscosity = nullptr;
     /** By 2 d + own. */
     std::array<Factors, 6> factors;
-    /** Right-hand sides and correction factors of one block. */
-    std::vector<double> block_x, block_c;
+    /** Right-hand sides of one block. */
+    std::vector<double> block_x;
   };
 } // namespace Capsule
 

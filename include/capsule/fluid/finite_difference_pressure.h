@@ -2,9 +2,9 @@
 #define capsule_fluid_finite_difference_pressure_h
 
 #include <capsule/fluid/cartesian_grid.h>
+#include <capsule/fluid/pinned_laplacian.h>
 #include <capsule/fluid/pressure_projection.h>
 
-#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -17,9 +17,8 @@ namespace Capsule
    * two end points with weight (dual face area) / h, walls are homogeneous
    * Neumann (half dual cells), periodic copies are tied to their masters
    * (identity rows; constraints().distribute() fills them after a solve),
-   * and one DoF is pinned to make the operator definite.
-   * Assembled once into a Trilinos matrix; CG with an ML AMG preconditioner
-   * built once.
+   * and one DoF is pinned to make the operator definite: a
+   * PinnedLaplacian, assembled once, solved by CG with ML AMG.
    *
    * Right-hand sides are point values f times the dual volume; the problem
    * is singular (constants), so solve() removes the volume-weighted mean of
@@ -58,12 +57,12 @@ namespace Capsule
     matrix() const;
 
   private:
-    const CartesianGrid                      &grid;
-    dealii::TrilinosWrappers::SparseMatrix    laplacian;
-    dealii::TrilinosWrappers::PreconditionAMG amg;
-    dealii::TrilinosWrappers::MPI::Vector     volume, rhs, ones;
-    /** The DoF held at zero to make the operator definite. */
-    dealii::types::global_dof_index pinned;
+    const CartesianGrid &grid;
+    /** The DoF held at zero to make the operator definite: the smallest
+     * unconstrained one. */
+    const dealii::types::global_dof_index pinned;
+    PinnedLaplacian                       laplacian;
+    dealii::TrilinosWrappers::MPI::Vector volume, rhs, ones;
   };
 } // namespace Capsule
 

@@ -6,6 +6,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -189,6 +190,11 @@ namespace Capsule
     /** A note per entry read from the place it had before it moved
      * (Discretization::add_parameters()), for the log. */
     std::vector<std::string> moved_entries;
+    /** Old key -> new key ("Subsection/Entry", as
+     * ParameterReader::entries()) of every entry that moved and is still
+     * declared at its old place: a checkpoint of the earlier version names
+     * it the old way. */
+    std::map<std::string, std::string> moved_keys;
 
     /** "auto" (from the imposed flow) or a list of x, y, z. */
     std::string periodic_directions = "auto";

@@ -79,9 +79,13 @@ namespace Capsule
     double checkpoint_interval = 0.;
     /** Wall-clock minutes between checkpoints (0: none by the clock). */
     double checkpoint_wall_interval = 30.;
-    /** Every entry as read ("Subsection/Entry" -> value), not a parameter:
-     * a checkpoint keeps it to refuse a resume with different settings. */
+    /** Every entry as read ("Subsection/Entry" -> value, in
+     * ParameterReader::canonical_entries() form), not a parameter: a
+     * checkpoint keeps it to refuse a resume with different settings. */
     std::map<std::string, std::string> entries;
+    /** Every entry at its default: the value a checkpoint of a version
+     * that did not declare it ran with. */
+    std::map<std::string, std::string> default_entries;
     /** The keys of entries a resumed run may change (their documentation
      * says so: ParameterReader::entries_resumable()). */
     std::set<std::string> resumable_entries;

@@ -128,6 +128,7 @@ namespace Capsule
                           dealii::Patterns::Anything(),
                           "Moved to subsection 'Adaptive mesh'; still read "
                           "here for this release.");
+        p.moved_keys["Fluid/" + entry] = "Fluid/Adaptive mesh/" + entry;
         prm.add_action(entry, [=, &target, &p](const std::string &value) {
           if (value.empty())
             return;

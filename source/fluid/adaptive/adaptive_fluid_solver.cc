@@ -74,7 +74,7 @@ namespace Capsule
         throw StateLost(e.what());
       }
     double norm = 0;
-    for (const Vector &u : adaptive_stepper.velocity)
+    for (const Vector &u : adaptive_stepper.velocity_field())
       norm += u.l2_norm();
     if (!std::isfinite(norm))
       throw StateLost("the fluid velocity is not finite (t = " +
@@ -145,7 +145,7 @@ namespace Capsule
     for (const auto dof : mesh.locally_owned_dofs())
       {
         double s = 0;
-        for (const Vector &u : adaptive_stepper.velocity)
+        for (const Vector &u : adaptive_stepper.velocity_field())
           s += u[dof] * u[dof];
         u2 = std::max(u2, s);
       }
@@ -263,9 +263,7 @@ namespace Capsule
   std::array<AdaptiveFluidSolver::Vector, 3> &
   AdaptiveFluidSolver::reset_force()
   {
-    for (unsigned int c = 0; c < 3; ++c)
-      adaptive_stepper.force[c] = parameters.body_force[c];
-    return adaptive_stepper.force;
+    return adaptive_stepper.reset_force(parameters.body_force);
   }
 
 

@@ -33,7 +33,7 @@ namespace Capsule
   void
   AdaptiveNodeCoupling::interpolate(Eigen::Matrix3Xd &velocities) const
   {
-    coupling.interpolate(fluid.stepper().velocity, velocities);
+    coupling.interpolate(fluid.stepper().velocity_field(), velocities);
   }
 
 

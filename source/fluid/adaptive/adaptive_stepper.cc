@@ -482,4 +482,55 @@ namespace Capsule
   {
     return *pressure_operators;
   }
+
+
+
+  const std::array<AdaptiveStepper::Vector, 3> &
+  AdaptiveStepper::velocity_field() const
+  {
+    return velocity;
+  }
+
+
+
+  const AdaptiveStepper::Vector &
+  AdaptiveStepper::pressure_field() const
+  {
+    return pressure;
+  }
+
+
+
+  void
+  AdaptiveStepper::set_velocity(
+    const std::function<std::array<double, 3>(const Point<3> &)> &u)
+  {
+    const IndexSet &owned = grid.locally_owned_dofs();
+    for (const auto &cell : grid.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned int v : cell->vertex_indices())
+          {
+            const auto dof = cell->vertex_dof_index(v, 0);
+            if (!owned.is_element(dof))
+              continue;
+            const auto value = u(cell->vertex(v));
+            for (unsigned int c = 0; c < 3; ++c)
+              velocity[c][dof] = value[c];
+          }
+    for (auto &component : velocity)
+      {
+        component.compress(VectorOperation::insert);
+        grid.constraints().distribute(component);
+      }
+  }
+
+
+
+  std::array<AdaptiveStepper::Vector, 3> &
+  AdaptiveStepper::reset_force(const std::array<double, 3> &body_force)
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      force[c] = body_force[c];
+    return force;
+  }
 } // namespace Capsule

@@ -28,10 +28,10 @@ namespace Capsule
     const MPI_Comm                         comm = tria.get_communicator();
     std::array<AdaptiveStepper::Vector, 5> ghosted;
     const std::array<const AdaptiveStepper::Vector *, 5> fields = {
-      {&fluid.velocity[0],
-       &fluid.velocity[1],
-       &fluid.velocity[2],
-       &fluid.pressure,
+      {&fluid.velocity_field()[0],
+       &fluid.velocity_field()[1],
+       &fluid.velocity_field()[2],
+       &fluid.pressure_field(),
        indicator}};
     // DataOut takes a vector only from a vector-valued element: the
     // components go as the scalars u, v, w.

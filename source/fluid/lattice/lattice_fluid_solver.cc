@@ -31,6 +31,52 @@ namespace Capsule
 
 
 
+  void
+  LatticeFluidSolver::set_velocity(const VectorField &u)
+  {
+    auto &velocity = velocity_storage();
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        const LatticeLayout &l      = velocity_layout(c);
+        const auto           origin = velocity_origin(c);
+        for (unsigned int k = 0; k < l.n_points(2); ++k)
+          for (unsigned int j = 0; j < l.n_points(1); ++j)
+            for (unsigned int i = 0; i < l.n_points(0); ++i)
+              velocity[c][l.index(i, j, k)] =
+                u({{origin[0] + i * l.spacing(0),
+                    origin[1] + j * l.spacing(1),
+                    origin[2] + k * l.spacing(2)}})[c];
+      }
+    velocity_changed();
+  }
+
+
+
+  void
+  LatticeFluidSolver::set_pressure(const ScalarField &p)
+  {
+    const LatticeLayout *cells = cell_layout();
+    const LatticeLayout &l     = cells ? *cells : layout();
+    const double         shift = cells ? 0.5 : 0.;
+    const auto          &lower = grid().lower_corner();
+    auto                &pressure = pressure_storage();
+    for (unsigned int k = 0; k < l.n_points(2); ++k)
+      for (unsigned int j = 0; j < l.n_points(1); ++j)
+        for (unsigned int i = 0; i < l.n_points(0); ++i)
+          pressure[l.index(i, j, k)] =
+            p({{lower[0] + (i + shift) * l.spacing(0),
+                lower[1] + (j + shift) * l.spacing(1),
+                lower[2] + (k + shift) * l.spacing(2)}});
+  }
+
+
+
+  void
+  LatticeFluidSolver::velocity_changed()
+  {}
+
+
+
   std::string
   LatticeFluidSolver::mesh_summary() const
   {

@@ -387,6 +387,22 @@ namespace Capsule
   LatticeFluidSolver::OutputFields
   ProjectionStepper::output_fields() const
   {
-    return {velocity, pressure, viscosity};
+    return {velocity, pressure, viscosity, density};
+  }
+
+
+
+  std::array<std::vector<double>, 3> &
+  ProjectionStepper::velocity_storage()
+  {
+    return velocity;
+  }
+
+
+
+  std::vector<double> &
+  ProjectionStepper::pressure_storage()
+  {
+    return pressure;
   }
 } // namespace Capsule

@@ -1,90 +1,79 @@
 #include <capsule/fluid/staggered/cell_centred_cg_poisson.h>
 
-#include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_sparsity_pattern.h>
-
 #include <numeric>
 
 namespace Capsule
 {
   using namespace dealii;
 
+  namespace
+  {
+    /** The first row of each rank's k-slab, and one past the last rank's. */
+    std::vector<int>
+    slab_offsets(const LatticeLayout &cells, const MPI_Comm communicator)
+    {
+      const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
+      const std::size_t  plane =
+        std::size_t(cells.n_points(0)) * cells.n_points(1);
+      std::vector<int> offsets;
+      for (unsigned int r = 0; r <= n_ranks; ++r)
+        offsets.push_back(int(std::size_t(cells.n_points(2)) * r / n_ranks * plane));
+      return offsets;
+    }
+
+    /** The rows of this rank's slab. */
+    IndexSet
+    slab_rows(const std::size_t       size,
+              const std::vector<int> &offsets,
+              const MPI_Comm          communicator)
+    {
+      const unsigned int rank = Utilities::MPI::this_mpi_process(communicator);
+      IndexSet           rows(size);
+      rows.add_range(offsets[rank], offsets[rank + 1]);
+      return rows;
+    }
+  } // namespace
+
+
+
   CellCentredCgPoisson::CellCentredCgPoisson(const LatticeLayout &cells,
                                              const MPI_Comm       communicator,
                                              const double         tolerance)
     : communicator(communicator)
     , tolerance(tolerance)
-    , owned(cells.size())
+    , offsets(slab_offsets(cells, communicator))
+    , owned(slab_rows(cells.size(), offsets, communicator))
+    , laplacian(
+        owned,
+        communicator,
+        0,
+        [](PinnedLaplacian::Index) { return false; },
+        [&cells](const PinnedLaplacian::Index p,
+                 const std::function<void(PinnedLaplacian::Index, double)>
+                   &add) {
+          // sum_d (2 phi_p - phi_+ - phi_-) / h_d^2 with the neighbours
+          // that exist (a wall drops one: the Neumann mirror).
+          const std::size_t plane =
+            std::size_t(cells.n_points(0)) * cells.n_points(1);
+          const std::array<unsigned int, 3> s = {
+            {static_cast<unsigned int>(p % cells.n_points(0)),
+             static_cast<unsigned int>((p / cells.n_points(0)) %
+                                       cells.n_points(1)),
+             static_cast<unsigned int>(p / plane)}};
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              const double w = 1. / (cells.spacing(d) * cells.spacing(d));
+              if (cells.is_periodic(d) || s[d] + 1 < cells.n_points(d))
+                add(p + cells.plus_offset(d, s[d]), w);
+              if (cells.is_periodic(d) || s[d] > 0)
+                add(p + cells.minus_offset(d, s[d]), w);
+            }
+        })
   {
-    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
-    const unsigned int rank    = Utilities::MPI::this_mpi_process(communicator);
-    const std::size_t  plane =
-      std::size_t(cells.n_points(0)) * cells.n_points(1);
-    const unsigned int nz = cells.n_points(2);
-    for (unsigned int r = 0; r < n_ranks; ++r)
-      {
-        const std::size_t k0 = std::size_t(nz) * r / n_ranks,
-                          k1 = std::size_t(nz) * (r + 1) / n_ranks;
-        offsets.push_back(int(k0 * plane));
-        counts.push_back(int((k1 - k0) * plane));
-      }
-    const std::size_t begin = offsets[rank], end = begin + counts[rank];
-    owned.add_range(begin, end);
-    local.resize(counts[rank]);
-
-    // Row p: sum_d (2 phi_p - phi_+ - phi_-) / h_d^2 with the neighbours
-    // that exist (a wall drops one: the Neumann mirror); the pinned cell 0
-    // neither has nor gives entries off the diagonal.
-    const auto neighbours = [&](const std::size_t p, const auto &add) {
-      const unsigned int i = p % cells.n_points(0),
-                         j = (p / cells.n_points(0)) % cells.n_points(1),
-                         k = p / plane;
-      const std::array<unsigned int, 3> s = {{i, j, k}};
-      for (unsigned int d = 0; d < 3; ++d)
-        {
-          const double w = 1. / (cells.spacing(d) * cells.spacing(d));
-          if (cells.is_periodic(d) || s[d] + 1 < cells.n_points(d))
-            add(p + cells.plus_offset(d, s[d]), w);
-          if (cells.is_periodic(d) || s[d] > 0)
-            add(p + cells.minus_offset(d, s[d]), w);
-        }
-    };
-    TrilinosWrappers::SparsityPattern pattern(owned, communicator);
-    for (std::size_t p = begin; p < end; ++p)
-      {
-        pattern.add(p, p);
-        if (p != 0)
-          neighbours(p, [&](const std::size_t q, double) {
-            if (q != 0)
-              pattern.add(p, q);
-          });
-      }
-    pattern.compress();
-    laplacian.reinit(pattern);
-    for (std::size_t p = begin; p < end; ++p)
-      {
-        if (p == 0)
-          {
-            laplacian.add(0, 0, 1.);
-            continue;
-          }
-        double diagonal = 0;
-        neighbours(p, [&](const std::size_t q, const double w) {
-          diagonal += w;
-          if (q != 0)
-            laplacian.add(p, q, -w);
-        });
-        laplacian.add(p, p, diagonal);
-      }
-    laplacian.compress(VectorOperation::add);
-
-    TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    amg_data.elliptic              = true;
-    amg_data.higher_order_elements = false;
-    amg_data.smoother_sweeps       = 1;
-    amg_data.aggregation_threshold = 0.02;
-    amg.initialize(laplacian, amg_data);
+    for (std::size_t r = 0; r + 1 < offsets.size(); ++r)
+      counts.push_back(offsets[r + 1] - offsets[r]);
+    offsets.pop_back();
+    local.resize(owned.n_elements());
     rhs.reinit(owned, communicator);
     solution.reinit(owned, communicator);
   }
@@ -99,9 +88,7 @@ namespace Capsule
     for (const auto p : owned)
       rhs[p] = p == 0 ? 0. : field[p] - mean;
     rhs.compress(VectorOperation::insert);
-    SolverControl control(1000, tolerance * rhs.l2_norm());
-    SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-    cg.solve(laplacian, solution, rhs, amg);
+    const SolveReport report = laplacian.solve(rhs, solution, tolerance);
 
     std::size_t n = 0;
     for (const auto p : owned)
@@ -118,6 +105,6 @@ namespace Capsule
       std::accumulate(field.begin(), field.end(), 0.) / field.size();
     for (double &phi : field)
       phi -= phi_mean;
-    return {control.last_step(), control.last_value()};
+    return report;
   }
 } // namespace Capsule

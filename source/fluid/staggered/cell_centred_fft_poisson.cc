@@ -29,17 +29,43 @@ namespace Capsule
 
 
   CellCentredFftPoisson::CellCentredFftPoisson(const LatticeLayout &cells)
-    : lines_in_y(cells.is_periodic(2) && !cells.is_periodic(1) &&
-                 cells.n_points(1) >= 2)
-    , n_y(cells.n_points(1))
-    , buffer(cells.size())
+    : n_y(cells.n_points(1))
   {
-    if (lines_in_y)
-      plan_lines(cells);
+    if (cells.is_periodic(2) && !cells.is_periodic(1) && cells.n_points(1) >= 2)
+      {
+        // Row j of mode (kx, kz): (-x_(j-1) + 2 x_j - x_(j+1)) / h^2 +
+        // lambda x_j, a wall's mirror at both ends; the constant mode's
+        // row 0 is x_0 = 0, decoupled.
+        const double h2 = cells.spacing(1) * cells.spacing(1);
+        lines = std::make_unique<SpectralLines>(
+          cells,
+          SpectralLines::Centring::cells,
+          [&](const unsigned int kx,
+              const unsigned int kz,
+              const unsigned int j) -> std::array<double, 3> {
+            const bool singular = kx == 0 && kz == 0;
+            if (singular && j == 0)
+              return {{0., 1., 0.}};
+            const double lambda =
+              eigenvalue(kx,
+                         cells.n_points(0),
+                         cells.spacing(0),
+                         cells.is_periodic(0)) +
+              eigenvalue(kz, cells.n_points(2), cells.spacing(2), true);
+            const double neighbours = (j > 0) + (j + 1 < n_y);
+            return {{j > (singular ? 1u : 0u) ? -1. / h2 : 0.,
+                     neighbours / h2 + lambda,
+                     j + 1 < n_y ? -1. / h2 : 0.}};
+          });
+      }
     else
-      plan_cube(cells);
-    AssertThrow(forward && backward,
-                dealii::ExcMessage("FFTW could not plan the pressure solve"));
+      {
+        buffer.resize(cells.size());
+        plan_cube(cells);
+        AssertThrow(forward && backward,
+                    dealii::ExcMessage(
+                      "FFTW could not plan the pressure solve"));
+      }
   }
 
 
@@ -99,154 +125,11 @@ namespace Capsule
 
 
 
-  void
-  CellCentredFftPoisson::plan_lines(const LatticeLayout &cells)
-  {
-    const int  nx = cells.n_points(0), ny = n_y, nz = cells.n_points(2);
-    const bool x_periodic = cells.is_periodic(0);
-    // x periodic: a 2D r2c transform over (z, x), x halved; x walls: the
-    // cosine transform along x, then a 1D r2c transform along z, z halved.
-    m_x = x_periodic ? nx / 2 + 1 : nx;
-    m_z = x_periodic ? nz : nz / 2 + 1;
-    spectrum.resize(std::size_t(m_x) * ny * m_z);
-    auto *const spectral = reinterpret_cast<fftw_complex *>(spectrum.data());
-    const int   mx       = m_x;
-    double      scaling;
-    if (x_periodic)
-      {
-        fftw_iodim in[2]  = {{nz, nx * ny, mx * ny}, {nx, 1, 1}};
-        fftw_iodim in_y   = {ny, nx, mx};
-        fftw_iodim out[2] = {{nz, mx * ny, nx * ny}, {nx, 1, 1}};
-        fftw_iodim out_y  = {ny, mx, nx};
-        forward           = fftw_plan_guru_dft_r2c(
-          2, in, 1, &in_y, buffer.data(), spectral, FFTW_ESTIMATE);
-        backward = fftw_plan_guru_dft_c2r(
-          2, out, 1, &out_y, spectral, buffer.data(), FFTW_ESTIMATE);
-        scaling = double(nx) * nz;
-      }
-    else
-      {
-        fftw_iodim          line        = {nx, 1, 1};
-        fftw_iodim          others      = {ny * nz, nx, nx};
-        const fftw_r2r_kind to_cosine   = FFTW_REDFT10,
-                            from_cosine = FFTW_REDFT01;
-        cosine_forward                  = fftw_plan_guru_r2r(1,
-                                            &line,
-                                            1,
-                                            &others,
-                                            buffer.data(),
-                                            buffer.data(),
-                                            &to_cosine,
-                                            FFTW_ESTIMATE);
-        cosine_backward                 = fftw_plan_guru_r2r(1,
-                                             &line,
-                                             1,
-                                             &others,
-                                             buffer.data(),
-                                             buffer.data(),
-                                             &from_cosine,
-                                             FFTW_ESTIMATE);
-        AssertThrow(cosine_forward && cosine_backward,
-                    dealii::ExcMessage(
-                      "FFTW could not plan the pressure solve"));
-        fftw_iodim z     = {nz, nx * ny, nx * ny};
-        fftw_iodim xy[2] = {{ny, nx, nx}, {nx, 1, 1}};
-        forward          = fftw_plan_guru_dft_r2c(
-          1, &z, 2, xy, buffer.data(), spectral, FFTW_ESTIMATE);
-        backward = fftw_plan_guru_dft_c2r(
-          1, &z, 2, xy, spectral, buffer.data(), FFTW_ESTIMATE);
-        scaling = 2. * nx * nz;
-      }
-
-    // Row j of line (i, k): (-x_(j-1) + 2 x_j - x_(j+1)) / h^2 + lambda x_j,
-    // a wall's mirror at both ends; the constant mode's row 0 is x_0 = 0.
-    const double h2 = cells.spacing(1) * cells.spacing(1);
-    rhs_factor.resize(spectrum.size());
-    carry_factor.resize(spectrum.size());
-    upper_factor.resize(spectrum.size());
-    for (unsigned int k = 0; k < m_z; ++k)
-      for (unsigned int i = 0; i < m_x; ++i)
-        {
-          const double lambda =
-            eigenvalue(i, nx, cells.spacing(0), x_periodic) +
-            eigenvalue(k, nz, cells.spacing(2), true);
-          const bool singular    = i == 0 && k == 0;
-          double     upper_prime = 0;
-          for (unsigned int j = 0; j < n_y; ++j)
-            {
-              const std::size_t q = i + m_x * (j + std::size_t(n_y) * k);
-              if (singular && j == 0)
-                {
-                  rhs_factor[q] = carry_factor[q] = upper_factor[q] = 0.;
-                  upper_prime                                       = 0.;
-                  continue;
-                }
-              const double neighbours = (j > 0) + (j + 1 < n_y);
-              const double diagonal   = neighbours / h2 + lambda;
-              const double lower      = j > 0 ? -1. / h2 : 0.;
-              const double upper      = j + 1 < n_y ? -1. / h2 : 0.;
-              const double pivot      = diagonal - lower * upper_prime;
-              upper_prime             = upper / pivot;
-              rhs_factor[q]           = 1. / (pivot * scaling);
-              carry_factor[q]         = -lower / pivot;
-              upper_factor[q]         = upper_prime;
-            }
-        }
-  }
-
-
-
   CellCentredFftPoisson::~CellCentredFftPoisson()
   {
-    for (void *plan : {forward, backward, cosine_forward, cosine_backward})
+    for (void *plan : {forward, backward})
       if (plan)
         fftw_destroy_plan(static_cast<fftw_plan>(plan));
-  }
-
-
-
-  void
-  CellCentredFftPoisson::solve_lines()
-  {
-    const std::size_t plane = std::size_t(m_x) * n_y;
-    // The constant mode: f made mean-free along its line (the compatible
-    // part), x_0 = 0, then the mean removed again.
-    std::complex<double> mean = 0;
-    for (unsigned int j = 0; j < n_y; ++j)
-      mean += spectrum[j * std::size_t(m_x)];
-    mean /= double(n_y);
-    for (unsigned int j = 0; j < n_y; ++j)
-      spectrum[j * std::size_t(m_x)] -= mean;
-
-    for (unsigned int k = 0; k < m_z; ++k)
-      {
-        std::complex<double> *s = &spectrum[k * plane];
-        const double         *a = &rhs_factor[k * plane];
-        const double         *b = &carry_factor[k * plane];
-        const double         *c = &upper_factor[k * plane];
-        for (unsigned int i = 0; i < m_x; ++i)
-          s[i] *= a[i];
-        for (unsigned int j = 1; j < n_y; ++j)
-          {
-            const std::size_t row = j * std::size_t(m_x);
-            for (unsigned int i = 0; i < m_x; ++i)
-              s[row + i] =
-                s[row + i] * a[row + i] + s[row - m_x + i] * b[row + i];
-          }
-        for (unsigned int j = n_y - 1; j-- > 0;)
-          {
-            const std::size_t row = j * std::size_t(m_x);
-            for (unsigned int i = 0; i < m_x; ++i)
-              s[row + i] -= c[row + i] * s[row + m_x + i];
-          }
-      }
-
-    mean = 0;
-    for (unsigned int j = 0; j < n_y; ++j)
-      mean += spectrum[j * std::size_t(m_x)];
-    mean /= double(n_y);
-    for (unsigned int j = 0; j < n_y; ++j)
-      spectrum[j * std::size_t(m_x)] -= mean;
   }
 
 
@@ -254,26 +137,43 @@ namespace Capsule
   SolveReport
   CellCentredFftPoisson::solve(std::vector<double> &field)
   {
-    AssertDimension(field.size(), buffer.size());
-    std::copy(field.begin(), field.end(), buffer.begin());
-    if (lines_in_y)
+    if (!lines)
       {
-        if (cosine_forward)
-          fftw_execute(static_cast<fftw_plan>(cosine_forward));
-        fftw_execute(static_cast<fftw_plan>(forward));
-        solve_lines();
-        fftw_execute(static_cast<fftw_plan>(backward));
-        if (cosine_backward)
-          fftw_execute(static_cast<fftw_plan>(cosine_backward));
-      }
-    else
-      {
+        AssertDimension(field.size(), buffer.size());
+        std::copy(field.begin(), field.end(), buffer.begin());
         fftw_execute(static_cast<fftw_plan>(forward));
         for (std::size_t q = 0; q < buffer.size(); ++q)
           buffer[q] *= inverse_eigenvalue[q];
         fftw_execute(static_cast<fftw_plan>(backward));
+        std::copy(buffer.begin(), buffer.end(), field.begin());
+        return {};
       }
-    std::copy(buffer.begin(), buffer.end(), field.begin());
+    auto &values = lines->field();
+    AssertDimension(field.size(), values.size());
+    std::copy(field.begin(), field.end(), values.begin());
+    lines->forward();
+    // The constant mode (entries 0 and 1 of each y plane): f made mean-free
+    // along its line (the compatible part), x_0 = 0, then the mean removed
+    // again.
+    double *const     x     = lines->modes();
+    const std::size_t plane = 2 * lines->n_modes(0) * lines->n_modes(2);
+    const auto        remove_mean = [&]() {
+      for (unsigned int part = 0; part < 2; ++part)
+        {
+          double mean = 0;
+          for (unsigned int j = 0; j < n_y; ++j)
+            mean += x[j * plane + part];
+          mean /= double(n_y);
+          for (unsigned int j = 0; j < n_y; ++j)
+            x[j * plane + part] -= mean;
+        }
+    };
+    remove_mean();
+    x[0] = x[1] = 0.;
+    lines->solve_lines();
+    remove_mean();
+    lines->backward();
+    std::copy(values.begin(), values.end(), field.begin());
     return {};
   }
 } // namespace Capsule

@@ -103,7 +103,6 @@ namespace Capsule
                                            cells,
                                            communicator,
                                            parameters.pressure_tolerance))
-    , tridiagonal(std::max({faces[0].size(), faces[1].size(), faces[2].size()}))
   {
     const auto  periodic = parameters.periodic();
     const auto  h        = parameters.spacing();
@@ -198,9 +197,8 @@ namespace Capsule
       }
     const std::size_t longest =
       std::max({faces[0].size(), faces[1].size(), faces[2].size()});
-    line_lower.resize(longest);
-    line_diag.resize(longest);
-    line_upper.resize(longest);
+    // Room for every block's systems, so that the sweeps allocate nothing.
+    line_system.reserve(longest, longest);
     line_rhs.resize(longest);
     update_material();
     fill_ghosts();
@@ -367,81 +365,53 @@ namespace Capsule
   void
   StaggeredStepper::factorize(const unsigned int c, const unsigned int d)
   {
-    const LatticeLayout &f  = faces[c];
-    LineFactors         &lu = line_factors[c][d];
-    lu.periodic             = f.is_periodic(d);
-    const unsigned int m    = lu.periodic ? f.n_points(d) : f.n_points(d) - 2;
-    const double       h    = f.spacing(d);
-    const double       a    = (d == c ? 2. : 1.) * parameters.time_step *
+    // One line's system serves all lines of component c along d (rho and
+    // mu uniform): the interior rows, or all of a periodic line.
+    const LatticeLayout &f        = faces[c];
+    TridiagonalFactors  &lu       = line_factors[c][d];
+    const bool           periodic = f.is_periodic(d);
+    const unsigned int   m    = periodic ? f.n_points(d) : f.n_points(d) - 2;
+    const double         h    = f.spacing(d);
+    const double         a    = (d == c ? 2. : 1.) * parameters.time_step *
                      vertex_viscosity[0] / (vertex_density[0] * h * h);
-    std::vector<double> diag(m, 1. + 2. * a), upper(m, -a);
-    lu.lower.assign(m, -a);
+    lu.reinit(m, 1, periodic, d == 0 ? 1 : f.stride(d));
+    double *const lower = lu.lower(), *const diag = lu.diagonal(),
+                  *const upper = lu.upper();
+    for (unsigned int r = 0; r < m; ++r)
+      {
+        lower[r] = upper[r] = -a;
+        diag[r]             = 1. + 2. * a;
+      }
     if (offset[c][d] == 1) // ghosts: minus the mirror's increment
       {
         diag[0] += a;
         diag[m - 1] += a;
       }
-    // A cyclic matrix is T + u v^T, u = (gamma, 0.., alpha), v = (1, 0..,
-    // beta / gamma), gamma = -diag_0: factor T and keep T^-1 u.
-    const double alpha = -a, beta = -a, gamma = -diag[0];
-    if (lu.periodic)
-      {
-        diag[0] -= gamma;
-        diag[m - 1] -= alpha * beta / gamma;
-      }
-    lu.pivot.resize(m);
-    lu.c_prime.resize(m);
-    for (unsigned int r = 0; r < m; ++r)
-      {
-        const double denominator =
-          diag[r] - (r > 0 ? lu.lower[r] * lu.c_prime[r - 1] : 0.);
-        lu.pivot[r]   = 1. / denominator;
-        lu.c_prime[r] = upper[r] * lu.pivot[r];
-      }
-    if (!lu.periodic)
-      return;
-    lu.periodic = false; // solve() below is the plain substitution
-    lu.correction.assign(m, 0.);
-    lu.correction[0]     = gamma;
-    lu.correction[m - 1] = alpha;
-    lu.solve(lu.correction.data(), 1, 1);
-    lu.periodic = true;
-    lu.ratio    = beta / gamma;
-    lu.inverse_denominator =
-      1. / (1. + lu.correction[0] + lu.ratio * lu.correction[m - 1]);
+    lu.factorize();
+  }
+
+
+
+  std::array<std::vector<double>, 3> &
+  StaggeredStepper::velocity_storage()
+  {
+    return velocity;
+  }
+
+
+
+  std::vector<double> &
+  StaggeredStepper::pressure_storage()
+  {
+    return pressure;
   }
 
 
 
   void
-  StaggeredStepper::LineFactors::solve(double           *x,
-                                       const std::size_t stride,
-                                       const std::size_t count) const
+  StaggeredStepper::velocity_changed()
   {
-    const unsigned int m = pivot.size();
-    for (std::size_t b = 0; b < count; ++b)
-      x[b] *= pivot[0];
-    for (unsigned int r = 1; r < m; ++r)
-      {
-        double *row = x + r * stride, *previous = row - stride;
-        for (std::size_t b = 0; b < count; ++b)
-          row[b] = (row[b] - lower[r] * previous[b]) * pivot[r];
-      }
-    for (unsigned int r = m - 1; r-- > 0;)
-      {
-        double *row = x + r * stride, *next = row + stride;
-        for (std::size_t b = 0; b < count; ++b)
-          row[b] -= c_prime[r] * next[b];
-      }
-    if (!periodic)
-      return;
-    const double *last = x + std::size_t(m - 1) * stride;
-    for (std::size_t b = 0; b < count; ++b)
-      {
-        const double factor = (x[b] + ratio * last[b]) * inverse_denominator;
-        for (unsigned int r = 0; r < m; ++r)
-          x[r * stride + b] -= factor * correction[r];
-      }
+    fill_ghosts();
   }
 
 
@@ -636,6 +606,10 @@ namespace Capsule
             line_factors[c][d].solve(&r[first], stride, count);
             continue;
           }
+        line_system.reinit(m, count, periodic, count);
+        double *const lower = line_system.lower(),
+                      *const diag  = line_system.diagonal(),
+                      *const upper = line_system.upper();
         for (unsigned int l = 0; l < m; ++l)
           for (std::size_t b = 0; b < count; ++b)
             {
@@ -644,36 +618,24 @@ namespace Capsule
               line_rhs[q]         = r[p];
               if (!interior[c][p])
                 {
-                  line_lower[q] = line_upper[q] = 0.;
-                  line_diag[q]                  = 1.;
+                  lower[q] = upper[q] = 0.;
+                  diag[q]             = 1.;
                   continue;
                 }
               const std::size_t below       = p + f.minus_offset(d, begin + l);
               const double      coefficient = factor / face_density[c][p];
               const double      a_plus      = coefficient * mu_flux[c][d][p];
               const double      a_minus = coefficient * mu_flux[c][d][below];
-              line_lower[q]             = -a_minus;
-              line_upper[q]             = -a_plus;
+              lower[q]                  = -a_minus;
+              upper[q]                  = -a_plus;
               // A ghost's increment is minus its mirror's (the wall value
               // is fixed); a wall face's is zero.
-              line_diag[q] = 1. + a_plus + a_minus +
-                             (ghost && l == 0 ? a_minus : 0.) +
-                             (ghost && l + 1 == m ? a_plus : 0.);
+              diag[q] = 1. + a_plus + a_minus +
+                        (ghost && l == 0 ? a_minus : 0.) +
+                        (ghost && l + 1 == m ? a_plus : 0.);
             }
-        if (periodic)
-          tridiagonal.solve_periodic_batch(line_lower.data(),
-                                           line_diag.data(),
-                                           line_upper.data(),
-                                           line_rhs.data(),
-                                           m,
-                                           count);
-        else
-          tridiagonal.solve_batch(line_lower.data(),
-                                  line_diag.data(),
-                                  line_upper.data(),
-                                  line_rhs.data(),
-                                  m,
-                                  count);
+        line_system.factorize();
+        line_system.solve(line_rhs.data(), count, count);
         for (unsigned int l = 0; l < m; ++l)
           for (std::size_t b = 0; b < count; ++b)
             r[first + l * stride + b] = line_rhs[l * count + b];
@@ -1020,6 +982,7 @@ namespace Capsule
     return {vertex_velocity,
             vertex_pressure,
             vertex_viscosity,
+            vertex_density,
             &pressure,
             &cell_divergence};
   }

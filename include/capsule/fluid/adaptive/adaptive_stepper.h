@@ -7,11 +7,13 @@
 #include <capsule/fluid/pressure_projection.h>
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/point.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -108,13 +110,31 @@ namespace Capsule
     FiniteElementPressure &
     operators();
 
-    /** Velocity components and pressure (owned DoFs), and the force
-     * density per volume on the DoFs, reset by the caller. */
+    /** Velocity components at the owned DoFs. */
+    const std::array<Vector, 3> &
+    velocity_field() const;
+
+    /** The pressure at the owned DoFs. */
+    const Vector &
+    pressure_field() const;
+
+    /** Replaces the velocity by @p u at the DoFs (the vertices), hanging
+     * and periodic copies made conforming: a state other than the imposed
+     * flow, which setup() sets. */
+    void
+    set_velocity(
+      const std::function<std::array<double, 3>(const dealii::Point<3> &)> &u);
+
+    /** The force density per volume of the next step on the DoFs, reset to
+     * @p body_force: the coupling adds the membrane's force to it. */
+    std::array<Vector, 3> &
+    reset_force(const std::array<double, 3> &body_force);
+
+  private:
     std::array<Vector, 3> velocity;
     Vector                pressure;
     std::array<Vector, 3> force;
 
-  private:
     /** The viscous CG's tolerance, relative to the residual of no change:
      * the solve is for one step's change, so its error is 1e-6 of that
      * change; D_xy moved by 2e-7 of itself from 1e-10 over 1000 steps of

@@ -7,6 +7,7 @@
 #include <capsule/fluid/material_model.h>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace Capsule
@@ -22,12 +23,14 @@ namespace Capsule
   class LatticeFluidSolver : public FluidSolver
   {
   public:
-    /** Output fields on the points of layout(). */
+    /** Fields on the points of layout(): what the output writes (all but
+     * the density) and what a check of the material reads. */
     struct OutputFields
     {
       const std::array<std::vector<double>, 3> &velocity;
       const std::vector<double>                &pressure;
       const std::vector<double>                &viscosity;
+      const std::vector<double>                &density;
       /** On the points of cell_layout() when it exists: the pressure where
        * it is computed and the discrete divergence (net face flux per
        * volume), so that the output shows the unknowns, not averages. */
@@ -77,6 +80,23 @@ namespace Capsule
     virtual OutputFields
     output_fields() const = 0;
 
+    /** A field of position, as set_velocity() and set_pressure() take it. */
+    using VectorField =
+      std::function<std::array<double, 3>(const std::array<double, 3> &)>;
+    using ScalarField = std::function<double(const std::array<double, 3> &)>;
+
+    /** Replaces the velocity by @p u, component c at every point of
+     * velocity_layout(c), wall points included (the staggered grid's ghosts
+     * then follow from its walls): a state other than the imposed flow,
+     * which the constructor sets. */
+    void
+    set_velocity(const VectorField &u);
+
+    /** Replaces the pressure by @p p where it is computed: at the points
+     * of cell_layout() (cell centres) if it exists, else of layout(). */
+    void
+    set_pressure(const ScalarField &p);
+
     /** A VelocityCoupling. */
     std::unique_ptr<NodeCoupling>
     make_coupling(const Kernel &kernel) override;
@@ -97,6 +117,18 @@ namespace Capsule
 
   protected:
     using FluidSolver::FluidSolver;
+
+    /** The arrays set_velocity() and set_pressure() overwrite. */
+    virtual std::array<std::vector<double>, 3> &
+    velocity_storage() = 0;
+
+    virtual std::vector<double> &
+    pressure_storage() = 0;
+
+    /** Called after set_velocity(): what follows from the velocity (the
+     * staggered grid's ghost values). */
+    virtual void
+    velocity_changed();
   };
 } // namespace Capsule
 

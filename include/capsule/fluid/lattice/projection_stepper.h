@@ -57,11 +57,6 @@ namespace Capsule
                       const FluidParameters &parameters,
                       dealii::TimerOutput   *timer = nullptr);
 
-    /** To be called after changing #density or #viscosity: the viscous
-     * solve's line factors or matrices are rebuilt. */
-    void
-    update_material();
-
     /** Advances by the parameters' time step under #force. */
     StepReport
     step() override;
@@ -119,16 +114,19 @@ namespace Capsule
     void
     load(const Checkpoint &checkpoint) override;
 
+  protected:
+    std::array<std::vector<double>, 3> &
+    velocity_storage() override;
 
-    /** Velocity components, pressure, material fields and the body force
-     * per volume, as lattice arrays. */
-    std::array<std::vector<double>, 3> velocity;
-    std::vector<double>                pressure;
-    std::vector<double>                density;
-    std::vector<double>                viscosity;
-    std::array<std::vector<double>, 3> force;
+    std::vector<double> &
+    pressure_storage() override;
 
   private:
+    /** After a change of #density or #viscosity: the viscous solve's line
+     * factors or matrices are rebuilt. */
+    void
+    update_material();
+
     void
     predictor(double dt);
 
@@ -148,6 +146,14 @@ namespace Capsule
     /** Incremental form: 1 / rho per point, and the pressure increment. */
     std::vector<double>                inverse_density, pressure_increment;
     std::array<std::vector<double>, 3> u_star;
+
+    /** Velocity components, pressure, material fields and the body force
+     * per volume, as lattice arrays. */
+    std::array<std::vector<double>, 3> velocity;
+    std::vector<double>                pressure;
+    std::vector<double>                density;
+    std::vector<double>                viscosity;
+    std::array<std::vector<double>, 3> force;
   };
 } // namespace Capsule
 

@@ -3,9 +3,8 @@
 
 #include <capsule/fluid/staggered/cell_centred_poisson.h>
 #include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/pinned_laplacian.h>
 
-#include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <vector>
@@ -16,11 +15,9 @@ namespace Capsule
    * The staggered grid's cell Poisson equation (CellCentredPoisson) by
    * Trilinos CG preconditioned with ML AMG, the paper's choice of an
    * iterative solver: the comparison for the direct FFT solve. The rows are
-   * the cells, distributed in k-slabs; cell 0 is pinned (identity row and
-   * column), which leaves an SPD system whose solution for the mean-free
-   * right-hand side differs from the singular one's only by a constant,
-   * removed afterwards. The solution is gathered onto every rank. The
-   * previous phi is the start of the next solve.
+   * the cells, distributed in k-slabs, a PinnedLaplacian with cell 0
+   * pinned; the constant is removed afterwards. The solution is gathered
+   * onto every rank. The previous phi is the start of the next solve.
    */
   class CellCentredCgPoisson : public CellCentredPoisson
   {
@@ -33,15 +30,14 @@ namespace Capsule
     solve(std::vector<double> &field) override;
 
   private:
-    const MPI_Comm                            communicator;
-    const double                              tolerance;
-    dealii::IndexSet                          owned;
-    dealii::TrilinosWrappers::SparseMatrix    laplacian;
-    dealii::TrilinosWrappers::PreconditionAMG amg;
-    dealii::TrilinosWrappers::MPI::Vector     rhs, solution;
+    const MPI_Comm communicator;
+    const double   tolerance;
     /** Rows per rank and their offsets, for the gather. */
-    std::vector<int>    counts, offsets;
-    std::vector<double> local;
+    std::vector<int>                      counts, offsets;
+    dealii::IndexSet                      owned;
+    PinnedLaplacian                       laplacian;
+    dealii::TrilinosWrappers::MPI::Vector rhs, solution;
+    std::vector<double>                   local;
   };
 } // namespace Capsule
 

@@ -3,8 +3,9 @@
 
 #include <capsule/fluid/staggered/cell_centred_poisson.h>
 #include <capsule/fluid/lattice_layout.h>
+#include <capsule/fluid/spectral_lines.h>
 
-#include <complex>
+#include <memory>
 #include <vector>
 
 namespace Capsule
@@ -14,13 +15,13 @@ namespace Capsule
    * (CellCentredPoisson). The operator is diagonal in the Fourier basis of
    * a periodic direction and in the cosine basis cos(pi k (i + 1/2) / n) of
    * a wall direction. With z periodic and walls in y (simple shear,
-   * planar extension) it transforms x and z only (a cosine transform
-   * between x walls, then a real-to-complex FFT) and solves one
-   * tridiagonal system along y per mode, with the factors computed once:
-   * six times faster than a three-dimensional real-to-real transform,
-   * which the other boxes use (R2HC or REDFT10 per direction, a division
-   * by the eigenvalues, the inverse). Exact to round-off, no iterations;
-   * the constant mode, the null space, is set to zero.
+   * planar extension) it transforms x and z only and solves one
+   * tridiagonal system along y per mode (SpectralLines, the vertex
+   * lattice's FftPressure too): six times faster than a three-dimensional
+   * real-to-real transform, which the other boxes use (R2HC or REDFT10 per
+   * direction, a division by the eigenvalues, the inverse). Exact to
+   * round-off, no iterations; the constant mode, the null space, is set to
+   * zero.
    */
   class CellCentredFftPoisson : public CellCentredPoisson
   {
@@ -43,30 +44,17 @@ namespace Capsule
     void
     plan_cube(const LatticeLayout &cells);
 
-    /** Plans and line factors of the transforms in x and z with
-     * tridiagonal lines in y. */
-    void
-    plan_lines(const LatticeLayout &cells);
-
-    /** The y lines of the spectrum, solved in place. */
-    void
-    solve_lines();
-
-    const bool         lines_in_y;
+    /** Cells along y. */
     const unsigned int n_y;
-    /** Points of the spectrum in x and z (half of one of them, r2c). */
-    unsigned int        m_x = 0, m_z = 0;
+    /** The transforms in x and z with tridiagonal lines in y, or null
+     * (the cube). */
+    std::unique_ptr<SpectralLines> lines;
+    /** The cube: its field, 1 / (sum of the 1D eigenvalues) per
+     * transformed entry, divided by the transforms' scaling (0 for the
+     * constant mode), and its plans. */
     std::vector<double> buffer;
-    /** The cube: 1 / (sum of the 1D eigenvalues) per transformed entry,
-     * divided by the transforms' scaling; 0 for the constant mode. */
     std::vector<double> inverse_eigenvalue;
-    /** The lines, entry i + m_x (j + n_y k): the Thomas sweep
-     * s_j = f_j rhs_factor_j + s_(j-1) carry_factor_j,
-     * x_j = s_j - upper_factor_j x_(j+1), scaling included. */
-    std::vector<double>               rhs_factor, carry_factor, upper_factor;
-    std::vector<std::complex<double>> spectrum;
-    void                             *forward = nullptr, *backward = nullptr;
-    void *cosine_forward = nullptr, *cosine_backward = nullptr;
+    void               *forward = nullptr, *backward = nullptr;
   };
 } // namespace Capsule
 

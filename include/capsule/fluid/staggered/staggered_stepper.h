@@ -8,7 +8,7 @@
 #include <capsule/fluid/lattice/lattice_fluid_solver.h>
 #include <capsule/fluid/lattice_layout.h>
 #include <capsule/fluid/lattice_slabs.h>
-#include <capsule/fluid/tridiagonal_solver.h>
+#include <capsule/fluid/tridiagonal_factors.h>
 
 #include <deal.II/base/timer.h>
 
@@ -123,16 +123,26 @@ namespace Capsule
     std::array<double, 3>
     position(unsigned int c, const std::array<unsigned int, 3> &s) const;
 
-    /** Sets the ghost values from the interior ones (after changing
-     * #velocity by hand, as tests do). */
-    void
-    fill_ghosts();
+  protected:
+    std::array<std::vector<double>, 3> &
+    velocity_storage() override;
 
+    std::vector<double> &
+    pressure_storage() override;
+
+    /** fill_ghosts(). */
+    void
+    velocity_changed() override;
+
+  private:
     /** Velocity components on their faces and the pressure on the cells. */
     std::array<std::vector<double>, 3> velocity;
     std::vector<double>                pressure;
 
-  private:
+    /** Sets the ghost values from the interior ones and the walls. */
+    void
+    fill_ghosts();
+
     /**
      * Index tables from one lattice into another: entry s of axis d is the
      * target coordinate s + shift_d (wrapped where periodic, clamped
@@ -155,24 +165,6 @@ namespace Capsule
       }
 
       std::array<std::vector<long>, 3> axis;
-    };
-
-    /**
-     * The LU factors of one line system of a sweep (inverse pivots, c'),
-     * and for a cyclic line the Sherman-Morrison correction: with uniform
-     * rho and mu every line of a component and direction has the same
-     * matrix, so one set serves all of them, without divisions in the step.
-     */
-    struct LineFactors
-    {
-      std::vector<double> lower, pivot, c_prime, correction;
-      double              ratio = 0, inverse_denominator = 0;
-      bool                periodic = false;
-
-      /** x = A^-1 x for @p count interleaved lines, row r of line b at
-       * r stride + b. */
-      void
-      solve(double *x, std::size_t stride, std::size_t count) const;
     };
 
     /** A ghost point, its interior mirror and the wall value between. */
@@ -283,7 +275,6 @@ namespace Capsule
     std::unique_ptr<StaggeredStokesSolver> stokes;
     struct KrylovWork;
     std::unique_ptr<KrylovWork> krylov;
-    TridiagonalSolver           tridiagonal;
     double                      current_time = 0;
 
     std::array<std::vector<double>, 3> force;
@@ -294,7 +285,7 @@ namespace Capsule
     /** rho and mu constant in space: the sweeps use #line_factors. */
     bool                                              uniform_material  = true;
     bool                                              uniform_viscosity = true;
-    std::array<std::array<LineFactors, 3>, 3>         line_factors;
+    std::array<std::array<TridiagonalFactors, 3>, 3>  line_factors;
     std::vector<double>                               vertex_density;
     std::vector<double>                               vertex_viscosity;
     std::array<std::vector<double>, 3>                face_density;
@@ -306,9 +297,10 @@ namespace Capsule
 
     std::array<std::vector<double>, 3> increment;
     std::vector<double>                divergence, phi;
-    /** The tridiagonal systems of a block of interleaved lines (sweeps
-     * with variable rho or mu). */
-    std::vector<double> line_lower, line_diag, line_upper, line_rhs;
+    /** The tridiagonal systems of a block of interleaved lines and their
+     * right-hand sides (sweeps with variable rho or mu). */
+    TridiagonalFactors  line_system;
+    std::vector<double> line_rhs;
 
     /** Output on the vertices, filled by output_fields(). */
     mutable std::array<std::vector<double>, 3> vertex_velocity;
