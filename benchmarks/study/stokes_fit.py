@@ -4,7 +4,7 @@ epsilon the steady D_xy and theta/pi at h = 10R/64, 10R/96, 10R/128 in the
 10R x 20R x 10R box, the observed order, and the extrapolation to h -> 0
 (Richardson with the observed order, and with order 1; the error bar of
 the finest grid is the larger distance), then the box's effects at 96 and
-64 cells. A 96-cell run missing from STORE is taken from SWEEP_STORE
+64 cells (the paper's box; the x period doubled to 20R). A 96-cell run missing from STORE is taken from SWEEP_STORE
 (stokes_sweep.runs, the same settings sampled every 20 steps).
 Usage: stokes_fit.py STORE [SWEEP_STORE]
 """
@@ -65,7 +65,8 @@ def main(store, sweep=None):
               f", {d1:.4f} (order 1); finest grid {100 * (d[2] / dp - 1):+.2f}%"
               f", error bar of the finest +-{100 * bar / d[2]:.1f}%")
         for tag, what in (("_96_paperbox", "paper box 10 x 10 x 5 at 96"),
-                          ("_64_x20", "x period 20R at 64")):
+                          ("_64_x20", "x period 20R at 64"),
+                          ("_96_x20", "x period 20R at 96")):
             f = os.path.join(store, f"sg_e{eps}{tag}.summary")
             if os.path.exists(f):
                 ref = d[1] if "96" in tag else d[0]
