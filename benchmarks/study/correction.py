@@ -11,6 +11,8 @@ Usage: correction.py STORE
 import os
 import sys
 
+from capsule_csv import summary_value
+
 # The converged files' h -> 0 estimates (their headers) and the Stokes
 # path's unbounded estimates (doc/validation.md, "NH near the unbounded
 # limit"), where measured.
@@ -20,13 +22,6 @@ CONVERGED = {"0.0375": (0.0777, 0.0786), "0.075": (0.1566, 0.1566),
 STOKES_PATH = {"0.15": "0.2715 +- 0.002", "0.3": "0.398 +- 0.004",
                "0.6": "0.5270 +- 0.003"}
 
-
-def steady(path, key):
-    with open(path) as f:
-        for line in f:
-            if line.startswith(key):
-                return float(line[len(key):].split()[0])
-    raise KeyError(key)
 
 
 def main(store):
@@ -40,8 +35,8 @@ def main(store):
         files = [os.path.join(store, n) for n in names]
         if not all(os.path.exists(f) for f in files):
             continue
-        d = [steady(f, "steady D_xy") for f in files]
-        th = [steady(f, "steady theta/pi") for f in files]
+        d = [summary_value(f, "steady D_xy") for f in files]
+        th = [summary_value(f, "steady theta/pi") for f in files]
         re, box, whole = d[1] / d[0], d[2] / d[1], d[2] / d[0]
         lo, hi = (whole * c for c in CONVERGED[eps])
         corrected = f"{lo:.4f}" if abs(hi - lo) < 5e-5 else \

@@ -13,15 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from capsule_csv import read_columns
+from capsule_csv import read_columns, summary_value
 
-
-def summary_value(path, key):
-    with open(path) as f:
-        for line in f:
-            if line.startswith(key):
-                return float(line[len(key):].split()[0])
-    return None
 
 
 def main(stokes, reference, out):

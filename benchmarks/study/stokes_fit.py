@@ -11,15 +11,10 @@ Usage: stokes_fit.py STORE [SWEEP_STORE]
 import os
 import sys
 
+from capsule_csv import summary_value
+
 CELLS = (64, 96, 128)
 
-
-def steady(path, key):
-    with open(path) as f:
-        for line in f:
-            if line.startswith(key):
-                return float(line[len(key):].split()[0])
-    raise KeyError(key)
 
 
 def observed_order(d, h):
@@ -47,8 +42,8 @@ def main(store, sweep=None):
             files[1] = os.path.join(sweep, f"sw_e{eps}_96.summary")
         if not all(os.path.exists(f) for f in files):
             continue
-        d = [steady(f, "steady D_xy") for f in files]
-        th = [steady(f, "steady theta/pi") for f in files]
+        d = [summary_value(f, "steady D_xy") for f in files]
+        th = [summary_value(f, "steady theta/pi") for f in files]
         p = observed_order(d, h)
         d1 = extrapolate(d, h, 1.)
         # Below 0.5 the differences are too small for an order (the grid
@@ -70,7 +65,7 @@ def main(store, sweep=None):
             f = os.path.join(store, f"sg_e{eps}{tag}.summary")
             if os.path.exists(f):
                 ref = d[1] if "96" in tag else d[0]
-                v = steady(f, "steady D_xy")
+                v = summary_value(f, "steady D_xy")
                 print(f"   {what}: {v:.5f} ({100 * (v / ref - 1):+.2f}% "
                       "against 10 x 20 x 10)")
 
