@@ -50,6 +50,8 @@ capsule_add_test(adaptive_grid_test unit)
 capsule_add_test(adaptive_grid_test mpi NP 2)
 capsule_add_test(adaptive_stepper_test unit)
 capsule_add_test(adaptive_stepper_test mpi NP 2)
+capsule_add_test(adaptive_stokes_test unit)
+capsule_add_test(adaptive_stokes_test mpi NP 2)
 capsule_add_test(adaptive_coupling_test unit)
 capsule_add_test(adaptive_coupling_test mpi NP 2)
 capsule_add_test(adaptive_writer_test unit)
@@ -145,6 +147,11 @@ foreach(_np 1 2)
   capsule_add_resume_test(resume_after_kill_np${_np} ${_np} resume.prm)
 endforeach()
 capsule_add_resume_test(resume_after_kill_adaptive_np2 2 resume_adaptive.prm)
+capsule_add_resume_test(resume_after_kill_adaptive_stokes_np2 2
+                        resume_adaptive_stokes.prm)
+# Its GMRES at 1e-9 (the data file says why): 150-300 s here.
+set_tests_properties(resume_after_kill_adaptive_stokes_np2 PROPERTIES
+  TIMEOUT 600)
 
 # The malformed-input corpus (issue 12): exit 2, a message naming the
 # problem, no time step, no output folder left behind.

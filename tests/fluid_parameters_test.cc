@@ -174,6 +174,7 @@ TEST(FluidParameters, ArrangementsComeFromTheRegistry)
   EXPECT_EQ(Discretization::selection(), "adaptive|collocated|staggered");
   EXPECT_EQ(Discretization::named("staggered").name(), "staggered");
   EXPECT_TRUE(Discretization::named("staggered").solves_stokes());
+  EXPECT_TRUE(Discretization::named("adaptive").solves_stokes());
   EXPECT_FALSE(Discretization::named("collocated").solves_stokes());
   EXPECT_TRUE(Discretization::named("adaptive").follows_membrane());
   try
@@ -199,7 +200,16 @@ TEST(FluidParameters, ArrangementsComeFromTheRegistry)
             std::string::npos);
   EXPECT_NE(error_of("set Flow regime = Stokes\nset Grid arrangement = "
                      "collocated")
-              .find("solved on 'Grid arrangement = staggered'"),
+              .find("solved on 'Grid arrangement = adaptive' or 'staggered'"),
+            std::string::npos);
+  // Stokes on the adaptive mesh takes any walls, not the projection's
+  // solver entries, and needs one wall.
+  EXPECT_EQ(error_of("set Flow regime = Stokes\nset Grid arrangement = "
+                     "adaptive\nset Imposed flow = planar extension"),
+            "");
+  EXPECT_NE(error_of("set Flow regime = Stokes\nset Grid arrangement = "
+                     "adaptive\nset Imposed flow = periodic box")
+              .find("needs a wall"),
             std::string::npos);
 }
 

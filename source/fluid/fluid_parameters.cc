@@ -64,15 +64,19 @@ namespace Capsule
                       "'Reynolds number', advancing the fluid by one time "
                       "step per step. Stokes: no inertia; every step solves "
                       "the steady Stokes equations for the current membrane "
-                      "force: directly (FFT in x and z, a banded solve in y "
-                      "per mode: StaggeredStokesSolver) for a uniform "
-                      "viscosity, by GMRES preconditioned with that solve "
-                      "to 'Stokes tolerance' for a viscosity ratio != 1. "
-                      "There is no Reynolds number, no convective limit and "
-                      "no lag of the velocity behind the force; the time "
-                      "step only serves the membrane. Stokes needs 'Grid "
-                      "arrangement = staggered' and walls in y with x and z "
-                      "periodic (simple shear or channel).");
+                      "force. On 'Grid arrangement = staggered' directly "
+                      "(FFT in x and z, a banded solve in y per mode: "
+                      "StaggeredStokesSolver) for a uniform viscosity, by "
+                      "GMRES preconditioned with that solve to 'Stokes "
+                      "tolerance' for a viscosity ratio != 1; it needs "
+                      "walls in y with x and z periodic (simple shear or "
+                      "channel). On 'adaptive' Q1-Q1 with the local "
+                      "pressure projection, by GMRES with a block "
+                      "preconditioner to 'Stokes tolerance', any walls "
+                      "(planar extension too). There is no Reynolds "
+                      "number, no convective limit and no lag of the "
+                      "velocity behind the force; the time step only "
+                      "serves the membrane.");
     prm.add_parameter("Reynolds number",
                       reynolds_number,
                       "Re = rho R^2 gamma_dot / mu_c; the density follows "
@@ -167,11 +171,12 @@ namespace Capsule
                       Patterns::Double(1e-14, 1e-2));
     prm.add_parameter("Stokes tolerance",
                       stokes_tolerance,
-                      "'Flow regime = Stokes' with a viscosity ratio != 1: "
-                      "the residual of the GMRES solve relative to the "
-                      "force's norm (dimensionless); 1e-6 takes 12 "
-                      "iterations at lambda = 5 and leaves a velocity "
-                      "error far below the grid's.",
+                      "'Flow regime = Stokes': the residual of the GMRES "
+                      "solve relative to the force's norm (dimensionless), "
+                      "on the staggered grid with a viscosity ratio != 1 "
+                      "(1e-6 takes 12 iterations at lambda = 5 and leaves "
+                      "a velocity error far below the grid's) and always "
+                      "on the adaptive mesh.",
                       Patterns::Double(1e-14, 1e-2));
     for (const Discretization *d : Discretization::all())
       d->add_parameters(prm, *this);
@@ -239,13 +244,6 @@ namespace Capsule
               "is 'Stokes', which is solved on 'Grid arrangement = " + solving +
                 "', not '" + grid_arrangement + "'."));
           }
-        if (!p[0] || p[1] || !p[2])
-          throw InputError(ParameterReader::entry_error(
-            "Fluid",
-            "Flow regime",
-            "is 'Stokes', whose direct solve needs x and z periodic and "
-            "walls in y ('Imposed flow = simple shear' or 'channel', "
-            "'Periodic directions = auto' or 'x, z')."));
       }
     if (pressure_preconditioner == PressurePreconditioner::fft &&
         pressure_solver != PressureSolver::finite_element)

@@ -76,6 +76,16 @@ namespace Capsule
 
 
 
+  std::string
+  FluidSolver::stokes_iterations(const bool viscosity_contrast) const
+  {
+    // The staggered grid's direct solve per mode, preconditioning GMRES
+    // where the viscosity varies.
+    return viscosity_contrast ? "GMRES" : "";
+  }
+
+
+
   FluidSolver::FlowStatistics
   FluidSolver::flow_statistics(const FluidParameters &) const
   {

@@ -36,7 +36,12 @@ namespace Capsule
         << p.n_cells[2] << " cells (" << p.grid_arrangement << "), "
         << p.imposed_flow << ", ";
     if (p.stokes())
-      log << "Stokes flow (direct solve per step), dt " << p.time_step;
+      {
+        const std::string iterations = fluid.stokes_iterations(false);
+        log << "Stokes flow ("
+            << (iterations.empty() ? "direct solve" : iterations.c_str())
+            << " per step), dt " << p.time_step;
+      }
     else
       log << "Re " << p.reynolds_number << ", rho " << p.density() << ", dt "
           << p.time_step << " (convective limit "

@@ -360,8 +360,10 @@ namespace Capsule
           }
         // A checkpoint of an earlier version may name a moved entry the
         // old way and lack a new one.
-        const auto  saved = ParameterReader::canonical_entries(
-          written, parameters.fluid.moved_keys, parameters.default_entries);
+        const auto saved =
+          ParameterReader::canonical_entries(written,
+                                             parameters.fluid.moved_keys,
+                                             parameters.default_entries);
         std::string differences;
         for (const auto &[key, value] : parameters.entries)
           {
@@ -434,13 +436,18 @@ namespace Capsule
         << parameters.front_tracking.density_ratio << "; fluid "
         << fluid_solver->mesh_summary() << " (" << f.grid_arrangement << "), "
         << f.imposed_flow << ", ";
+    const std::string stokes_iterations = fluid_solver->stokes_iterations(
+      parameters.front_tracking.viscosity_ratio != 1.);
+    // The solve whose iterations the progress line counts.
+    const std::string iteration_label =
+      f.stokes() && !stokes_iterations.empty() ? stokes_iterations : "CG";
     if (f.stokes())
       {
         log << "Stokes flow (";
-        if (parameters.front_tracking.viscosity_ratio != 1.)
-          log << "GMRES, tolerance " << f.stokes_tolerance;
-        else
+        if (stokes_iterations.empty())
           log << "direct solve";
+        else
+          log << stokes_iterations << ", tolerance " << f.stokes_tolerance;
         log << " per step), dt " << f.time_step;
       }
     else
@@ -540,10 +547,7 @@ namespace Capsule
                           s.taylor_deformation,
                           s.theta / M_PI,
                           s.volume_ratio,
-                          parameters.fluid.stokes() &&
-                              parameters.front_tracking.viscosity_ratio != 1. ?
-                            "GMRES" :
-                            "CG",
+                          iteration_label.c_str(),
                           report.pressure_iterations,
                           report.pressure_residual,
                           fluid_solver->max_divergence(),

@@ -176,8 +176,8 @@ namespace Capsule
     Option<PressureForm> pressure_form = PressureForm::incremental;
     /** Relative tolerance of the pressure CG solve. */
     double pressure_tolerance = 1e-8;
-    /** 'Flow regime = Stokes' with a viscosity contrast: the GMRES
-     * residual against the force's norm. */
+    /** 'Flow regime = Stokes': the GMRES residual against the force's
+     * norm (staggered with a viscosity contrast; adaptive always). */
     double stokes_tolerance = 1e-6;
 
     /** 'Grid arrangement = adaptive' (its subsection 'Adaptive mesh'):

@@ -95,6 +95,13 @@ namespace Capsule
     virtual std::string
     mesh_summary() const = 0;
 
+    /** With 'Flow regime = Stokes': the iterative solve whose iterations
+     * StepReport counts ("GMRES"), or empty where a step's Stokes problem
+     * is solved directly; @p viscosity_contrast: a viscosity ratio != 1.
+     * For the log. */
+    virtual std::string
+    stokes_iterations(bool viscosity_contrast) const;
+
     virtual MPI_Comm
     get_communicator() const = 0;
 

@@ -27,7 +27,9 @@ namespace Capsule
                "node has moved farther than the band's margin; it needs "
                "'Viscous solver = implicit finite element', 'Pressure "
                "solver = finite element' with AMG and 'Density ratio = 1' "
-               "(doc/adaptive.md).";
+               "(doc/adaptive.md). With 'Flow regime = Stokes' it solves "
+               "the steady Stokes equations with Q1-Q1 and the local "
+               "pressure projection (AdaptiveStokesSolver), any walls.";
       }
 
       void
@@ -59,6 +61,17 @@ namespace Capsule
       void
       check(const FluidParameters &p) const override
       {
+        if (p.stokes())
+          {
+            const std::array<bool, 3> periodic = p.periodic();
+            if (periodic[0] && periodic[1] && periodic[2])
+              throw InputError(ParameterReader::entry_error(
+                "Fluid",
+                "Flow regime",
+                "is 'Stokes', which needs a wall to fix the velocity "
+                "('Periodic directions' leaves none)."));
+            return; // the projection's solvers are not used
+          }
         const char *lattice = ": the other choices work on the uniform "
                               "lattice, which an adaptive mesh with hanging "
                               "nodes is not.";
@@ -83,6 +96,12 @@ namespace Capsule
                  "incremental",
                  ": the adaptive step carries the pressure gradient in its "
                  "predictor.");
+      }
+
+      bool
+      solves_stokes() const override
+      {
+        return true;
       }
 
       bool

@@ -122,6 +122,14 @@ namespace Capsule
 
 
 
+  std::string
+  AdaptiveFluidSolver::stokes_iterations(bool) const
+  {
+    return "GMRES";
+  }
+
+
+
   MPI_Comm
   AdaptiveFluidSolver::get_communicator() const
   {

@@ -1,4 +1,5 @@
 #include <capsule/fluid/adaptive/adaptive_stepper.h>
+#include <capsule/fluid/adaptive/adaptive_stokes_solver.h>
 #include <capsule/fluid/finite_element_pressure.h>
 #include <capsule/fluid/finite_element_viscous_step.h>
 
@@ -95,13 +96,6 @@ namespace Capsule
 
     pressure_operators =
       std::make_unique<FiniteElementPressure>(dofs, grid.constraints(), comm);
-    viscous =
-      std::make_unique<FiniteElementViscousStep>(dofs,
-                                                 grid.constraints(),
-                                                 walls,
-                                                 comm,
-                                                 parameters.viscous_number() >
-                                                   multigrid_viscous_number);
     if (!carried)
       {
         viscosity.reinit(owned, comm);
@@ -109,9 +103,20 @@ namespace Capsule
       }
     ghosted_viscosity.reinit(owned, relevant, comm);
     ghosted_viscosity = viscosity;
-    Vector rho(owned, comm);
-    rho = density;
-    viscous->assemble(parameters.time_step, rho, viscosity);
+    stokes.reset();
+    viscous.reset();
+    if (!parameters.stokes())
+      {
+        viscous = std::make_unique<FiniteElementViscousStep>(
+          dofs,
+          grid.constraints(),
+          walls,
+          comm,
+          parameters.viscous_number() > multigrid_viscous_number);
+        Vector rho(owned, comm);
+        rho = density;
+        viscous->assemble(parameters.time_step, rho, viscosity);
+      }
 
     // The wall DoFs (locally relevant), which keep the imposed flow's
     // values it starts with.
@@ -141,6 +146,18 @@ namespace Capsule
                 wall_dofs.add_index(cell->face(f)->vertex_dof_index(v, 0));
         }
     wall_dofs.compress();
+    if (parameters.stokes())
+      {
+        stokes = std::make_unique<AdaptiveStokesSolver>(
+          dofs,
+          grid.constraints(),
+          wall_dofs,
+          [this](const Point<3> &x) {
+            return this->parameters.imposed_velocity({{x[0], x[1], x[2]}});
+          },
+          comm);
+        stokes->assemble(viscosity);
+      }
 
     // The walls and the grid's constraints, which the predictor's
     // assembly condenses.
@@ -349,7 +366,7 @@ namespace Capsule
       state.push_back(field);
     state.push_back(&phi);
     for (unsigned int c = 0; c < 3; ++c)
-      state.push_back(&viscous->warm_start(c));
+      state.push_back(viscous ? &viscous->warm_start(c) : &phi);
     AssertDimension(state.size(), n_saved);
     std::array<AdaptiveGrid::Vector, n_saved> carried;
     std::vector<const AdaptiveGrid::Vector *> fields;
@@ -379,11 +396,12 @@ namespace Capsule
     setup(true);
     from_carried(grid, carried[state.size()], phi);
     Vector change;
-    for (unsigned int c = 0; c < 3; ++c)
-      {
-        from_carried(grid, carried[state.size() + 1 + c], change);
-        viscous->set_warm_start(c, change);
-      }
+    if (viscous)
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          from_carried(grid, carried[state.size() + 1 + c], change);
+          viscous->set_warm_start(c, change);
+        }
     current_time = time;
   }
 
@@ -412,6 +430,17 @@ namespace Capsule
       if (timer != nullptr)
         scope.emplace(*timer, name);
     };
+    if (stokes)
+      {
+        section("Stokes solve");
+        const SolveReport report =
+          stokes->solve(force, velocity, pressure, parameters.stokes_tolerance);
+        for (unsigned int k = 0; k < stokes_projection_passes; ++k)
+          pressure_operators->project(
+            1., 1., wall_dofs, velocity, phi, parameters.pressure_tolerance);
+        current_time += parameters.time_step;
+        return report;
+      }
     section("predictor");
     predictor();
     section("viscous solve");
@@ -472,7 +501,10 @@ namespace Capsule
   {
     viscosity         = mu;
     ghosted_viscosity = viscosity;
-    viscous->update_viscosity(viscosity);
+    if (stokes)
+      stokes->assemble(viscosity);
+    else
+      viscous->update_viscosity(viscosity);
   }
 
 

@@ -28,12 +28,22 @@ namespace Capsule
                "increment'; its cell-centred Poisson equation is solved by "
                "'Pressure solver = finite difference FFT' (FFT and cosine "
                "transforms, direct) or 'finite difference' (CG with ML AMG). "
-               "The only arrangement with 'Flow regime = Stokes'.";
+               "With 'Flow regime = Stokes' it solves the MAC Stokes "
+               "equations directly per x-z mode (x and z periodic).";
       }
 
       void
       check(const FluidParameters &p) const override
       {
+        const std::array<bool, 3> periodic = p.periodic();
+        if (p.stokes() && (!periodic[0] || periodic[1] || !periodic[2]))
+          throw InputError(ParameterReader::entry_error(
+            "Fluid",
+            "Flow regime",
+            "is 'Stokes', whose direct solve on the staggered grid needs x "
+            "and z periodic and walls in y ('Imposed flow = simple shear' "
+            "or 'channel', 'Periodic directions = auto' or 'x, z'); "
+            "'Grid arrangement = adaptive' takes any walls."));
         const char *collocated = " (the other choices are the collocated "
                                  "grid's, kept for comparison there).";
         if (p.viscous_solver != ViscousSolver::adi)

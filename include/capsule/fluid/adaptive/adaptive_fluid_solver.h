@@ -58,6 +58,10 @@ namespace Capsule
     std::string
     mesh_summary() const override;
 
+    /** "GMRES": AdaptiveStokesSolver iterates with any viscosity. */
+    std::string
+    stokes_iterations(bool viscosity_contrast) const override;
+
     MPI_Comm
     get_communicator() const override;
 

@@ -19,6 +19,7 @@
 
 namespace Capsule
 {
+  class AdaptiveStokesSolver;
   class FiniteElementPressure;
   class FiniteElementViscousStep;
 
@@ -42,6 +43,12 @@ namespace Capsule
    * viscous one again by set_viscosity(), not per step. mu is a DoF field
    * (mu(I) of a capsule with lambda != 1), carried through re-meshes with
    * u and p; rho is uniform.
+   *
+   * With 'Flow regime = Stokes' a step is instead the steady Stokes solve
+   * of AdaptiveStokesSolver for the force, warm started from the last
+   * step's u and p, then stokes_projection_passes passes of step 3's
+   * projection on u alone; the solve's matrices are built by setup() and
+   * set_viscosity().
    */
   class AdaptiveStepper
   {
@@ -148,8 +155,21 @@ namespace Capsule
      * (doc/adaptive.md). */
     static constexpr double multigrid_viscous_number = 10.;
 
+    /** Passes of the projection (FiniteElementPressure::project()) after
+     * each Stokes solve. The stabilization leaves a weak divergence
+     * B u = C p where the membrane's pressure jump is, a mass source that
+     * the projection step (whose defect is of the pressure's increment)
+     * does not have: in the adaptive quick start at 'Flow regime =
+     * Stokes', gamma_dot dt = 1e-2, V/V0 - 1 at gamma_dot t = 2 was
+     * -1.2e-2 with no pass, -1.3e-3, -6.4e-4 and -4.8e-4 with 1, 2 and 3
+     * (the projection step at Re 0.1: -5.3e-4), D_xy 0.3926-0.3930 with
+     * any; a pass is one Poisson CG, 5% of the Stokes solve
+     * (doc/adaptive.md). */
+    static constexpr unsigned int stokes_projection_passes = 3;
+
     /** The fields save() writes: carried_fields(), phi, the three warm
-     * starts of the viscous solve. */
+     * starts of the viscous solve (phi again in the Stokes regime, whose
+     * warm start is u and p). */
     static constexpr unsigned int n_saved = 9;
 
     /** The state a re-mesh carries to the new mesh: u, v, w, p and mu
@@ -181,8 +201,11 @@ namespace Capsule
     const double          density;
     double                current_time = 0;
 
-    std::unique_ptr<FiniteElementPressure>    pressure_operators;
+    std::unique_ptr<FiniteElementPressure> pressure_operators;
+    /** The projection's viscous step, or with 'Flow regime = Stokes' the
+     * Stokes solve (the other one null). */
     std::unique_ptr<FiniteElementViscousStep> viscous;
+    std::unique_ptr<AdaptiveStokesSolver>     stokes;
     /** The DoFs on the walls (velocity fixed). */
     dealii::IndexSet      wall_dofs;
     std::array<Vector, 3> ghosted_velocity, rhs;
@@ -192,8 +215,8 @@ namespace Capsule
     /** The grid's constraints with the wall DoFs fixed. */
     dealii::AffineConstraints<double> predictor_constraints;
     /** distribute() of the grid's constraints. */
-    ConstraintDistributor distributor;
-    std::unique_ptr<Scratch>          scratch;
+    ConstraintDistributor    distributor;
+    std::unique_ptr<Scratch> scratch;
   };
 } // namespace Capsule
 
