@@ -138,15 +138,50 @@ namespace
     unsigned int iterations;
   };
 
+  double
+  g(const double y)
+  {
+    return (1 - y * y) * (1 - y * y);
+  }
+
+  double
+  dg(const double y)
+  {
+    return -4 * y * (1 - y * y);
+  }
+
+  /** The body force of that flow at the DoFs of @p fluid's next step. */
+  void
+  set_body_force(const AdaptiveGrid &grid, AdaptiveStepper &fluid)
+  {
+    const auto d2g   = [](double y) { return -4 + 12 * y * y; };
+    const auto d3g   = [](double y) { return 24 * y; };
+    auto      &force = fluid.reset_force({{0., 0., 0.}});
+    for_owned_dofs(grid, [&](const auto dof, const dealii::Point<3> &x) {
+      const double s = std::sin(x[0]), c = std::cos(x[0]), y = x[1];
+      force[0][dof] = -s * (d3g(y) - dg(y)) - y * s;
+      force[1][dof] = c * (d2g(y) - g(y)) + c;
+      force[2][dof] = 0.;
+    });
+    for (auto &f : force)
+      f.compress(dealii::VectorOperation::insert);
+  }
+
+  /** The parameters of that flow: walls at rest ('channel' without its
+   * drive), mu = 1. */
+  FluidParameters
+  body_force_parameters()
+  {
+    FluidParameters q = stokes_parameters({{2 * M_PI, 2., 0.5 * M_PI}});
+    q.imposed_flow    = ImposedFlow::channel;
+    return q;
+  }
+
   Errors
   body_force_errors(const unsigned int n, const unsigned int level)
   {
-    const FluidParameters p = [] {
-      FluidParameters q = stokes_parameters({{2 * M_PI, 2., 0.5 * M_PI}});
-      q.shear_rate      = 0.; // walls at rest
-      return q;
-    }();
-    AdaptiveGrid grid(
+    const FluidParameters p = body_force_parameters();
+    AdaptiveGrid          grid(
       MPI_COMM_WORLD, p.extent, {{3 * n, n, 2}}, p.periodic(), level, 2, 2);
     if (level > 0)
       {
@@ -158,19 +193,7 @@ namespace
         grid.adapt(ring);
       }
     AdaptiveStepper fluid(grid, p);
-    const auto      g     = [](double y) { return (1 - y * y) * (1 - y * y); };
-    const auto      dg    = [](double y) { return -4 * y * (1 - y * y); };
-    const auto      d2g   = [](double y) { return -4 + 12 * y * y; };
-    const auto      d3g   = [](double y) { return 24 * y; };
-    auto           &force = fluid.reset_force({{0., 0., 0.}});
-    for_owned_dofs(grid, [&](const auto dof, const dealii::Point<3> &x) {
-      const double s = std::sin(x[0]), c = std::cos(x[0]), y = x[1];
-      force[0][dof] = -s * (d3g(y) - dg(y)) - y * s;
-      force[1][dof] = c * (d2g(y) - g(y)) + c;
-      force[2][dof] = 0.;
-    });
-    for (auto &f : force)
-      f.compress(dealii::VectorOperation::insert);
+    set_body_force(grid, fluid);
     const SolveReport report = fluid.step();
     const auto        u      = [&](const dealii::Point<3> &x) {
       return std::sin(x[0]) * dg(x[1]);
