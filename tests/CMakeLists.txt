@@ -134,11 +134,12 @@ add_executable(checkpoint_diff checkpoint_diff.cc)
 target_link_libraries(checkpoint_diff capsuleft)
 deal_ii_setup_target(checkpoint_diff)
 function(capsule_add_resume_test _name _np _prm)
+  # An optional fourth argument: the comparison's tolerance (1e-10).
   add_test(NAME ${_name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh
             $<TARGET_FILE:capsule-ft> $<TARGET_FILE:checkpoint_diff>
             ${MPIEXEC_EXECUTABLE} ${_np} ${CMAKE_CURRENT_BINARY_DIR}/${_name}
-            ${CMAKE_CURRENT_SOURCE_DIR}/data/${_prm})
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/${_prm} ${ARGN})
   set_tests_properties(${_name} PROPERTIES
     LABELS regression PROCESSORS ${_np} TIMEOUT 300
     ENVIRONMENT "${_test_env}")
@@ -147,11 +148,10 @@ foreach(_np 1 2)
   capsule_add_resume_test(resume_after_kill_np${_np} ${_np} resume.prm)
 endforeach()
 capsule_add_resume_test(resume_after_kill_adaptive_np2 2 resume_adaptive.prm)
+# To 1e-6: its solves agree with the uninterrupted run's to the GMRES
+# tolerance, not to round-off (the data file says why).
 capsule_add_resume_test(resume_after_kill_adaptive_stokes_np2 2
-                        resume_adaptive_stokes.prm)
-# Its GMRES at 1e-9 (the data file says why): 150-300 s here.
-set_tests_properties(resume_after_kill_adaptive_stokes_np2 PROPERTIES
-  TIMEOUT 600)
+                        resume_adaptive_stokes.prm 1e-6)
 
 # The malformed-input corpus (issue 12): exit 2, a message naming the
 # problem, no time step, no output folder left behind.

@@ -3,18 +3,20 @@
 # with --resume reproduces the uninterrupted run; so does a run stopped by
 # SIGTERM, which must exit with code 3 after writing a checkpoint. The final checkpoints
 # (fluid fields, node positions, Adams-Bashforth history, tank-treading
-# tracker, every sample of D_xy and theta) agree to 1e-10 relative,
+# tracker, every sample of D_xy and theta) agree to 1e-10 relative (or
+# TOLERANCE),
 # capsule.csv has the same rows, and every output file is complete.
 # On the adaptive mesh (data/resume_adaptive.prm) the mesh and fluid fields
 # are p4est's files beside the checkpoint: the membrane state and every
 # sample that depend on them are compared, and only the last checkpoint's
 # mesh files may remain.
 # Usage: run_resume_test.sh CAPSULE_FT CHECKPOINT_DIFF MPIEXEC NP WORK_DIR
-#        [PRM_TEMPLATE, default data/resume.prm]
+#        [PRM_TEMPLATE, default data/resume.prm] [TOLERANCE, default 1e-10]
 set -euo pipefail
 exe=$1 compare=$2 mpiexec=$3 np=$4 work=$5
 here=$(cd "$(dirname "$0")" && pwd)
 template=${6:-$here/data/resume.prm}
+tolerance=${7:-1e-10}
 rm -rf "$work" && mkdir -p "$work"
 run() {
   if [ "$np" -gt 1 ]; then
@@ -50,7 +52,7 @@ fi
 run --resume "$work/killed.prm" > "$work/resumed.log"
 grep -m1 "^Resuming" "$work/resumed.log"
 
-"$compare" "$work/reference/checkpoint.h5" "$work/killed/checkpoint.h5" 1e-10
+"$compare" "$work/reference/checkpoint.h5" "$work/killed/checkpoint.h5" "$tolerance"
 
 # SIGTERM to every rank, as a batch scheduler sends it (mpirun, when it is
 # signalled itself, forwards the signal about a second later and reports
@@ -77,7 +79,7 @@ grep -q "^Stopped by SIGTERM after step" "$work/terminated.log"
 grep -q "Continue with: capsule-ft --resume" "$work/terminated.log"
 run --resume "$work/terminated.prm" > "$work/terminated_resumed.log"
 "$compare" "$work/reference/checkpoint.h5" "$work/terminated/checkpoint.h5" \
-  1e-10 | tail -1
+  "$tolerance" | tail -1
 
 # The same files, no leftovers of an interrupted write (of the adaptive
 # mesh's checkpoint files only the last one's), complete XML, and

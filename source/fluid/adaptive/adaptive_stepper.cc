@@ -146,18 +146,6 @@ namespace Capsule
                 wall_dofs.add_index(cell->face(f)->vertex_dof_index(v, 0));
         }
     wall_dofs.compress();
-    if (parameters.stokes())
-      {
-        stokes = std::make_unique<AdaptiveStokesSolver>(
-          dofs,
-          grid.constraints(),
-          wall_dofs,
-          [this](const Point<3> &x) {
-            return this->parameters.imposed_velocity({{x[0], x[1], x[2]}});
-          },
-          comm);
-        stokes->assemble(viscosity);
-      }
 
     // The walls and the grid's constraints, which the predictor's
     // assembly condenses.
@@ -168,6 +156,19 @@ namespace Capsule
     predictor_constraints.merge(grid.constraints(),
                                 AffineConstraints<double>::left_object_wins);
     predictor_constraints.close();
+    if (parameters.stokes())
+      {
+        stokes = std::make_unique<AdaptiveStokesSolver>(
+          dofs,
+          grid.constraints(),
+          predictor_constraints,
+          wall_dofs,
+          [this](const Point<3> &x) {
+            return this->parameters.imposed_velocity({{x[0], x[1], x[2]}});
+          },
+          comm);
+        stokes->assemble(viscosity);
+      }
     for (unsigned int c = 0; c < 3; ++c)
       {
         if (!carried)

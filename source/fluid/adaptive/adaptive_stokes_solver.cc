@@ -45,12 +45,13 @@ namespace Capsule
   AdaptiveStokesSolver::AdaptiveStokesSolver(
     const DoFHandler<3, 3>          &dofs,
     const AffineConstraints<double> &constraints,
+    const AffineConstraints<double> &velocity_constraints,
     const IndexSet                  &wall_dofs,
     VelocityFunction                 imposed,
     const MPI_Comm                   comm)
     : dofs(dofs)
     , constraints(constraints)
-    , wall_dofs(wall_dofs)
+    , velocity_constraints(velocity_constraints)
     , imposed(std::move(imposed))
     , comm(comm)
   {
@@ -61,12 +62,6 @@ namespace Capsule
     const IndexSet &owned = dofs.locally_owned_dofs();
     IndexSet        relevant;
     DoFTools::extract_locally_relevant_dofs(dofs, relevant);
-    velocity_constraints.reinit(relevant);
-    for (const auto dof : wall_dofs)
-      velocity_constraints.add_line(dof);
-    velocity_constraints.merge(constraints,
-                               AffineConstraints<double>::left_object_wins);
-    velocity_constraints.close();
 
     // One layout for all: the walls only remove couplings.
     DynamicSparsityPattern pattern(relevant);

@@ -212,7 +212,8 @@ namespace Capsule
     Vector                phi, acceleration, divergence_rhs;
     /** mu at the DoFs, and with ghosts for the predictor. */
     Vector viscosity, ghosted_viscosity;
-    /** The grid's constraints with the wall DoFs fixed. */
+    /** The grid's constraints with the wall DoFs fixed (also those of the
+     * Stokes solve's velocity). */
     dealii::AffineConstraints<double> predictor_constraints;
     /** distribute() of the grid's constraints. */
     ConstraintDistributor    distributor;

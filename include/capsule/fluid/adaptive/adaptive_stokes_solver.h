@@ -53,14 +53,18 @@ namespace Capsule
       std::function<std::array<double, 3>(const dealii::Point<3> &)>;
 
     /** @p constraints: hanging nodes and periodicity (closed);
-     * @p wall_dofs: the locally relevant DoFs where u = @p imposed (at least
-     * one, else the velocity's translations are free: throws
-     * std::invalid_argument). The references must outlive this. */
-    AdaptiveStokesSolver(const dealii::DoFHandler<3, 3>          &dofs,
-                         const dealii::AffineConstraints<double> &constraints,
-                         const dealii::IndexSet                  &wall_dofs,
-                         VelocityFunction                         imposed,
-                         MPI_Comm                                 comm);
+     * @p velocity_constraints: those plus homogeneous lines on @p wall_dofs,
+     * the locally relevant DoFs where u = @p imposed (the projection step's
+     * predictor constraints; at least one wall DoF, else the velocity's
+     * translations are free: throws std::invalid_argument). The references
+     * must outlive this. */
+    AdaptiveStokesSolver(
+      const dealii::DoFHandler<3, 3>          &dofs,
+      const dealii::AffineConstraints<double> &constraints,
+      const dealii::AffineConstraints<double> &velocity_constraints,
+      const dealii::IndexSet                  &wall_dofs,
+      VelocityFunction                         imposed,
+      MPI_Comm                                 comm);
 
     ~AdaptiveStokesSolver();
 
@@ -97,11 +101,10 @@ namespace Capsule
 
     const dealii::DoFHandler<3, 3>          &dofs;
     const dealii::AffineConstraints<double> &constraints;
-    const dealii::IndexSet                  &wall_dofs;
+    /** constraints plus homogeneous lines on the walls: those of w. */
+    const dealii::AffineConstraints<double> &velocity_constraints;
     const VelocityFunction                   imposed;
     const MPI_Comm                           comm;
-    /** constraints plus homogeneous lines on the walls: those of w. */
-    dealii::AffineConstraints<double> velocity_constraints;
 
     /** A_cd for c <= d (A_dc = A_cd^T), B_d, C. */
     std::array<std::array<dealii::TrilinosWrappers::SparseMatrix, 3>, 3> a;
