@@ -1,9 +1,9 @@
 // 'Flow regime = Stokes' on the adaptive mesh (AdaptiveStokesSolver through
 // AdaptiveStepper): Couette flow exact to round-off on a banded mesh and
-// across re-meshes, a Stokes flow with a body force and a pressure at the
-// pair's orders (velocity 2, pressure at least 1, the weak divergence the
-// stabilization leaves 1) on uniform meshes and
-// better than the coarse mesh on a banded one, and two-layer Couette flow
+// across re-meshes, planar extension (walls in x and y) too, a Stokes flow with
+// a body force and a pressure at the pair's orders (velocity 2, pressure at
+// least 1, the weak divergence the stabilization leaves 1) on uniform meshes
+// and better than the coarse mesh on a banded one, and two-layer Couette flow
 // with a viscosity ratio of 5 converging to the exact piecewise-linear
 // profile. Serial and mpirun -np 2.
 #include <capsule/fluid/adaptive/adaptive_stepper.h>
@@ -118,6 +118,28 @@ TEST(AdaptiveStokes, CouetteIsExactToRoundOffOnABandedMeshAndAcrossReMeshes)
       remeshes += fluid.refine(x) ? 1 : 0;
     }
   EXPECT_GE(remeshes, 5u);
+}
+
+TEST(AdaptiveStokes, PlanarExtensionWithoutForceIsTheImposedFlow)
+{
+  // Walls on the x and y faces, which the staggered grid's direct solve
+  // cannot take; the right-hand side is only the round-off of -A u_inf.
+  FluidParameters p = stokes_parameters({{10., 10., 5.}});
+  p.imposed_flow    = ImposedFlow::planar_extension;
+  AdaptiveGrid grid(
+    MPI_COMM_WORLD, p.extent, {{4, 4, 2}}, p.periodic(), 2, 2, 2);
+  grid.adapt(
+    CapsuleTest::sphere_points(300, 1.2, Eigen::Vector3d(0.3, 0.2, 0.)));
+  AdaptiveStepper fluid(grid, p);
+  fluid.reset_force({{0., 0., 0.}});
+  fluid.step();
+  const auto u    = [](const dealii::Point<3> &x) { return x[0]; };
+  const auto v    = [](const dealii::Point<3> &x) { return -x[1]; };
+  const auto zero = [](const dealii::Point<3> &) { return 0.; };
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[0], u), 1e-9);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[1], v), 1e-9);
+  EXPECT_LT(max_error(grid, fluid.velocity_field()[2], zero), 1e-9);
+  EXPECT_LT(max_error(grid, fluid.pressure_field(), zero), 1e-9);
 }
 
 namespace

@@ -11,6 +11,8 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/sparsity_tools.h>
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace Capsule
@@ -120,9 +122,10 @@ namespace Capsule
         for (unsigned int j = i; j < 3; ++j)
           a[i][j] = 0;
       }
-    c             = 0;
-    lifting_rhs   = 0;
-    pressure_mass = 0;
+    c                    = 0;
+    lifting_rhs          = 0;
+    double lifting_terms = 0;
+    pressure_mass        = 0;
     Vector schur(dofs.locally_owned_dofs(), comm);
 
     const QGauss<3>    quadrature(2);
@@ -211,13 +214,20 @@ namespace Capsule
           for (auto &v : cell_rhs)
             v = 0;
           for (unsigned int i = 0; i < n; ++i)
-            for (unsigned int j = 0; j < n; ++j)
-              for (unsigned int d = 0; d < 3; ++d)
-                {
-                  for (unsigned int cc = 0; cc < 3; ++cc)
-                    cell_rhs[cc](i) -= cell_a[cc][d](i, j) * u_inf[d][j];
-                  cell_rhs[3](i) -= cell_b[d](i, j) * u_inf[d][j];
-                }
+            for (unsigned int cc = 0; cc < 4; ++cc)
+              {
+                double terms = 0;
+                for (unsigned int j = 0; j < n; ++j)
+                  for (unsigned int d = 0; d < 3; ++d)
+                    {
+                      const double t =
+                        (cc < 3 ? cell_a[cc][d](i, j) : cell_b[d](i, j)) *
+                        u_inf[d][j];
+                      cell_rhs[cc](i) -= t;
+                      terms += std::abs(t);
+                    }
+                lifting_terms += terms * terms;
+              }
 
           cell->get_dof_indices(indices);
           for (unsigned int i = 0; i < 3; ++i)
@@ -254,6 +264,7 @@ namespace Capsule
       }
     c.compress(VectorOperation::add);
     lifting_rhs.compress(VectorOperation::add);
+    lifting_scale = std::sqrt(Utilities::MPI::sum(lifting_terms, comm));
     schur.compress(VectorOperation::add);
     pressure_mass.compress(VectorOperation::add);
     box_volume  = pressure_mass.l1_norm();
@@ -346,9 +357,14 @@ namespace Capsule
       }
     solution.compress(VectorOperation::insert);
 
-    SolverControl control(1000, tolerance * rhs.l2_norm());
+    // Relative to the right-hand side, unless that is the round-off of an
+    // imposed flow that solves the equations (-A u_inf cancels to 1e-16 of
+    // its terms for a linear flow and a uniform viscosity).
+    const double threshold =
+      std::max(tolerance * rhs.l2_norm(), 1e-12 * lifting_scale);
+    SolverControl control(1000, threshold);
     SolveReport   report;
-    if (rhs.l2_norm() > 0)
+    if (threshold > 0)
       {
         SolverGMRES<BlockVector> gmres(
           control, SolverGMRES<BlockVector>::AdditionalData(100, true));
@@ -365,11 +381,12 @@ namespace Capsule
           }
         catch (const SolverControl::NoConvergence &e)
           {
-            throw std::runtime_error(
-              "the adaptive Stokes GMRES did not converge in 1000 iterations "
-              "(residual " +
-              std::to_string(e.last_residual) + " against " +
-              std::to_string(control.tolerance()) + ")");
+            std::ostringstream message;
+            message << "the adaptive Stokes GMRES did not converge in 1000 "
+                       "iterations (residual "
+                    << e.last_residual << " against " << control.tolerance()
+                    << ")";
+            throw std::runtime_error(message.str());
           }
         report.iterations = control.last_step();
         report.residual   = control.last_value();

@@ -77,10 +77,11 @@ namespace Capsule
     /**
      * Solves for the force density @p force (per volume, at the DoFs, as
      * the projection step takes it) to GMRES residual @p tolerance relative
-     * to the right-hand side; @p velocity and @p pressure (owned DoFs) are
-     * the warm start on entry and the solution on exit, constrained
-     * entries distributed, the pressure's mean over the box zero. Throws
-     * std::runtime_error if GMRES does not converge in 1000 iterations.
+     * to the right-hand side (or 1e-12 of the imposed flow's terms, where
+     * the right-hand side is only their round-off); @p velocity and @p pressure
+     * (owned DoFs) are the warm start on entry and the solution on exit,
+     * constrained entries distributed, the pressure's mean over the box zero.
+     * Throws std::runtime_error if GMRES does not converge in 1000 iterations.
      */
     SolveReport
     solve(const std::array<Vector, 3> &force,
@@ -121,6 +122,9 @@ namespace Capsule
     ConstraintDistributor velocity_distributor, distributor;
     /** u_inf at the owned DoFs, and -A u_inf, -B u_inf condensed. */
     BlockVector lifting, lifting_rhs;
+    /** The norm of -A u_inf, -B u_inf's terms before they cancel: the
+     * scale of its round-off. */
+    double lifting_scale = 0;
     /** The system's solution (the warm start) and right-hand side. */
     mutable BlockVector solution, rhs, work;
   };
