@@ -162,9 +162,9 @@ namespace Capsule
      * does not have: in the adaptive quick start at 'Flow regime =
      * Stokes', gamma_dot dt = 1e-2, V/V0 - 1 at gamma_dot t = 2 was
      * -1.2e-2 with no pass, -1.3e-3, -6.4e-4 and -4.8e-4 with 1, 2 and 3
-     * (the projection step at Re 0.1: -5.3e-4), D_xy 0.3926-0.3930 with
-     * any; a pass is one Poisson CG, 5% of the Stokes solve
-     * (doc/adaptive.md). */
+     * (the projection step at Re 0.1: -5.3e-4), D_xy 0.3971 with none and
+     * 0.3923-0.3930 with 1-3; a pass is one Poisson CG, 5% of the Stokes
+     * solve (doc/adaptive.md). */
     static constexpr unsigned int stokes_projection_passes = 3;
 
     /** The fields save() writes: carried_fields(), phi, the three warm
