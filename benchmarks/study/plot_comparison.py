@@ -113,8 +113,9 @@ def main(store, fig6, fig7):
         ax_t.set_xlabel("ε")
         ax_t.set_ylabel("steady θ/π")
         ax_t.axhline(0.25, color="grey", lw=0.6, ls=":")
-    axes[0][0].set_title("Fig. 6a: NH, viscosity ratio (dotted: first order)",
-                         fontsize=9)
+    axes[0][0].set_title("Fig. 6a: NH, viscosity ratio (dotted: first order;"
+                         " λ ≠ 1 over t ∈ [4.8, 6], λ = 5 not steady)",
+                         fontsize=8)
     axes[0][1].set_title("Fig. 6b", fontsize=9)
     axes[1][0].set_title("Fig. 6c: Skalak against NH, λ = 1", fontsize=9)
     axes[1][1].set_title("Fig. 6d", fontsize=9)
