@@ -85,10 +85,12 @@ run --resume "$work/terminated.prm" > "$work/terminated_resumed.log"
 # mesh's checkpoint files only the last one's), complete XML, and
 # capsule.csv with the reference's rows (written with 10 digits).
 diff <(cd "$work/reference" && ls) <(cd "$work/killed" && ls)
-python3 - "$work/reference" "$work/killed" <<'PY'
+python3 - "$work/reference" "$work/killed" "$tolerance" <<'PY'
 import csv, glob, os, sys
 import xml.etree.ElementTree as ET
 reference, killed = sys.argv[1:3]
+# capsule.csv has 10 digits: 1e-9 at least.
+tolerance = max(1e-9, float(sys.argv[3]))
 for path in glob.glob(os.path.join(killed, "*.pvd")) + \
         glob.glob(os.path.join(killed, "*.vtu")) + \
         glob.glob(os.path.join(killed, "*.xdmf")):
@@ -105,7 +107,7 @@ for a, b in zip(rows[0][1:], rows[1][1:]):
     for x, y in zip(a, b):
         worst = max(worst, abs(float(x) - float(y)) / max(1, abs(float(x))))
 print(f"capsule.csv: {len(rows[0]) - 1} rows, largest relative difference {worst:.3g}")
-assert worst < 1e-9
+assert worst < tolerance
 PY
 
 # --overwrite replaces the earlier run's results: after a shorter run no
