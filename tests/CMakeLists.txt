@@ -35,6 +35,7 @@ endfunction()
 
 capsule_add_test(constitutive_law_test unit)
 capsule_add_test(elastic_force_test unit)
+capsule_add_test(bending_force_test unit)
 capsule_add_test(shape_diagnostics_test unit)
 capsule_add_test(shell_mesh_test unit)
 capsule_add_test(tridiagonal_factors_test unit)

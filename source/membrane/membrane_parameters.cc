@@ -84,6 +84,31 @@ namespace Capsule
       "tracking codes that weigh dW/dx by the current element area, e.g. "
       "Huet & Wachs 2023; a membrane stiffer by that ratio, for comparisons "
       "with them only; doc/validation.md).");
+    prm.add_parameter(
+      "Bending modulus",
+      bending_modulus,
+      "Reduced Helfrich bending modulus E_b = kappa / (G_s R^2) (kappa / "
+      "(sigma R^2) for the drop law), >= 0: the energy (kappa/2) oint (2H - "
+      "c_0)^2 dA is added to the in-plane law's. 0 (the default) is no "
+      "bending. Bending is stiff: the time step it allows falls as the cube "
+      "of the edge length (doc/bending.md).",
+      Double(0));
+    prm.add_parameter("Spontaneous curvature",
+                      spontaneous_curvature,
+                      "Spontaneous curvature c_0 R of the bending energy, in "
+                      "units of 1/R, with H > 0 on a sphere (2H R = 2 there): "
+                      "0 is a flat preferred shape, 2 makes the sphere of "
+                      "radius R free of bending energy.",
+                      Double());
+    prm.add_parameter(
+      "Bending model",
+      bending_model,
+      "Discretization of the bending energy: cotangent (the default: the "
+      "cotangent Laplacian with mixed Voronoi areas, Meyer et al. 2003) or "
+      "juelicher (edge lengths times dihedral angles, Juelicher 1996). Both "
+      "give the exact gradient of their discrete energy; the cotangent "
+      "scheme's force is the more accurate on a sphere and a spheroid "
+      "(doc/membrane.md).");
     prm.leave_subsection();
   }
 

@@ -12,6 +12,7 @@ namespace Capsule
     , mesh(mesh)
     , constitutive_law(ConstitutiveLaw::create(parameters.membrane))
     , elastic(mesh, *constitutive_law, parameters.membrane.force_area)
+    , bending(BendingForce::create(parameters.membrane, mesh))
     , material(parameters.fluid.viscosity,
                parameters.fluid.density(),
                parameters.front_tracking.viscosity_ratio,
@@ -32,6 +33,8 @@ namespace Capsule
   FrontTrackingCoupling::compute_force()
   {
     elastic.compute(mesh.current_positions, forces);
+    if (bending)
+      bending->add_force(mesh.current_positions, forces);
     if (!forces.allFinite())
       throw std::runtime_error(
         "the membrane force is not finite (NaN or Inf): the membrane "
@@ -115,6 +118,14 @@ namespace Capsule
   FrontTrackingCoupling::law() const
   {
     return *constitutive_law;
+  }
+
+
+
+  const BendingForce *
+  FrontTrackingCoupling::bending_force() const
+  {
+    return bending.get();
   }
 
 

@@ -79,6 +79,61 @@ namespace Capsule
   namespace
   {
     /**
+     * Refuses a time step above the explicit stability limit of the bending
+     * force, dt < C mu h_e Delta^2 / kappa (h_e the mean membrane edge,
+     * Delta the finest fluid spacing, mu the mean of the two viscosities),
+     * with C measured in Stokes flow, the most restrictive regime measured
+     * (doc/bending.md): 2.3 for Adams-Bashforth 2 nodes, 4.6 for forward Euler,
+     * with the B-spline kernels and the others not measured; 2.5 times that
+     * with the cosine kernel.
+     */
+    void
+    check_bending_time_step(const RunParameters &p, const ShellMesh &mesh)
+    {
+      const MembraneParameters &m = p.membrane;
+      if (m.bending_modulus == 0.)
+        return;
+      const auto  &x     = mesh.current_positions;
+      double       edges = 0;
+      unsigned int n     = 0;
+      for (const auto &t : mesh.triangles())
+        for (unsigned int c = 0; c < 3; ++c, ++n)
+          edges += (x.col(t[c]) - x.col(t[(c + 1) % 3])).norm();
+      const auto   h     = p.fluid.spacing();
+      const double delta = std::min({h[0], h[1], h[2]});
+      const double kappa =
+        m.bending_modulus * m.modulus() * m.radius * m.radius;
+      const double mu =
+        0.5 * p.fluid.viscosity * (1. + p.front_tracking.viscosity_ratio);
+      double c =
+        p.front_tracking.node_advection == NodeAdvectionScheme::forward_euler ?
+          4.6 :
+          2.3;
+      if (p.front_tracking.kernel == KernelType::cosine)
+        c *= 2.5;
+      const double limit = c * mu * (edges / n) * delta * delta / kappa;
+      if (p.fluid.time_step > limit)
+        {
+          std::ostringstream message;
+          message << "is " << p.fluid.time_step
+                  << ", above the stability limit of the membrane's bending "
+                     "force, "
+                  << limit << " = " << c
+                  << " mu h_e Delta^2 / kappa (kappa = " << kappa
+                  << " from 'Bending modulus', mean membrane edge h_e = "
+                  << edges / n << ", finest fluid spacing Delta = " << delta
+                  << "; the constant " << c
+                  << " is the measured limit of this node advection and "
+                     "kernel, doc/bending.md). Reduce 'Time step' below it, "
+                     "or coarsen the membrane or the grid.";
+          throw InputError(
+            ParameterReader::entry_error("Fluid", "Time step", message.str()));
+        }
+    }
+
+
+
+    /**
      * The membrane of @p p, refused with an InputError if the kernel
      * support of a node reaches a wall or the capsule with its support
      * spans a whole period (it would overlap its own image). Checked
@@ -121,6 +176,7 @@ namespace Capsule
               ", not less than the period " + std::to_string(f.extent[d]) +
               ": it would overlap its periodic image." + advice);
         }
+      check_bending_time_step(p, mesh);
       return mesh;
     }
 
@@ -150,12 +206,12 @@ namespace Capsule
     MPI_Comm             communicator)
     : parameters(parameters)
     , root(dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+    , kernel(Kernel::create(parameters.front_tracking.kernel))
+    , mesh(fitting_membrane(parameters, *kernel))
     , timer(communicator,
             std::cout,
             dealii::TimerOutput::never,
             dealii::TimerOutput::wall_times)
-    , kernel(Kernel::create(parameters.front_tracking.kernel))
-    , mesh(fitting_membrane(parameters, *kernel))
     , fluid_solver(fluid_around(communicator, parameters, mesh, *kernel, timer))
     , coupling(parameters, mesh, *fluid_solver, *kernel)
     , membrane_writer(parameters.output_folder, "membrane")
@@ -431,11 +487,15 @@ namespace Capsule
               std::string())
         << "Capsule: " << mesh.n_nodes() << " nodes, law "
         << coupling.law().name() << ", capillary number "
-        << parameters.membrane.capillary_number << ", viscosity ratio "
-        << parameters.front_tracking.viscosity_ratio << ", density ratio "
-        << parameters.front_tracking.density_ratio << "; fluid "
-        << fluid_solver->mesh_summary() << " (" << f.grid_arrangement << "), "
-        << f.imposed_flow << ", ";
+        << parameters.membrane.capillary_number;
+    if (coupling.bending_force())
+      log << ", bending E_b " << parameters.membrane.bending_modulus << " ("
+          << parameters.membrane.bending_model << ", c0 R "
+          << parameters.membrane.spontaneous_curvature << ")";
+    log << ", viscosity ratio " << parameters.front_tracking.viscosity_ratio
+        << ", density ratio " << parameters.front_tracking.density_ratio
+        << "; fluid " << fluid_solver->mesh_summary() << " ("
+        << f.grid_arrangement << "), " << f.imposed_flow << ", ";
     const std::string stokes_iterations = fluid_solver->stokes_iterations(
       parameters.front_tracking.viscosity_ratio != 1.);
     // The solve whose iterations the progress line counts.

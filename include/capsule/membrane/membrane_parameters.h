@@ -45,6 +45,22 @@ namespace Capsule
     return names;
   }
 
+  /** 'Bending model': the discrete Helfrich energy (BendingForce). */
+  enum class BendingModel
+  {
+    juelicher,
+    cotangent
+  };
+
+  inline const OptionNames<BendingModel> &
+  option_names(BendingModel)
+  {
+    static const OptionNames<BendingModel> names = {
+      {BendingModel::juelicher, "juelicher"},
+      {BendingModel::cotangent, "cotangent"}};
+    return names;
+  }
+
   /**
    * Parameters of subsection "Membrane": the shell mesh and its
    * constitutive law. Units are those of the paper: lengths in units of the
@@ -87,6 +103,12 @@ namespace Capsule
     double prestretch = 1.0;
     /** Which area weighs the nodal force (ForceArea). */
     Option<ForceArea> force_area = ForceArea::reference;
+    /** E_b = kappa / (G_s R^2) (or kappa / (sigma R^2)); 0: no bending. */
+    double bending_modulus = 0.;
+    /** c_0 R, the spontaneous curvature in units of 1/R (a sphere has
+     * 2H R = 2). */
+    double               spontaneous_curvature = 0.;
+    Option<BendingModel> bending_model         = BendingModel::juelicher;
 
     /** The modulus G_s, or the surface tension sigma for the drop law. */
     double

@@ -9,6 +9,7 @@
 #include <capsule/fluid/fluid_output.h>
 #include <capsule/fluid/fluid_solver.h>
 #include <capsule/fluid/material_model.h>
+#include <capsule/membrane/bending_force.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/elastic_force.h>
 #include <capsule/membrane/node_advection.h>
@@ -44,7 +45,8 @@ namespace Capsule
                           FluidSolver         &fluid,
                           const Kernel        &kernel);
 
-    /** The elastic nodal forces of the current positions; throws
+    /** The elastic nodal forces of the current positions, with the bending
+     * forces if the membrane bends; throws
      * std::runtime_error if they are not finite. */
     void
     compute_force();
@@ -94,6 +96,10 @@ namespace Capsule
     const ConstitutiveLaw &
     law() const;
 
+    /** The bending scheme, or nullptr without bending. */
+    const BendingForce *
+    bending_force() const;
+
     /** The integrator's history as "advection.*" entries. */
     void
     save(Checkpoint &checkpoint) const override;
@@ -106,6 +112,7 @@ namespace Capsule
     const ShellMesh                 &mesh;
     std::unique_ptr<ConstitutiveLaw> constitutive_law;
     ElasticForce                     elastic;
+    std::unique_ptr<BendingForce>    bending;
     const MaterialModel              material;
     std::unique_ptr<NodeCoupling>    coupling;
     NodeAdvection                    advection;

@@ -140,16 +140,18 @@ namespace Capsule
 
     const RunParameters &parameters;
     const bool           root;
-    /** The whole step's breakdown: the coupling's sections and the
-     * fluid's. */
-    dealii::TimerOutput timer;
     /** The coupling's kernel: the fit check's and the coupling's. */
     const std::unique_ptr<Kernel> kernel;
-    ShellMesh                     mesh;
-    std::unique_ptr<FluidSolver>  fluid_solver;
-    FrontTrackingCoupling         coupling;
-    TankTreadingTracker           tank_treading;
-    MembraneWriter                membrane_writer;
+    /** Built and checked before the timer exists, so that a refused case
+     * stops without the timer's note on an exception. */
+    ShellMesh mesh;
+    /** The whole step's breakdown: the coupling's sections and the
+     * fluid's. */
+    dealii::TimerOutput          timer;
+    std::unique_ptr<FluidSolver> fluid_solver;
+    FrontTrackingCoupling        coupling;
+    TankTreadingTracker          tank_treading;
+    MembraneWriter               membrane_writer;
     /** XDMF on a lattice, PVTU on an adaptive mesh. */
     std::unique_ptr<FluidOutput>            fluid_output;
     unsigned int                            n_steps_done = 0;

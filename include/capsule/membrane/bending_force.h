@@ -1,0 +1,97 @@
+#ifndef capsule_membrane_bending_force_h
+#define capsule_membrane_bending_force_h
+
+#include <capsule/membrane/shell_mesh.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace Capsule
+{
+  struct MembraneParameters;
+
+  /**
+   * Helfrich bending, E_b = (kappa/2) sum_i A_i (2H_i - c_0)^2, the discrete
+   * form of (kappa/2) oint (2H - c_0)^2 dA, with H > 0 on a sphere and the
+   * outward normal. The schemes differ in how they define the nodal area A_i
+   * and the integrated curvature Q_i = 2 A_i (2H_i) from the positions
+   * (JuelicherBending: edge lengths times dihedral angles; CotangentBending:
+   * the cotangent Laplacian of the positions on the normal). The nodal force
+   * is -dE_b/dx, exact for each scheme: this class turns E_b into the
+   * adjoints dE/dQ_i and dE/dA_i, and each scheme's local stencils contract
+   * them with the derivatives of their own Q_i and A_i (forward automatic
+   * differentiation on each stencil, so every force is a gradient).
+   *
+   * Bending adds to any in-plane law. Nothing is allocated after
+   * construction.
+   */
+  class BendingForce
+  {
+  public:
+    /** Bending modulus @p kappa (an energy) and spontaneous curvature @p c0
+     * (1/length) on @p mesh, which must outlive this. */
+    BendingForce(const ShellMesh &mesh, double kappa, double c0);
+
+    virtual ~BendingForce() = default;
+
+    /** Adds the bending forces of @p positions to @p forces (3 x n_nodes)
+     * and returns the bending energy. */
+    double
+    add_force(const Eigen::Matrix3Xd &positions, Eigen::Matrix3Xd &forces);
+
+    /** The bending energy alone. */
+    double
+    energy(const Eigen::Matrix3Xd &positions);
+
+    /** The nodal mean curvature H_i and area A_i of the scheme. */
+    void
+    curvature(const Eigen::Matrix3Xd &positions,
+              std::vector<double>    &mean_curvature,
+              std::vector<double>    &area);
+
+    double
+    modulus() const;
+
+    double
+    spontaneous_curvature() const;
+
+    /** The scheme the parameters name, or none when the bending modulus is
+     * 0. Add a new scheme here (one file and one line). */
+    static std::unique_ptr<BendingForce>
+    create(const MembraneParameters &parameters, const ShellMesh &mesh);
+
+  protected:
+    /** An edge (i, j) of the triangle (i, j, k) and of (j, i, l): both
+     * outward oriented. */
+    struct Edge
+    {
+      unsigned int i, j, k, l;
+    };
+
+    /** Writes Q_i into integrated and A_i into area (both zeroed before). */
+    virtual void
+    accumulate(const Eigen::Matrix3Xd &positions) = 0;
+
+    /** Subtracts from @p forces the gradient of sum_i q_i Q_i + a_i A_i
+     * with the adjoints q_i = dQ[i], a_i = dA[i]. */
+    virtual void
+    add_adjoint_gradient(const Eigen::Matrix3Xd &positions,
+                         Eigen::Matrix3Xd       &forces) const = 0;
+
+    const ShellMesh    &mesh;
+    std::vector<Edge>   edges;
+    std::vector<double> integrated, area;
+    std::vector<double> dQ, dA;
+
+  private:
+    double
+    evaluate(const Eigen::Matrix3Xd &positions, bool with_adjoints);
+
+    const double kappa, c0;
+  };
+} // namespace Capsule
+
+#endif
