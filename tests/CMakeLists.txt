@@ -36,6 +36,7 @@ endfunction()
 capsule_add_test(constitutive_law_test unit)
 capsule_add_test(elastic_force_test unit)
 capsule_add_test(bending_force_test unit)
+capsule_add_test(membrane_relaxation_test unit)
 capsule_add_test(shape_diagnostics_test unit)
 capsule_add_test(shell_mesh_test unit)
 capsule_add_test(tridiagonal_factors_test unit)
@@ -102,13 +103,14 @@ foreach(_case ${_cases})
 endforeach()
 
 # The paper's cases (prm/paper) run at 96 x 96 x 48 for tens of minutes,
-# the adaptive, converged and Stokes ones (prm/adaptive, prm/converged,
-# prm/stokes) too: the tests check that each one parses, sets up and takes
-# 10 steps.
+# the adaptive, converged, Stokes and bending ones (prm/adaptive,
+# prm/converged, prm/stokes, prm/bending) too: the tests check that each one
+# parses, sets up and takes 10 steps.
 file(GLOB _paper_cases ${CMAKE_SOURCE_DIR}/prm/paper/*.prm
                        ${CMAKE_SOURCE_DIR}/prm/adaptive/*.prm
                        ${CMAKE_SOURCE_DIR}/prm/converged/*.prm
-                       ${CMAKE_SOURCE_DIR}/prm/stokes/*.prm)
+                       ${CMAKE_SOURCE_DIR}/prm/stokes/*.prm
+                       ${CMAKE_SOURCE_DIR}/prm/bending/*.prm)
 foreach(_case ${_paper_cases})
   get_filename_component(_name ${_case} NAME_WLE)
   get_filename_component(_folder ${_case} DIRECTORY)

@@ -3,6 +3,7 @@
 // on a spheroid (energy, and the force density of the shape equation).
 #include <capsule/membrane/cotangent_bending.h>
 #include <capsule/membrane/juelicher_bending.h>
+#include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 
 #include <gtest/gtest.h>
@@ -201,17 +202,9 @@ TEST(BendingForce, ForcesAreTheNegativeEnergyGradient)
         Eigen::Matrix3Xd f       = Eigen::Matrix3Xd::Zero(3, x.cols());
         const double     e       = bending->add_force(x, f);
         EXPECT_NEAR(e, bending->energy(x), 1e-12 * e);
-        Eigen::Matrix3Xd fd(3, x.cols());
-        const double     h = 1e-6;
-        for (int i = 0; i < x.cols(); ++i)
-          for (int d = 0; d < 3; ++d)
-            {
-              Eigen::Matrix3Xd y = x;
-              y(d, i) += h;
-              const double e_plus = bending->energy(y);
-              y(d, i) -= 2 * h;
-              fd(d, i) = -(e_plus - bending->energy(y)) / (2 * h);
-            }
+        const Eigen::Matrix3Xd fd =
+          CapsuleTest::negative_gradient_by_differences(
+            [&](const Eigen::Matrix3Xd &y) { return bending->energy(y); }, x);
         const double error =
           (f - fd).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff();
         EXPECT_LT(error, 1e-6) << s.name << " c0 " << c0;
@@ -380,4 +373,66 @@ TEST(BendingForce, SpheroidForceConvergesAsTheFluidSeesIt)
       EXPECT_GT(last_order(error_power, edge), 1.9) << s.name;
       EXPECT_LT(error_power.back(), 2e-3) << s.name;
     }
+}
+
+TEST(BendingForce, BiconcaveCurvatureConverges)
+{
+  // The Evans-Fung red cell (R = 1): the meridian rho = sin u, z = cos u
+  // P(sin^2 u)/2 of the icosphere's polar angle u, its mean curvature from
+  // the meridian's derivatives (fourth-order differences of the closed
+  // form); H changes sign across the dimple.
+  const std::array<double, 3> c = {{0.2072, 2.0026, -1.1228}};
+  const auto                  z = [&](double u) {
+    const double s = std::sin(u) * std::sin(u);
+    return 0.5 * std::cos(u) * (c[0] + c[1] * s + c[2] * s * s);
+  };
+  const auto mean = [&](double u) {
+    const double e = 1e-3;
+    const double z1 =
+      (-z(u + 2 * e) + 8 * z(u + e) - 8 * z(u - e) + z(u - 2 * e)) / (12 * e);
+    const double z2 = (-z(u + 2 * e) + 16 * z(u + e) - 30 * z(u) +
+                       16 * z(u - e) - z(u - 2 * e)) /
+                      (12 * e * e);
+    const double r1 = std::cos(u), r2 = -std::sin(u);
+    const double s        = std::hypot(r1, z1);
+    const double meridian = (z1 * r2 - r1 * z2) / (s * s * s);
+    // At the poles the parallel curvature equals the meridian's.
+    const double parallel =
+      std::sin(u) < 1e-6 ? meridian : -z1 / (s * std::sin(u));
+    return 0.5 * (meridian + parallel);
+  };
+  for (const Scheme &s : schemes())
+    {
+      std::vector<double> error, edge;
+      for (unsigned int level = 3; level <= 6; ++level)
+        {
+          const ShellMesh     mesh = ShellMeshFactory::biconcave(level, 1., c);
+          const auto         &x    = mesh.reference_positions();
+          auto                bending = s.make(mesh, 1., 0.);
+          std::vector<double> H, A;
+          bending->curvature(x, H, A);
+          double sum = 0, norm = 0;
+          for (int i = 0; i < x.cols(); ++i)
+            {
+              const double r = std::hypot(x(0, i), x(1, i));
+              const double cu =
+                2 * x(2, i) / (c[0] + c[1] * r * r + c[2] * r * r * r * r);
+              const double h = mean(std::atan2(r, cu));
+              sum += A[i] * (H[i] - h) * (H[i] - h);
+              norm += A[i] * h * h;
+            }
+          error.push_back(std::sqrt(sum / norm));
+          edge.push_back(mean_edge(mesh, x));
+          std::cout << s.name << " biconcave level " << level << ", mean edge "
+                    << edge.back() << ": H L2 error " << error.back() << '\n';
+        }
+      EXPECT_GT(last_order(error, edge), 0.9) << s.name;
+    }
+  const ShellMesh        cell = ShellMeshFactory::biconcave(5, 1., c);
+  const ShapeDiagnostics shape(cell, cell.reference_positions());
+  std::cout << "biconcave: area " << shape.area << ", volume " << shape.volume
+            << ", reduced volume "
+            << shape.volume /
+                 (4 * M_PI / 3 * std::pow(shape.area / (4 * M_PI), 1.5))
+            << '\n';
 }

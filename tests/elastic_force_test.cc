@@ -41,17 +41,8 @@ TEST(ElasticForce, ForcesAreTheNegativeEnergyGradient)
       const ElasticForce force(mesh, *law);
       Eigen::Matrix3Xd   f;
       force.compute(x, f);
-      Eigen::Matrix3Xd fd(3, x.cols());
-      const double     h = 1e-6;
-      for (int i = 0; i < x.cols(); ++i)
-        for (int d = 0; d < 3; ++d)
-          {
-            Eigen::Matrix3Xd y = x;
-            y(d, i) += h;
-            const double e_plus = force.energy(y);
-            y(d, i) -= 2 * h;
-            fd(d, i) = -(e_plus - force.energy(y)) / (2 * h);
-          }
+      const Eigen::Matrix3Xd fd = CapsuleTest::negative_gradient_by_differences(
+        [&](const Eigen::Matrix3Xd &y) { return force.energy(y); }, x);
       const double error =
         (f - fd).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff();
       EXPECT_LT(error, 1e-6) << law->name();

@@ -46,6 +46,28 @@ namespace CapsuleTest
     return y;
   }
 
+  /** -dE/dx at @p x by central differences of step @p h, for checking that
+   * a force is the gradient of its energy. */
+  template <typename Energy>
+  Eigen::Matrix3Xd
+  negative_gradient_by_differences(const Energy           &energy,
+                                   const Eigen::Matrix3Xd &x,
+                                   const double            h = 1e-6)
+  {
+    Eigen::Matrix3Xd gradient(3, x.cols());
+    Eigen::Matrix3Xd y = x;
+    for (int i = 0; i < x.cols(); ++i)
+      for (int d = 0; d < 3; ++d)
+        {
+          y(d, i) += h;
+          const double e_plus = energy(y);
+          y(d, i) -= 2 * h;
+          gradient(d, i) = -(e_plus - energy(y)) / (2 * h);
+          y(d, i)        = x(d, i);
+        }
+    return gradient;
+  }
+
   /** A proper rotation about a generic axis. */
   inline Eigen::Matrix3d
   rotation()

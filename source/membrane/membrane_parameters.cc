@@ -19,13 +19,17 @@ namespace Capsule
     prm.add_parameter("Mesh",
                       mesh_source,
                       "Where the membrane mesh comes from: a generated "
-                      "icosphere, or a closed triangle surface read from "
+                      "icosphere; the Evans-Fung biconcave red-cell shape "
+                      "(the icosphere mapped onto it, its axis along z, "
+                      "'Radius' its disc radius, 'Biconcave coefficients' "
+                      "its shape); or a closed triangle surface read from "
                       "'Mesh file'.");
     prm.add_parameter("Icosphere level",
                       icosphere_level,
                       "Subdivision level n of the icosphere: 10*4^n+2 nodes "
-                      "(n = 3: 642, 4: 2562, 5: 10242, 6: 40962). The paper "
-                      "uses n = 4 on the 96x96x48 grid.",
+                      "(n = 3: 642, 4: 2562, 5: 10242, 6: 40962); also the "
+                      "level of the biconcave mesh. The paper uses n = 4 on "
+                      "the 96x96x48 grid.",
                       Integer(0, 7));
     prm.add_parameter("Radius",
                       radius,
@@ -33,6 +37,14 @@ namespace Capsule
                       "length in the capillary number (the paper sets R = "
                       "1). A mesh read from a file keeps its own size.",
                       Double(1e-6));
+    prm.add_parameter(
+      "Biconcave coefficients",
+      biconcave_coefficients,
+      "With Mesh = biconcave: C0, C1, C2 of the Evans-Fung shape z = +-(R/2) "
+      "sqrt(1 - r^2/R^2) (C0 + C1 r^2/R^2 + C2 r^4/R^4), r the distance from "
+      "the axis (z) and R = 'Radius'. The default is Evans & Fung's (1972) "
+      "average human red cell, 0.2072, 2.0026, -1.1228.",
+      List(Double(), 3, 3));
     prm.add_parameter("Mesh file",
                       mesh_file,
                       "With Mesh = file: a closed, outward oriented triangle "

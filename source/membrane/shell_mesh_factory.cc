@@ -17,6 +17,10 @@ namespace Capsule
   {
     ShellMesh mesh = parameters.mesh_source == MeshSource::file ?
                        read_gmsh(parameters.mesh_file) :
+                     parameters.mesh_source == MeshSource::biconcave ?
+                       biconcave(parameters.icosphere_level,
+                                 parameters.radius,
+                                 parameters.biconcave_coefficients) :
                        icosphere(parameters.icosphere_level, parameters.radius);
 
     // Move the node mean to the requested centre; the stress-free
@@ -35,9 +39,26 @@ namespace Capsule
                      mesh.triangles(),
                      parameters.mesh_source == MeshSource::file ?
                        parameters.mesh_file :
-                       "icosphere");
+                       parameters.mesh_source.name());
     result.current_positions = initial;
     return result;
+  }
+
+
+
+  ShellMesh
+  ShellMeshFactory::biconcave(const unsigned int           level,
+                              const double                 radius,
+                              const std::array<double, 3> &c)
+  {
+    const ShellMesh  sphere = icosphere(level, 1.);
+    Eigen::Matrix3Xd x      = sphere.reference_positions();
+    for (int i = 0; i < x.cols(); ++i)
+      {
+        const double r2 = x(0, i) * x(0, i) + x(1, i) * x(1, i);
+        x(2, i) *= 0.5 * (c[0] + c[1] * r2 + c[2] * r2 * r2);
+      }
+    return from_triangles(radius * x, sphere.triangles(), "biconcave");
   }
 
 

@@ -15,15 +15,17 @@ namespace Capsule
   enum class MeshSource
   {
     icosphere,
+    biconcave,
     file
   };
 
   inline const OptionNames<MeshSource> &
   option_names(MeshSource)
   {
-    static const OptionNames<MeshSource> names = {{MeshSource::icosphere,
-                                                   "icosphere"},
-                                                  {MeshSource::file, "file"}};
+    static const OptionNames<MeshSource> names = {
+      {MeshSource::icosphere, "icosphere"},
+      {MeshSource::biconcave, "biconcave"},
+      {MeshSource::file, "file"}};
     return names;
   }
 
@@ -87,6 +89,8 @@ namespace Capsule
     unsigned int icosphere_level = 3;
     /** Radius R of the undeformed capsule. */
     double radius = 1.0;
+    /** Evans-Fung coefficients C0, C1, C2 of the biconcave shape. */
+    std::array<double, 3> biconcave_coefficients = {{0.2072, 2.0026, -1.1228}};
     /** Gmsh MSH 2.2 ASCII file with a closed triangle surface. */
     std::string mesh_file;
     /** Where the capsule centre is placed (the mesh is translated). */
@@ -108,7 +112,7 @@ namespace Capsule
     /** c_0 R, the spontaneous curvature in units of 1/R (a sphere has
      * 2H R = 2). */
     double               spontaneous_curvature = 0.;
-    Option<BendingModel> bending_model         = BendingModel::juelicher;
+    Option<BendingModel> bending_model         = BendingModel::cotangent;
 
     /** The modulus G_s, or the surface tension sigma for the drop law. */
     double

@@ -30,6 +30,17 @@ namespace Capsule
     static ShellMesh
     icosphere(unsigned int level, double radius);
 
+    /**
+     * The icosphere of @p level mapped onto the Evans-Fung biconcave disc of
+     * radius @p radius about the z axis: (x, y, z) on the unit sphere goes
+     * to R (x, y, z (c0 + c1 r^2 + c2 r^4) / 2), r^2 = x^2 + y^2, a smooth
+     * map, so the mesh keeps the icosphere's quality away from the rim.
+     */
+    static ShellMesh
+    biconcave(unsigned int                 level,
+              double                       radius,
+              const std::array<double, 3> &coefficients);
+
     /** Reads a Gmsh MSH 2.2 ASCII file; only its 3-node triangles count.
      * Defects are reported with the file's node and element numbers. */
     static ShellMesh

@@ -1,0 +1,69 @@
+#ifndef capsule_membrane_membrane_relaxation_h
+#define capsule_membrane_membrane_relaxation_h
+
+#include <capsule/membrane/bending_force.h>
+#include <capsule/membrane/elastic_force.h>
+#include <capsule/membrane/shell_mesh.h>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace Capsule
+{
+  /**
+   * The membrane's equilibrium without a fluid, by overdamped relaxation:
+   * x += step (f_elastic + f_bending + loads), optionally at constant
+   * enclosed volume (the force projected off the volume's gradient, the
+   * volume restored along it: the Lagrange multiplier is the inner
+   * pressure). Constant nodal loads enter the energy as -loads . x, so the
+   * total energy it reports falls at every step for a small enough step;
+   * the forces are exact gradients, so there is no other source of work.
+   */
+  class MembraneRelaxation
+  {
+  public:
+    struct Result
+    {
+      unsigned int        steps;
+      double              residual; ///< max nodal |force| at the end
+      std::vector<double> energy;   ///< total energy before each step
+      double              pressure; ///< the multiplier (0 without the volume)
+    };
+
+    /** @p bending may be null; all references must outlive this. */
+    MembraneRelaxation(const ShellMesh    &mesh,
+                       const ElasticForce &elastic,
+                       BendingForce       *bending);
+
+    /**
+     * Relaxes @p positions under the constant nodal @p loads (3 x n) with
+     * the step @p step (a mobility per node, units length/force/time times
+     * time) until the largest nodal force (projected, with the volume kept)
+     * is below @p tolerance or @p max_steps are done.
+     */
+    Result
+    relax(Eigen::Matrix3Xd       &positions,
+          const Eigen::Matrix3Xd &loads,
+          double                  step,
+          bool                    keep_volume,
+          double                  tolerance,
+          unsigned int            max_steps);
+
+    /** Elastic and bending energy minus the loads' work from the origin. */
+    double
+    energy(const Eigen::Matrix3Xd &positions, const Eigen::Matrix3Xd &loads);
+
+    /** The enclosed volume and its gradient with respect to the nodes. */
+    double
+    volume(const Eigen::Matrix3Xd &positions, Eigen::Matrix3Xd &gradient) const;
+
+  private:
+    const ShellMesh    &mesh;
+    const ElasticForce &elastic;
+    BendingForce       *bending;
+    Eigen::Matrix3Xd    force, bending_force, volume_gradient;
+  };
+} // namespace Capsule
+
+#endif

@@ -1,0 +1,107 @@
+// The membrane-only equilibrium by overdamped relaxation: the energy falls
+// at every step, a perturbed sphere returns to its reference, a spheroid at
+// fixed volume becomes the sphere of that volume, and the volume's
+// multiplier is the Laplace pressure of an inflated NH sphere.
+#include <capsule/membrane/cotangent_bending.h>
+#include <capsule/membrane/membrane_relaxation.h>
+#include <capsule/membrane/neo_hookean_law.h>
+#include <capsule/membrane/shell_mesh_factory.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+using namespace Capsule;
+
+namespace
+{
+  /** Largest |r_i - mean r| / mean r about the node mean. */
+  double
+  asphericity(const Eigen::Matrix3Xd &x)
+  {
+    const Eigen::Vector3d centre = x.rowwise().mean();
+    const Eigen::VectorXd r      = (x.colwise() - centre).colwise().norm();
+    return (r.array() - r.mean()).abs().maxCoeff() / r.mean();
+  }
+
+  /** Whether every energy is at most the one before (to round-off). */
+  bool
+  monotone(const std::vector<double> &e)
+  {
+    for (unsigned int n = 1; n < e.size(); ++n)
+      if (e[n] > e[n - 1] + 1e-13 * std::abs(e[0]))
+        return false;
+    return true;
+  }
+} // namespace
+
+TEST(MembraneRelaxation, PerturbedSphereReturnsToItsReference)
+{
+  // Level 2 (162 nodes): the explicit relaxation is stable below a step of
+  // about 2 h^2/(200 kappa), and the slowest elastic mode needs ~1e4 steps.
+  const ShellMesh     mesh = ShellMeshFactory::icosphere(2, 1.);
+  const NeoHookeanLaw law(1.);
+  const ElasticForce  elastic(mesh, law);
+  CotangentBending    bending(mesh, 0.05, 0.);
+  MembraneRelaxation  relaxation(mesh, elastic, &bending);
+  Eigen::Matrix3Xd    x = mesh.reference_positions();
+  std::mt19937        rng(7);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (int i = 0; i < x.cols(); ++i)
+    x.col(i) *= 1 + u(rng);
+  const double start  = asphericity(x);
+  const auto   result = relaxation.relax(
+    x, Eigen::Matrix3Xd::Zero(3, x.cols()), 0.01, false, 1e-8, 60000);
+  EXPECT_TRUE(monotone(result.energy));
+  EXPECT_LT(result.residual, 1e-8) << result.steps << " steps";
+  EXPECT_GT(start, 0.015);
+  EXPECT_LT(asphericity(x), 2e-3);
+}
+
+TEST(MembraneRelaxation, SpheroidAtFixedVolumeBecomesTheInflatedSphere)
+{
+  // NH about the unit sphere plus bending (kappa = 0.1 G_s R^2, c0 = 0,
+  // which exerts no force on a sphere): a 1 : 1 : 1.3 spheroid held at its
+  // volume relaxes to the sphere of that volume, stretch l = 1.3^(1/3),
+  // with the inner pressure 2 G_s (1 - l^-6)/(l R0) up to the polyhedron's
+  // error, 1.6e-2 at this level (3.9e-3 at level 3, ElasticForce's test).
+  const ShellMesh     mesh = ShellMeshFactory::icosphere(2, 1.);
+  const NeoHookeanLaw law(1.);
+  const ElasticForce  elastic(mesh, law);
+  CotangentBending    bending(mesh, 0.1, 0.);
+  MembraneRelaxation  relaxation(mesh, elastic, &bending);
+  Eigen::Matrix3Xd    x = mesh.reference_positions();
+  x.row(2) *= 1.3;
+  Eigen::Matrix3Xd gradient;
+  const double     v0     = relaxation.volume(x, gradient);
+  const auto       result = relaxation.relax(
+    x, Eigen::Matrix3Xd::Zero(3, x.cols()), 5e-3, true, 1e-8, 60000);
+  const double l = std::cbrt(1.3);
+  std::cout << result.steps << " steps, pressure / Laplace's - 1 = "
+            << result.pressure / (2 * (1 - std::pow(l, -6)) / l) - 1 << '\n';
+  EXPECT_TRUE(monotone(result.energy));
+  EXPECT_LT(result.residual, 1e-8) << result.steps << " steps";
+  EXPECT_NEAR(relaxation.volume(x, gradient) / v0, 1., 1e-10);
+  EXPECT_LT(asphericity(x), 2e-3);
+  EXPECT_NEAR(result.pressure / (2 * (1 - std::pow(l, -6)) / l), 1., 2e-2);
+}
+
+TEST(MembraneRelaxation, VolumeMultiplierIsTheLaplacePressure)
+{
+  // A NH sphere inflated to stretch 1.5 holds dp = 2 G (1 - l^-6)/(l R0):
+  // the multiplier of the volume, to the polyhedron's error (4e-3 at this
+  // level, ElasticForce's test).
+  const ShellMesh     mesh = ShellMeshFactory::icosphere(3, 1.);
+  const NeoHookeanLaw law(1.);
+  const ElasticForce  elastic(mesh, law);
+  MembraneRelaxation  relaxation(mesh, elastic, nullptr);
+  const double        l      = 1.5;
+  Eigen::Matrix3Xd    x      = l * mesh.reference_positions();
+  const auto          result = relaxation.relax(
+    x, Eigen::Matrix3Xd::Zero(3, x.cols()), 1e-2, true, 1e-10, 20000);
+  const double exact = 2 * (1 - std::pow(l, -6)) / l;
+  EXPECT_LT(result.residual, 1e-10);
+  EXPECT_NEAR(result.pressure / exact, 1., 6e-3);
+}
