@@ -3,6 +3,7 @@
 #include <capsule/membrane/juelicher_bending.h>
 #include <capsule/membrane/membrane_parameters.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -89,22 +90,6 @@ namespace Capsule
     for (unsigned int n = 0; n < area.size(); ++n)
       mean_curvature[n] = integrated[n] / (4. * area[n]);
     nodal_area = area;
-  }
-
-
-
-  double
-  BendingForce::modulus() const
-  {
-    return kappa;
-  }
-
-
-
-  double
-  BendingForce::spontaneous_curvature() const
-  {
-    return c0;
   }
 
 

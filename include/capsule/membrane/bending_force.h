@@ -52,12 +52,6 @@ namespace Capsule
               std::vector<double>    &mean_curvature,
               std::vector<double>    &area);
 
-    double
-    modulus() const;
-
-    double
-    spontaneous_curvature() const;
-
     /** The scheme the parameters name, or none when the bending modulus is
      * 0. Add a new scheme here (one file and one line). */
     static std::unique_ptr<BendingForce>
