@@ -49,6 +49,13 @@ if grep -q "^Results are in" "$work/killed.log"; then
   echo "the run finished before it was killed"; exit 1
 fi
 
+# Adaptive mesh files that no checkpoint names, as a kill between a
+# checkpoint and the removal of the mesh files it superseded leaves them:
+# the resumed run removes them (the listing below compares).
+if ls "$work/killed" | grep -q '^checkpoint_mesh_'; then
+  touch "$work/killed/checkpoint_mesh_999999.info" \
+        "$work/killed/checkpoint_mesh_999999_fixed.data"
+fi
 run --resume "$work/killed.prm" > "$work/resumed.log"
 grep -m1 "^Resuming" "$work/resumed.log"
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -264,6 +265,26 @@ namespace Capsule
     saved_mesh  = name;
     saved_bytes = bytes;
     ++changes;
+    // Mesh files no checkpoint names, left by a run killed between writing
+    // its checkpoint and removing the superseded mesh: nothing will read
+    // them, and no later checkpoint would remove them.
+    if (dealii::Utilities::MPI::this_mpi_process(get_communicator()) == 0)
+      {
+        const std::regex stale(
+          "(checkpoint_mesh_[0-9]+)(|\\.info|_fixed\\.data|_variable\\.data)");
+        std::error_code                    ec;
+        std::smatch                        match;
+        std::vector<std::filesystem::path> garbage;
+        for (const auto &entry :
+             std::filesystem::directory_iterator(checkpoint.folder(), ec))
+          {
+            const std::string file = entry.path().filename().string();
+            if (std::regex_match(file, match, stale) && match[1] != name)
+              garbage.push_back(entry.path());
+          }
+        for (const auto &file : garbage)
+          std::filesystem::remove(file, ec);
+      }
   }
 
 
