@@ -89,6 +89,7 @@ capsule_add_test(projection_stepper_mpi_test mpi NP 2)
 capsule_add_test(parameter_test unit)
 capsule_add_test(checkpoint_test unit)
 capsule_add_test(membrane_demo_test regression)
+capsule_add_test(membrane_stretch_test unit)
 capsule_add_test(capsule_shear_test regression)
 capsule_add_test(membrane_replication_test mpi NP 2)
 
@@ -104,13 +105,15 @@ endforeach()
 
 # The paper's cases (prm/paper) run at 96 x 96 x 48 for tens of minutes,
 # the adaptive, converged, Stokes and bending ones (prm/adaptive,
-# prm/converged, prm/stokes, prm/bending) too: the tests check that each one
+# prm/converged, prm/stokes, prm/bending, the red cells in shear of prm/rbc)
+# too: the tests check that each one
 # parses, sets up and takes 10 steps.
 file(GLOB _paper_cases ${CMAKE_SOURCE_DIR}/prm/paper/*.prm
                        ${CMAKE_SOURCE_DIR}/prm/adaptive/*.prm
                        ${CMAKE_SOURCE_DIR}/prm/converged/*.prm
                        ${CMAKE_SOURCE_DIR}/prm/stokes/*.prm
-                       ${CMAKE_SOURCE_DIR}/prm/bending/*.prm)
+                       ${CMAKE_SOURCE_DIR}/prm/bending/*.prm
+                       ${CMAKE_SOURCE_DIR}/prm/rbc/*shear*.prm)
 foreach(_case ${_paper_cases})
   get_filename_component(_name ${_case} NAME_WLE)
   get_filename_component(_folder ${_case} DIRECTORY)
@@ -120,6 +123,14 @@ foreach(_case ${_paper_cases})
   set_tests_properties(${_folder}_${_name} PROPERTIES
     LABELS regression TIMEOUT 300 ENVIRONMENT "${_test_env}")
 endforeach()
+
+# The tweezers stretch has no time steps to cut short: it runs whole
+# (13 equilibria, about 90 s).
+add_test(NAME rbc_tweezers
+  COMMAND capsule-ft --overwrite ${CMAKE_SOURCE_DIR}/prm/rbc/tweezers.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(rbc_tweezers PROPERTIES
+  LABELS regression TIMEOUT 600 ENVIRONMENT "${_test_env}")
 
 # The executable itself under mpirun -np 2 against its serial run.
 add_test(NAME executable_mpi_np2

@@ -1,12 +1,15 @@
 // The membrane-only equilibrium by overdamped relaxation: the energy falls
 // at every step, a perturbed sphere returns to its reference, a spheroid at
 // fixed volume becomes the sphere of that volume, and the volume's
-// multiplier is the Laplace pressure of an inflated NH sphere.
+// multiplier is the Laplace pressure of an inflated NH sphere; the stiffness
+// estimate is the Hessian's, FIRE stops where the overdamped descent does,
+// and small loads obey Clapeyron's theorem.
 #include <capsule/membrane/cotangent_bending.h>
 #include <capsule/membrane/membrane_relaxation.h>
 #include <capsule/membrane/neo_hookean_law.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,4 +107,116 @@ TEST(MembraneRelaxation, VolumeMultiplierIsTheLaplacePressure)
   const double exact = 2 * (1 - std::pow(l, -6)) / l;
   EXPECT_LT(result.residual, 1e-10);
   EXPECT_NEAR(result.pressure / exact, 1., 6e-3);
+}
+
+namespace
+{
+  /** Opposite loads +-f e_x on the two nodes on the x axis. */
+  Eigen::Matrix3Xd
+  axial_pair(const Eigen::Matrix3Xd &x, const double f)
+  {
+    Eigen::Matrix3Xd loads = Eigen::Matrix3Xd::Zero(3, x.cols());
+    Eigen::Index     tip, tail;
+    x.row(0).maxCoeff(&tip);
+    x.row(0).minCoeff(&tail);
+    loads(0, tip)  = f;
+    loads(0, tail) = -f;
+    return loads;
+  }
+} // namespace
+
+TEST(MembraneRelaxation, LargestStiffnessIsTheHessiansLargestEigenvalue)
+{
+  // Level 1 (42 nodes): the full Hessian by central differences of the
+  // force, its largest eigenvalue by Eigen, at a stretched state with
+  // bending; the power iteration of the class must find it.
+  const ShellMesh     mesh = ShellMeshFactory::icosphere(1, 1.);
+  const NeoHookeanLaw law(1.);
+  const ElasticForce  elastic(mesh, law);
+  CotangentBending    bending(mesh, 0.05, 0.);
+  MembraneRelaxation  relaxation(mesh, elastic, &bending);
+  Eigen::Matrix3Xd    x = mesh.reference_positions();
+  x.row(0) *= 1.4;
+  const int        n = 3 * x.cols();
+  Eigen::MatrixXd  H(n, n);
+  Eigen::Matrix3Xd plus, minus, f(3, x.cols()), g(3, x.cols());
+  const double     e = 1e-6;
+  for (int k = 0; k < n; ++k)
+    {
+      plus = minus = x;
+      plus(k % 3, k / 3) += e;
+      minus(k % 3, k / 3) -= e;
+      elastic.compute(plus, f);
+      bending.add_force(plus, f);
+      elastic.compute(minus, g);
+      bending.add_force(minus, g);
+      H.col(k) = -Eigen::Map<const Eigen::VectorXd>(Eigen::Matrix3Xd(f - g).data(), n) / (2 * e);
+    }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
+    0.5 * (H + H.transpose()));
+  const double exact    = eigen.eigenvalues().maxCoeff();
+  const double estimate = relaxation.largest_stiffness(x, 200);
+  EXPECT_NEAR(estimate / exact, 1., 1e-3) << exact;
+}
+
+TEST(MembraneRelaxation, FireReachesTheOverdampedEquilibrium)
+{
+  // A NH sphere with bending pulled by two opposite nodal loads at fixed
+  // volume: the inertial descent must stop where the overdamped one does,
+  // in far fewer steps.
+  const ShellMesh        mesh = ShellMeshFactory::icosphere(2, 1.);
+  const NeoHookeanLaw    law(1.);
+  const ElasticForce     elastic(mesh, law);
+  CotangentBending       bending(mesh, 0.05, 0.);
+  MembraneRelaxation     relaxation(mesh, elastic, &bending);
+  const Eigen::Matrix3Xd loads = axial_pair(mesh.reference_positions(), 0.05);
+  Eigen::Matrix3Xd       overdamped = mesh.reference_positions();
+  Eigen::Matrix3Xd       inertial   = overdamped;
+  const double           lambda     = relaxation.largest_stiffness(overdamped);
+  const auto             slow =
+    relaxation.relax(overdamped, loads, 1. / lambda, true, 1e-9, 400000);
+  const auto fast = relaxation.minimize(
+    inertial, loads, 0.5 / std::sqrt(lambda), true, 1e-9, 400000);
+  std::cout << "overdamped " << slow.steps << " steps, FIRE " << fast.steps
+            << '\n';
+  EXPECT_LT(slow.residual, 1e-9);
+  EXPECT_LT(fast.residual, 1e-9);
+  EXPECT_LT(fast.steps * 5, slow.steps);
+  EXPECT_LT((inertial - overdamped).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT(inertial.row(0).maxCoeff(), 1.01); // it did stretch
+}
+
+TEST(MembraneRelaxation, SmallLoadsObeyClapeyron)
+{
+  // In the linear regime the stored energy is half the loads' work on the
+  // displacement, E = u.f/2, with a relative error of first order in the
+  // load: a check that the equilibrium and the energy belong together.
+  // Elastic only: the discrete sphere is not a bending equilibrium, its
+  // prestress would do work of first order.
+  const ShellMesh        mesh = ShellMeshFactory::icosphere(2, 1.);
+  const NeoHookeanLaw    law(1.);
+  const ElasticForce     elastic(mesh, law);
+  MembraneRelaxation     relaxation(mesh, elastic, nullptr);
+  const Eigen::Matrix3Xd X = mesh.reference_positions();
+  std::vector<double>    error;
+  for (const double f : {1e-3, 1e-4, 1e-5})
+    {
+      const Eigen::Matrix3Xd loads = axial_pair(X, f);
+      Eigen::Matrix3Xd       x     = X;
+      const auto             result =
+        relaxation.minimize(x,
+                            loads,
+                            0.5 / std::sqrt(relaxation.largest_stiffness(x)),
+                            false,
+                            1e-4 * f * f,
+                            400000);
+      ASSERT_LT(result.residual, 1e-4 * f * f);
+      const double work = 0.5 * (loads.array() * (x - X).array()).sum();
+      ASSERT_GT(work, 0.);
+      error.push_back(std::abs(elastic.energy(x) / work - 1.));
+    }
+  std::cout << "|E/W - 1| = " << error[0] << ", " << error[1] << ", "
+            << error[2] << '\n';
+  EXPECT_LT(error[1], 1e-2);
+  EXPECT_NEAR(std::log10(error[1] / error[2]), 1., 0.1);
 }

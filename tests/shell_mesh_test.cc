@@ -109,6 +109,41 @@ TEST(ShellMesh, CreateTranslatesToCentre)
   EXPECT_LT((mean - Eigen::Vector3d(1., -2., 3.)).norm(), 1e-14);
 }
 
+TEST(ShellMesh, CreateRotatesAboutTheCentre)
+{
+  // 90 degrees about x takes the red cell's axis z to -y: its thickness is
+  // then the extent in y, the disc spans x and z; the reference turns with
+  // it, so the cell is stress-free in its new orientation.
+  MembraneParameters parameters;
+  parameters.icosphere_level = 3;
+  parameters.mesh_source     = "biconcave";
+  parameters.center          = {{0.5, 0., -1.}};
+  const ShellMesh upright    = ShellMeshFactory::create(parameters);
+  parameters.rotation        = {{90., 0., 0.}};
+  const ShellMesh turned     = ShellMeshFactory::create(parameters);
+  const auto      extent     = [](const ShellMesh &m, const int d) {
+    return m.reference_positions().row(d).maxCoeff() -
+           m.reference_positions().row(d).minCoeff();
+  };
+  EXPECT_NEAR(extent(turned, 1), extent(upright, 2), 1e-12);
+  EXPECT_NEAR(extent(turned, 2), extent(upright, 1), 1e-12);
+  EXPECT_NEAR(extent(turned, 0), extent(upright, 0), 1e-12);
+  const Eigen::Vector3d mean = turned.reference_positions().rowwise().mean();
+  EXPECT_LT((mean - Eigen::Vector3d(0.5, 0., -1.)).norm(), 1e-14);
+  EXPECT_LT((turned.current_positions - turned.reference_positions())
+              .cwiseAbs()
+              .maxCoeff(),
+            1e-14);
+  // Three rotations keep every node's distance from the centre.
+  parameters.rotation   = {{30., -45., 120.}};
+  const ShellMesh any   = ShellMeshFactory::create(parameters);
+  const auto      radii = [](const ShellMesh &m) {
+    const Eigen::Matrix3Xd &x = m.reference_positions();
+    return Eigen::VectorXd((x.colwise() - x.rowwise().mean()).colwise().norm());
+  };
+  EXPECT_LT((radii(any) - radii(upright)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(ShellMesh, GmshRoundTrip)
 {
   const ShellMesh   sphere = ShellMeshFactory::icosphere(2, 1.);

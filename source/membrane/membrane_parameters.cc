@@ -57,6 +57,14 @@ namespace Capsule
                       "translated so that its node mean sits here), in "
                       "units of R.",
                       List(Double(), 3, 3));
+    prm.add_parameter("Rotation",
+                      rotation,
+                      "Angles in degrees of three rotations of the mesh "
+                      "about its centre: about x, then y, then z. The "
+                      "biconcave cell's symmetry axis is z before them, its "
+                      "disc in the shear plane; 90, 0, 0 turns the axis to "
+                      "y, across the flow, so that the cell can tumble.",
+                      List(Double(-360., 360.), 3, 3));
     prm.add_parameter("Constitutive law",
                       law,
                       "Membrane law: neo-hookean (paper eq. 4), skalak (eq. "

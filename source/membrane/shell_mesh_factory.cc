@@ -5,6 +5,9 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <Eigen/Geometry>
+
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -23,13 +26,24 @@ namespace Capsule
                                  parameters.biconcave_coefficients) :
                        icosphere(parameters.icosphere_level, parameters.radius);
 
-    // Move the node mean to the requested centre; the stress-free
-    // reference is the initial shape shrunk by the prestretch about it.
+    // Turn the mesh about its node mean and move that to the requested
+    // centre; the stress-free reference is the initial shape shrunk by the
+    // prestretch about it.
     const Eigen::Vector3d center(parameters.center[0],
                                  parameters.center[1],
                                  parameters.center[2]);
-    Eigen::Matrix3Xd      initial = mesh.reference_positions();
-    initial.colwise() += center - initial.rowwise().mean();
+    const auto            degrees = [&](const unsigned int d) {
+      return parameters.rotation[d] * M_PI / 180.;
+    };
+    const Eigen::Matrix3d turn =
+      (Eigen::AngleAxisd(degrees(2), Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(degrees(1), Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(degrees(0), Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+    Eigen::Matrix3Xd initial = mesh.reference_positions();
+    initial.colwise() -= initial.rowwise().mean();
+    initial = turn * initial;
+    initial.colwise() += center;
     Eigen::Matrix3Xd reference = initial;
     reference.colwise() -= center;
     reference /= parameters.prestretch;

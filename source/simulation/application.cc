@@ -6,6 +6,7 @@
 #include <capsule/simulation/fluid_run.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 #include <capsule/simulation/membrane_demo.h>
+#include <capsule/simulation/membrane_stretch.h>
 #include <capsule/simulation/run_parameters.h>
 
 #include <deal.II/base/mpi.h>
@@ -212,8 +213,10 @@ namespace Capsule
       parameters.default_entries = ParameterReader::entries(prm);
       ParameterReader::read(prm, command.filename);
       parameters.check();
-      parameters.entries = ParameterReader::canonical_entries(
-        ParameterReader::entries(prm), parameters.fluid.moved_keys, {});
+      parameters.entries =
+        ParameterReader::canonical_entries(ParameterReader::entries(prm),
+                                           parameters.fluid.moved_keys,
+                                           {});
       parameters.resumable_entries = ParameterReader::entries_resumable(prm);
       if (root)
         for (const std::string &note : parameters.fluid.moved_entries)
@@ -418,6 +421,8 @@ namespace Capsule
           simulation ? simulation->run(log) :
           parameters.problem == ProblemType::fluid_only ?
                        FluidRun(parameters).run(log) :
+          parameters.problem == ProblemType::membrane_stretch ?
+                       MembraneStretch(parameters).run(log) :
                        MembraneDemo(parameters).run(log);
         if (outcome == RunOutcome::interrupted)
           log << "Continue with: capsule-ft --resume " << command.filename

@@ -20,6 +20,9 @@ namespace Capsule
                       "'membrane demonstration': the capsule "
                       "membrane under a prescribed deformation map, without "
                       "fluid (see subsection 'Prescribed deformation'). "
+                      "'membrane stretch': the optical-tweezers stretch of "
+                      "the capsule or red cell, at equilibrium, without "
+                      "fluid (see subsection 'Stretch'). "
                       "'fluid only': the fluid of subsection 'Fluid' without "
                       "a capsule, to the end time.");
     prm.add_parameter("Output folder",
@@ -31,7 +34,8 @@ namespace Capsule
                       Patterns::FileName(Patterns::FileName::output));
     prm.add_parameter("Write VTU",
                       write_vtu,
-                      "Membrane demonstration only: write the membrane with "
+                      "Membrane demonstration and stretch only: write the "
+                      "membrane with "
                       "per-element stretches and tensions for ParaView "
                       "(membrane_*.vtu, membrane.pvd). A capsule run uses "
                       "'Membrane output interval' in subsection 'Front "
@@ -75,6 +79,42 @@ namespace Capsule
                       "The amplitudes a of the map (dimensionless), one "
                       "state per amplitude.",
                       Patterns::List(Patterns::Double(-0.9, 5.), 1, 1000));
+    prm.leave_subsection();
+
+    prm.enter_subsection("Stretch");
+    prm.add_parameter("Forces",
+                      stretch.forces,
+                      "Problem = membrane stretch: the total force F on each "
+                      "of the two patches, in units of G_s R (the law's "
+                      "modulus times 'Radius'; 200 pN is 9.65 for "
+                      "G_s = 5.3 uN/m and R = 3.91 um). Each equilibrium "
+                      "starts from the one before, so list them rising.",
+                      Patterns::List(Patterns::Double(0., 1e3), 1, 1000));
+    prm.add_parameter("Contact diameter",
+                      stretch.contact_diameter,
+                      "Diameter of each loaded patch in units of R: the nodes "
+                      "within half of it from the membrane's extreme points "
+                      "in x carry the force, by nodal area. 0.5115 is the "
+                      "2 um bead contact of Mills et al. (2004) on a cell "
+                      "of radius 3.91 um.",
+                      Patterns::Double(0.01, 2.));
+    prm.add_parameter("Keep volume",
+                      stretch.keep_volume,
+                      "Hold the enclosed volume at its reference value (the "
+                      "inner fluid of a cell); its multiplier is the inner "
+                      "pressure.",
+                      Patterns::Bool());
+    prm.add_parameter("Tolerance",
+                      stretch.tolerance,
+                      "Equilibrium when the largest nodal force divided by "
+                      "the mean nodal area is below this, in units of "
+                      "G_s/R.",
+                      Patterns::Double(1e-12, 1.));
+    prm.add_parameter("Maximum iterations",
+                      stretch.max_iterations,
+                      "Relaxation iterations allowed per force; a force that "
+                      "does not reach 'Tolerance' within them ends the run.",
+                      Patterns::Integer(1));
     prm.leave_subsection();
   }
 

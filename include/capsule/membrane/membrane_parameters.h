@@ -95,6 +95,9 @@ namespace Capsule
     std::string mesh_file;
     /** Where the capsule centre is placed (the mesh is translated). */
     std::array<double, 3> center = {{0., 0., 0.}};
+    /** Rotations of the mesh about its centre, in degrees, about x, then
+     * y, then z (the red cell's axis is z before them). */
+    std::array<double, 3> rotation = {{0., 0., 0.}};
 
     Option<LawType> law = LawType::neo_hookean;
     /** epsilon = mu_c R gamma_dot / G_s (capsules) or Ca = mu_c R

@@ -19,6 +19,10 @@ namespace Capsule
    * pressure). Constant nodal loads enter the energy as -loads . x, so the
    * total energy it reports falls at every step for a small enough step;
    * the forces are exact gradients, so there is no other source of work.
+   * minimize() reaches the same equilibrium by FIRE (Bitzek et al. 2006,
+   * damped inertial descent), in about the square root of the steps:
+   * soft shapes such as a red cell at low bending stiffness are out of
+   * reach of the overdamped iteration.
    */
   class MembraneRelaxation
   {
@@ -50,6 +54,30 @@ namespace Capsule
           double                  tolerance,
           unsigned int            max_steps);
 
+    /**
+     * The equilibrium by FIRE with unit nodal masses and the time step at
+     * most @p max_step (stable below 2/sqrt(largest_stiffness())): the
+     * same arguments and stopping rule as relax(). The energy may rise
+     * between steps; FIRE stops the motion when the power turns negative.
+     */
+    Result
+    minimize(Eigen::Matrix3Xd       &positions,
+             const Eigen::Matrix3Xd &loads,
+             double                  max_step,
+             bool                    keep_volume,
+             double                  tolerance,
+             unsigned int            max_steps);
+
+    /**
+     * An estimate of the largest eigenvalue of the energy's Hessian at
+     * @p positions (elastic and bending, loads and volume aside), by power
+     * iteration on central differences of the force: it bounds the stable
+     * steps of both iterations.
+     */
+    double
+    largest_stiffness(const Eigen::Matrix3Xd &positions,
+                      unsigned int            iterations = 40);
+
     /** Elastic and bending energy minus the loads' work from the origin. */
     double
     energy(const Eigen::Matrix3Xd &positions, const Eigen::Matrix3Xd &loads);
@@ -59,10 +87,23 @@ namespace Capsule
     volume(const Eigen::Matrix3Xd &positions, Eigen::Matrix3Xd &gradient) const;
 
   private:
+    /** Fills force with the total nodal force at @p positions (projected
+     * off the volume gradient with @p keep_volume, the multiplier into
+     * @p result.pressure), appends the energy and sets the residual. */
+    void
+    total_force(const Eigen::Matrix3Xd &positions,
+                const Eigen::Matrix3Xd &loads,
+                bool                    keep_volume,
+                Result                 &result);
+
+    /** Moves @p positions along the volume gradient back to @p target. */
+    void
+    restore_volume(Eigen::Matrix3Xd &positions, double target);
+
     const ShellMesh    &mesh;
     const ElasticForce &elastic;
     BendingForce       *bending;
-    Eigen::Matrix3Xd    force, bending_force, volume_gradient;
+    Eigen::Matrix3Xd    force, bending_force, volume_gradient, velocity, probe;
   };
 } // namespace Capsule
 

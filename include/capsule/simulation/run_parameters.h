@@ -19,6 +19,7 @@ namespace Capsule
   {
     capsule_in_flow,
     membrane_demonstration,
+    membrane_stretch,
     fluid_only
   };
 
@@ -28,6 +29,7 @@ namespace Capsule
     static const OptionNames<ProblemType> names = {
       {ProblemType::capsule_in_flow, "capsule in flow"},
       {ProblemType::membrane_demonstration, "membrane demonstration"},
+      {ProblemType::membrane_stretch, "membrane stretch"},
       {ProblemType::fluid_only, "fluid only"}};
     return names;
   }
@@ -67,6 +69,7 @@ namespace Capsule
 
     /** "capsule in flow": the front-tracking simulation; "membrane
      * demonstration": a prescribed deformation of the capsule, no fluid;
+     * "membrane stretch": the optical-tweezers stretch, no fluid;
      * "fluid only": the fluid solver on the imposed flow. */
     Option<ProblemType> problem = ProblemType::capsule_in_flow;
     /** Folder for every output file; created if missing. */
@@ -102,6 +105,20 @@ namespace Capsule
       Option<DeformationMap> map        = DeformationMap::simple_shear;
       std::vector<double>    amplitudes = {0., 0.1, 0.2, 0.4, 0.8};
     } deformation;
+
+    /** Subsection "Stretch" (Problem = membrane stretch). */
+    struct Stretch
+    {
+      /** Total force on each patch, units of G_s R, in the order run. */
+      std::vector<double> forces = {0., 1., 2., 4., 6., 8.};
+      /** Diameter of the loaded patches, units of R: 2 um on a cell of
+       * radius 3.91 um, Mills et al. (2004). */
+      double contact_diameter = 0.5115;
+      bool   keep_volume      = true;
+      /** Largest nodal force density left, units of G_s/R. */
+      double       tolerance      = 1e-4;
+      unsigned int max_iterations = 200000;
+    } stretch;
   };
 } // namespace Capsule
 
