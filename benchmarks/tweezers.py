@@ -36,7 +36,18 @@ RUNS = {
     "contact1": ("contact diameter 1 R (3.9 um)",
                  {"Stretch/Contact diameter": "1"}),
     "free_volume": ("volume free", {"Stretch/Keep volume": "false"}),
+    "bonded": ("bonded contact, 642 nodes",
+               {"Membrane/Icosphere level": "3",
+                "Stretch/Bonded contact": "true"}),
+    "no_bending": ("no bending, 642 nodes",
+                   {"Membrane/Icosphere level": "3",
+                    "Membrane/Bending modulus": "0"}),
+    "stiff_bending": ("kappa x 10, 642 nodes",
+                      {"Membrane/Icosphere level": "3",
+                       "Membrane/Bending modulus": "0.0247"}),
 }
+# The runs drawn; the others are in the store and in doc/rbc.md's table.
+PLOTTED = ("level3", "level4", "level5", "c100", "contact1", "bonded")
 
 
 def parameter_file(overrides, folder):
@@ -48,9 +59,14 @@ def parameter_file(overrides, folder):
         section, entry = key.split("/")
         block = re.search(rf"subsection {section}\n(.*?)\nend", text, re.S)
         line = re.compile(rf"^(\s*set {re.escape(entry)}\s*=).*$", re.M)
-        if block is None or not line.search(block.group(1)):
-            sys.exit(f"{CASE} has no entry {key}")
-        body = line.sub(lambda m: f"{m.group(1)} {value}", block.group(1))
+        if block is None:
+            sys.exit(f"{CASE} has no subsection {section}")
+        body = block.group(1)
+        if line.search(body):
+            body = line.sub(lambda m: f"{m.group(1)} {value}", body)
+        else:
+            body += f"\n  set {entry} = {value}"
+
         text = text.replace(block.group(1), body)
     return text
 
@@ -134,8 +150,10 @@ def main():
                     label=("axial" if key == "DA" else "transverse")
                     + ", Mills et al. 2004")
     styles = {"level3": ":", "level4": "-", "level5": "--", "c100": "-.",
-              "contact1": (0, (5, 1, 1, 1)), "free_volume": (0, (1, 2))}
+              "contact1": (0, (5, 1, 1, 1)), "bonded": (0, (1, 2))}
     for name, rows in results.items():
+        if name not in PLOTTED:
+            continue
         F = [float(r["F/(G_s R)"]) * FORCE_UNIT_PN for r in rows]
         for column, colour in (("D_A/R", "tab:red"), ("D_T/R", "tab:blue")):
             ax.plot(F, [float(r[column]) * LENGTH_UNIT_UM for r in rows],

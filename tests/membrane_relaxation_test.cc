@@ -150,7 +150,9 @@ TEST(MembraneRelaxation, LargestStiffnessIsTheHessiansLargestEigenvalue)
       bending.add_force(plus, f);
       elastic.compute(minus, g);
       bending.add_force(minus, g);
-      H.col(k) = -Eigen::Map<const Eigen::VectorXd>(Eigen::Matrix3Xd(f - g).data(), n) / (2 * e);
+      H.col(k) =
+        -Eigen::Map<const Eigen::VectorXd>(Eigen::Matrix3Xd(f - g).data(), n) /
+        (2 * e);
     }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
     0.5 * (H + H.transpose()));
@@ -219,4 +221,44 @@ TEST(MembraneRelaxation, SmallLoadsObeyClapeyron)
             << error[2] << '\n';
   EXPECT_LT(error[1], 1e-2);
   EXPECT_NEAR(std::log10(error[1] / error[2]), 1., 0.1);
+}
+
+TEST(MembraneRelaxation, RigidGroupsMoveAsOneTranslation)
+{
+  // The nodes within 0.4 R of either pole, bonded: pulled apart at fixed
+  // volume, each group keeps its shape to round-off while the membrane
+  // between them stretches, and the equilibrium is reached.
+  const ShellMesh        mesh = ShellMeshFactory::icosphere(2, 1.);
+  const NeoHookeanLaw    law(1.);
+  const ElasticForce     elastic(mesh, law);
+  CotangentBending       bending(mesh, 0.05, 0.);
+  MembraneRelaxation     relaxation(mesh, elastic, &bending);
+  const Eigen::Matrix3Xd X = mesh.reference_positions();
+  std::vector<std::vector<unsigned int>> groups(2);
+  Eigen::Matrix3Xd loads = Eigen::Matrix3Xd::Zero(3, X.cols());
+  for (int i = 0; i < X.cols(); ++i)
+    for (const int side : {0, 1})
+      if ((X.col(i) - Eigen::Vector3d(side ? -1. : 1., 0., 0.)).norm() < 0.4)
+        groups[side].push_back(i);
+  for (const int side : {0, 1})
+    for (const unsigned int n : groups[side])
+      loads(0, n) = (side ? -0.2 : 0.2) / groups[side].size();
+  ASSERT_GT(groups[0].size(), 3u);
+  relaxation.set_rigid_groups(groups);
+  Eigen::Matrix3Xd x = X;
+  const auto       result =
+    relaxation.minimize(x,
+                        loads,
+                        0.5 / std::sqrt(relaxation.largest_stiffness(x)),
+                        true,
+                        1e-9,
+                        100000);
+  EXPECT_LT(result.residual, 1e-9);
+  for (const auto &group : groups)
+    {
+      const Eigen::Vector3d shift = x.col(group[0]) - X.col(group[0]);
+      for (const unsigned int n : group)
+        EXPECT_LT((x.col(n) - X.col(n) - shift).norm(), 1e-12);
+    }
+  EXPECT_GT(x.row(0).maxCoeff() - x.row(0).minCoeff(), 2.02);
 }

@@ -53,6 +53,31 @@ namespace Capsule
 
 
   void
+  MembraneRelaxation::set_rigid_groups(
+    const std::vector<std::vector<unsigned int>> &groups)
+  {
+    rigid_groups = groups;
+  }
+
+
+
+  void
+  MembraneRelaxation::average_over_groups(Eigen::Matrix3Xd &field) const
+  {
+    for (const auto &group : rigid_groups)
+      {
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (const unsigned int n : group)
+          mean += field.col(n);
+        mean /= group.size();
+        for (const unsigned int n : group)
+          field.col(n) = mean;
+      }
+  }
+
+
+
+  void
   MembraneRelaxation::total_force(const Eigen::Matrix3Xd &x,
                                   const Eigen::Matrix3Xd &loads,
                                   const bool              keep_volume,
@@ -66,10 +91,12 @@ namespace Capsule
         force += bending_force;
       }
     force += loads;
+    average_over_groups(force);
     result.energy.push_back(e - (loads.array() * x.array()).sum());
     if (keep_volume)
       {
         volume(x, volume_gradient);
+        average_over_groups(volume_gradient);
         result.pressure = -(force.array() * volume_gradient.array()).sum() /
                           volume_gradient.squaredNorm();
         force += result.pressure * volume_gradient;
@@ -82,8 +109,11 @@ namespace Capsule
   void
   MembraneRelaxation::restore_volume(Eigen::Matrix3Xd &x, const double target)
   {
-    // One Newton step along the gradient restores V to second order.
+    // One Newton step along the gradient restores V to second order; the
+    // averaged gradient moves the rigid groups rigidly and is still a
+    // descent direction for (V - target)^2.
     const double v = volume(x, volume_gradient);
+    average_over_groups(volume_gradient);
     x += (target - v) / volume_gradient.squaredNorm() * volume_gradient;
   }
 

@@ -40,11 +40,15 @@ namespace Capsule
      * Unit loads on the nodes within @p radius of the extreme reference
      * points in x, weighted by nodal area so that each patch sums to 1,
      * pointing away from each other along the line through the two patch
-     * centroids: the pair is then free of torque on any mesh.
+     * centroids: the pair is then free of torque on any mesh. The nodes
+     * of each patch go to @p patches.
      */
     Eigen::Matrix3Xd
-    patch_loads(const ShellMesh &mesh, const double radius)
+    patch_loads(const ShellMesh                        &mesh,
+                const double                            radius,
+                std::vector<std::vector<unsigned int>> &patches)
     {
+      patches.assign(2, {});
       const Eigen::Matrix3Xd &x       = mesh.reference_positions();
       const Eigen::VectorXd   a       = nodal_areas(mesh);
       Eigen::Matrix3Xd        weights = Eigen::Matrix3Xd::Zero(3, x.cols());
@@ -61,6 +65,7 @@ namespace Capsule
                 patch_area += a[i];
                 centroid[side] += a[i] * x.col(i);
                 weights(side, i) = a[i];
+                patches[side].push_back(i);
               }
           centroid[side] /= patch_area;
           weights.row(side) /= patch_area;
@@ -88,11 +93,14 @@ namespace Capsule
     const auto   law     = ConstitutiveLaw::create(parameters.membrane);
     const auto   bending = BendingForce::create(parameters.membrane, mesh);
     ElasticForce elastic(mesh, *law);
-    MembraneRelaxation     relaxation(mesh, elastic, bending.get());
-    const double           R = parameters.membrane.radius;
-    const double           G = law->modulus();
-    const Eigen::Matrix3Xd unit =
-      patch_loads(mesh, 0.5 * stretch.contact_diameter * R);
+    MembraneRelaxation relaxation(mesh, elastic, bending.get());
+    const double       R = parameters.membrane.radius;
+    const double       G = law->modulus();
+    std::vector<std::vector<unsigned int>> patches;
+    const Eigen::Matrix3Xd                 unit =
+      patch_loads(mesh, 0.5 * stretch.contact_diameter * R, patches);
+    if (stretch.bonded_contact)
+      relaxation.set_rigid_groups(patches);
     const double mean_area = nodal_areas(mesh).mean();
     const int    loaded    = (unit.row(0).array() != 0.).count();
 
@@ -100,7 +108,8 @@ namespace Capsule
     log << "Membrane: " << mesh.n_nodes() << " nodes, law " << law->name()
         << (bending ? ", with bending" : "") << "; " << loaded
         << " nodes carry the loads (contact diameter "
-        << stretch.contact_diameter << " R)\n"
+        << stretch.contact_diameter << " R"
+        << (stretch.bonded_contact ? ", bonded: each patch rigid" : "") << ")\n"
         << "   F/(G_s R)    D_A/R    D_T/R   thick/R    V/V0    A/A0  "
            "iterations\n";
 

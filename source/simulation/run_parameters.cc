@@ -98,6 +98,13 @@ namespace Capsule
                       "2 um bead contact of Mills et al. (2004) on a cell "
                       "of radius 3.91 um.",
                       Patterns::Double(0.01, 2.));
+    prm.add_parameter("Bonded contact",
+                      stretch.bonded_contact,
+                      "false: the loaded nodes are free, each carrying its "
+                      "share of the force; true: each patch moves as one "
+                      "rigid translation, as a membrane bonded to a bead, "
+                      "and carries the force as a whole.",
+                      Patterns::Bool());
     prm.add_parameter("Keep volume",
                       stretch.keep_volume,
                       "Hold the enclosed volume at its reference value (the "

@@ -78,6 +78,15 @@ namespace Capsule
     largest_stiffness(const Eigen::Matrix3Xd &positions,
                       unsigned int            iterations = 40);
 
+    /**
+     * Makes each of @p groups (node lists) move as one rigid translation:
+     * the force on a group's nodes, and the volume gradient there, are
+     * replaced by their group mean, so that a patch bonded to a bead keeps
+     * its shape while the bead carries the group's total force.
+     */
+    void
+    set_rigid_groups(const std::vector<std::vector<unsigned int>> &groups);
+
     /** Elastic and bending energy minus the loads' work from the origin. */
     double
     energy(const Eigen::Matrix3Xd &positions, const Eigen::Matrix3Xd &loads);
@@ -96,6 +105,10 @@ namespace Capsule
                 bool                    keep_volume,
                 Result                 &result);
 
+    /** Replaces the columns of @p field in each rigid group by their mean. */
+    void
+    average_over_groups(Eigen::Matrix3Xd &field) const;
+
     /** Moves @p positions along the volume gradient back to @p target. */
     void
     restore_volume(Eigen::Matrix3Xd &positions, double target);
@@ -104,6 +117,7 @@ namespace Capsule
     const ElasticForce &elastic;
     BendingForce       *bending;
     Eigen::Matrix3Xd    force, bending_force, volume_gradient, velocity, probe;
+    std::vector<std::vector<unsigned int>> rigid_groups;
   };
 } // namespace Capsule
 

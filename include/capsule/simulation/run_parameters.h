@@ -114,7 +114,9 @@ namespace Capsule
       /** Diameter of the loaded patches, units of R: 2 um on a cell of
        * radius 3.91 um, Mills et al. (2004). */
       double contact_diameter = 0.5115;
-      bool   keep_volume      = true;
+      /** Each patch moves rigidly, as if bonded to its bead. */
+      bool bonded_contact = false;
+      bool keep_volume    = true;
       /** Largest nodal force density left, units of G_s/R. */
       double       tolerance      = 1e-4;
       unsigned int max_iterations = 200000;

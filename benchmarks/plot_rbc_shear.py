@@ -1,0 +1,71 @@
+#!/usr/bin/python3
+"""A red cell in shear: inclination and deformation against strain.
+
+Reads the capsule.csv of each run kept in the store (NAME.csv; the labels
+below) and draws theta/pi and D_xy against gamma_dot t, and the angle of a
+tracked membrane node about the centroid in the shear plane: a tumbling
+cell's node turns with its inclination, a tank-treading one's runs ahead
+of it. Prints, per run, the times at which theta passes -pi/2 (flips).
+Usage: benchmarks/plot_rbc_shear.py [--store DIR] [--figure PNG]
+"""
+import argparse
+import csv
+import math
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LABELS = {"ca0.1": "Ca 0.1", "ca1": "Ca 1"}
+
+
+def read(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    head = [h.split(" [")[0] for h in rows[0]]
+    return {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(head)}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--store", default=os.path.join(
+        ROOT, "doc", "benchmarks", "rbc_shear"))
+    parser.add_argument("--figure", default=os.path.join(
+        ROOT, "doc", "rbc_shear.png"))
+    args = parser.parse_args()
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(3, 1, figsize=(7.5, 8), sharex=True)
+    for name, label in LABELS.items():
+        path = os.path.join(args.store, name + ".csv")
+        if not os.path.exists(path):
+            continue
+        c = read(path)
+        t, theta = c["t"], c["theta/pi"]
+        flips = [t[i] for i in range(1, len(t))
+                 if theta[i] - theta[i - 1] > 0.5]
+        node = [math.atan2(y - cy, x - cx) / math.pi for x, y, cx, cy in
+                zip(c["tracked_x"], c["tracked_y"], c["centroid_x"],
+                    c["centroid_y"])]
+        print(f"{label}: theta passes -pi/2 at gamma_dot t = "
+              + (", ".join(f"{f:.2f}" for f in flips) or "never")
+              + f"; V/V0 at the end {c['V/V0'][-1]:.5f}")
+        axes[0].plot(t, theta, label=label)
+        axes[1].plot(t, c["D_xy"], label=label)
+        axes[2].plot(t, node, label=label)
+    axes[0].set_ylabel("theta / pi")
+    axes[1].set_ylabel("D_xy")
+    axes[2].set_ylabel("tracked node angle / pi")
+    axes[2].set_xlabel("gamma_dot t")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_title("Red cell in shear, lambda = 5, Skalak C = 50, "
+                      "E_b = 0.01, c0 R = 2.09 (R/Delta 8, 642 nodes)",
+                      fontsize=10)
+    fig.tight_layout()
+    fig.savefig(args.figure, dpi=110)
+    print(f"wrote {args.figure}")
+
+
+if __name__ == "__main__":
+    main()
