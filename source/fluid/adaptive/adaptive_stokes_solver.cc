@@ -1,3 +1,4 @@
+#include <capsule/base/linear_map.h>
 #include <capsule/fluid/adaptive/adaptive_stokes_solver.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -18,31 +19,6 @@
 namespace Capsule
 {
   using namespace dealii;
-
-  namespace
-  {
-    /** A vmult() for deal.II's solvers from a callable. */
-    template <typename Apply>
-    struct Map
-    {
-      Apply f;
-      template <typename V>
-      void
-      vmult(V &dst, const V &src) const
-      {
-        f(dst, src);
-      }
-    };
-
-    template <typename Apply>
-    Map<Apply>
-    map(Apply f)
-    {
-      return {std::move(f)};
-    }
-  } // namespace
-
-
 
   AdaptiveStokesSolver::AdaptiveStokesSolver(
     const DoFHandler<3, 3>          &dofs,
@@ -370,14 +346,14 @@ namespace Capsule
           control, SolverGMRES<BlockVector>::AdditionalData(100, true));
         try
           {
-            gmres.solve(map([this](BlockVector &d, const BlockVector &s) {
-                          apply(d, s);
-                        }),
-                        solution,
-                        rhs,
-                        map([this](BlockVector &d, const BlockVector &s) {
-                          precondition(d, s);
-                        }));
+            gmres.solve(
+              linear_map(
+                [this](BlockVector &d, const BlockVector &s) { apply(d, s); }),
+              solution,
+              rhs,
+              linear_map([this](BlockVector &d, const BlockVector &s) {
+                precondition(d, s);
+              }));
           }
         catch (const SolverControl::NoConvergence &e)
           {

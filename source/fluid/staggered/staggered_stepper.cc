@@ -1,4 +1,5 @@
 #include <capsule/base/input_error.h>
+#include <capsule/base/linear_map.h>
 #include <capsule/fluid/staggered/staggered_stepper.h>
 #include <capsule/fluid/staggered/staggered_stokes_solver.h>
 
@@ -22,28 +23,6 @@ namespace Capsule
 
   namespace
   {
-    /** A linear map given by a callable: the operator and the
-     * preconditioner of the Krylov Stokes solve (held directly, so a step
-     * allocates nothing for them). */
-    template <typename Apply>
-    struct LinearMap
-    {
-      Apply apply;
-
-      void
-      vmult(Vector<double> &dst, const Vector<double> &src) const
-      {
-        apply(dst, src);
-      }
-    };
-
-    template <typename Apply>
-    LinearMap<Apply>
-    linear_map(Apply apply)
-    {
-      return {std::move(apply)};
-    }
-
     /** Faces of component @p c: n (periodic) or n + 1 (walls) along c, n
      * (periodic) or n + 2 (one ghost layer beyond each wall) across. */
     LatticeLayout
@@ -370,9 +349,9 @@ namespace Capsule
     const LatticeLayout &f        = faces[c];
     TridiagonalFactors  &lu       = line_factors[c][d];
     const bool           periodic = f.is_periodic(d);
-    const unsigned int   m    = periodic ? f.n_points(d) : f.n_points(d) - 2;
-    const double         h    = f.spacing(d);
-    const double         a    = (d == c ? 2. : 1.) * parameters.time_step *
+    const unsigned int   m = periodic ? f.n_points(d) : f.n_points(d) - 2;
+    const double         h = f.spacing(d);
+    const double         a = (d == c ? 2. : 1.) * parameters.time_step *
                      vertex_viscosity[0] / (vertex_density[0] * h * h);
     lu.reinit(m, 1, periodic, d == 0 ? 1 : f.stride(d));
     double *const lower = lu.lower(), *const diag = lu.diagonal(),
@@ -607,7 +586,7 @@ namespace Capsule
             continue;
           }
         line_system.reinit(m, count, periodic, count);
-        double *const lower = line_system.lower(),
+        double *const        lower = line_system.lower(),
                       *const diag  = line_system.diagonal(),
                       *const upper = line_system.upper();
         for (unsigned int l = 0; l < m; ++l)
