@@ -14,7 +14,8 @@ import math
 import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-LABELS = {"ca0.1": "Ca 0.1", "ca1": "Ca 1"}
+LABELS = {"ca0.1": "Ca 0.1, lambda 5", "ca1": "Ca 1, lambda 5",
+          "ca0.1_l1": "Ca 0.1, lambda 1", "ca1_l1": "Ca 1, lambda 1"}
 
 
 def read(path):
@@ -46,9 +47,11 @@ def main():
         node = [math.atan2(y - cy, x - cx) / math.pi for x, y, cx, cy in
                 zip(c["tracked_x"], c["tracked_y"], c["centroid_x"],
                     c["centroid_y"])]
+        late = [th for tt, th in zip(t, theta) if tt > 5]
         print(f"{label}: theta passes -pi/2 at gamma_dot t = "
               + (", ".join(f"{f:.2f}" for f in flips) or "never")
-              + f"; V/V0 at the end {c['V/V0'][-1]:.5f}")
+              + f"; theta/pi in [{min(late):.3f}, {max(late):.3f}] after "
+              f"gamma_dot t = 5; V/V0 at the end {c['V/V0'][-1]:.5f}")
         axes[0].plot(t, theta, label=label)
         axes[1].plot(t, c["D_xy"], label=label)
         axes[2].plot(t, node, label=label)
@@ -59,9 +62,8 @@ def main():
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    axes[0].set_title("Red cell in shear, lambda = 5, Skalak C = 50, "
-                      "E_b = 0.01, c0 R = 2.09 (R/Delta 8, 642 nodes)",
-                      fontsize=10)
+    axes[0].set_title("Red cell in shear: Skalak C = 50, E_b = 0.01, "
+                      "c0 R = 2.09 (R/Delta 8, 642 nodes)", fontsize=10)
     fig.tight_layout()
     fig.savefig(args.figure, dpi=110)
     print(f"wrote {args.figure}")

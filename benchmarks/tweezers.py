@@ -150,14 +150,14 @@ def main():
                     label=("axial" if key == "DA" else "transverse")
                     + ", Mills et al. 2004")
     styles = {"level3": ":", "level4": "-", "level5": "--", "c100": "-.",
-              "contact1": (0, (5, 1, 1, 1)), "bonded": (0, (1, 2))}
+              "contact1": (0, (5, 1, 1, 1)), "bonded": (0, (3, 1, 1, 1, 1, 1))}
     for name, rows in results.items():
         if name not in PLOTTED:
             continue
         F = [float(r["F/(G_s R)"]) * FORCE_UNIT_PN for r in rows]
         for column, colour in (("D_A/R", "tab:red"), ("D_T/R", "tab:blue")):
             ax.plot(F, [float(r[column]) * LENGTH_UNIT_UM for r in rows],
-                    styles[name], color=colour, lw=1.2,
+                    linestyle=styles[name], color=colour, lw=1.2,
                     label=RUNS[name][0] if column == "D_A/R" else None)
     ax.set_xlabel("stretching force (pN)")
     ax.set_ylabel("diameter (um)")
