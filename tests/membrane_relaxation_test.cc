@@ -38,19 +38,35 @@ namespace
         return false;
     return true;
   }
+  /** A NH icosphere of unit radius and G_s, with cotangent bending of
+   * modulus kappa (none when 0), and its relaxation. */
+  struct Membrane
+  {
+    Membrane(const unsigned int level, const double kappa)
+      : mesh(ShellMeshFactory::icosphere(level, 1.))
+      , law(1.)
+      , elastic(mesh, law)
+      , bending(mesh, kappa, 0.)
+      , relaxation(mesh, elastic, kappa > 0 ? &bending : nullptr)
+    {}
+
+    const ShellMesh     mesh;
+    const NeoHookeanLaw law;
+    const ElasticForce  elastic;
+    CotangentBending    bending;
+    MembraneRelaxation  relaxation;
+  };
 } // namespace
 
 TEST(MembraneRelaxation, PerturbedSphereReturnsToItsReference)
 {
   // Level 2 (162 nodes): the explicit relaxation is stable below a step of
   // about 2 h^2/(200 kappa), and the slowest elastic mode needs ~1e4 steps.
-  const ShellMesh     mesh = ShellMeshFactory::icosphere(2, 1.);
-  const NeoHookeanLaw law(1.);
-  const ElasticForce  elastic(mesh, law);
-  CotangentBending    bending(mesh, 0.05, 0.);
-  MembraneRelaxation  relaxation(mesh, elastic, &bending);
-  Eigen::Matrix3Xd    x = mesh.reference_positions();
-  std::mt19937        rng(7);
+  Membrane                               m(2, 0.05);
+  const ShellMesh                       &mesh       = m.mesh;
+  MembraneRelaxation                    &relaxation = m.relaxation;
+  Eigen::Matrix3Xd                       x = mesh.reference_positions();
+  std::mt19937                           rng(7);
   std::uniform_real_distribution<double> u(-0.02, 0.02);
   for (int i = 0; i < x.cols(); ++i)
     x.col(i) *= 1 + u(rng);
@@ -70,12 +86,10 @@ TEST(MembraneRelaxation, SpheroidAtFixedVolumeBecomesTheInflatedSphere)
   // volume relaxes to the sphere of that volume, stretch l = 1.3^(1/3),
   // with the inner pressure 2 G_s (1 - l^-6)/(l R0) up to the polyhedron's
   // error, 1.6e-2 at this level (3.9e-3 at level 3, ElasticForce's test).
-  const ShellMesh     mesh = ShellMeshFactory::icosphere(2, 1.);
-  const NeoHookeanLaw law(1.);
-  const ElasticForce  elastic(mesh, law);
-  CotangentBending    bending(mesh, 0.1, 0.);
-  MembraneRelaxation  relaxation(mesh, elastic, &bending);
-  Eigen::Matrix3Xd    x = mesh.reference_positions();
+  Membrane            m(2, 0.1);
+  const ShellMesh    &mesh       = m.mesh;
+  MembraneRelaxation &relaxation = m.relaxation;
+  Eigen::Matrix3Xd    x          = mesh.reference_positions();
   x.row(2) *= 1.3;
   Eigen::Matrix3Xd gradient;
   const double     v0     = relaxation.volume(x, gradient);
@@ -96,13 +110,12 @@ TEST(MembraneRelaxation, VolumeMultiplierIsTheLaplacePressure)
   // A NH sphere inflated to stretch 1.5 holds dp = 2 G (1 - l^-6)/(l R0):
   // the multiplier of the volume, to the polyhedron's error (4e-3 at this
   // level, ElasticForce's test).
-  const ShellMesh     mesh = ShellMeshFactory::icosphere(3, 1.);
-  const NeoHookeanLaw law(1.);
-  const ElasticForce  elastic(mesh, law);
-  MembraneRelaxation  relaxation(mesh, elastic, nullptr);
-  const double        l      = 1.5;
-  Eigen::Matrix3Xd    x      = l * mesh.reference_positions();
-  const auto          result = relaxation.relax(
+  Membrane            m(3, 0.);
+  const ShellMesh    &mesh       = m.mesh;
+  MembraneRelaxation &relaxation = m.relaxation;
+  const double        l          = 1.5;
+  Eigen::Matrix3Xd    x          = l * mesh.reference_positions();
+  const auto          result     = relaxation.relax(
     x, Eigen::Matrix3Xd::Zero(3, x.cols()), 1e-2, true, 1e-10, 20000);
   const double exact = 2 * (1 - std::pow(l, -6)) / l;
   EXPECT_LT(result.residual, 1e-10);
@@ -130,12 +143,12 @@ TEST(MembraneRelaxation, LargestStiffnessIsTheHessiansLargestEigenvalue)
   // Level 1 (42 nodes): the full Hessian by central differences of the
   // force, its largest eigenvalue by Eigen, at a stretched state with
   // bending; the power iteration of the class must find it.
-  const ShellMesh     mesh = ShellMeshFactory::icosphere(1, 1.);
-  const NeoHookeanLaw law(1.);
-  const ElasticForce  elastic(mesh, law);
-  CotangentBending    bending(mesh, 0.05, 0.);
-  MembraneRelaxation  relaxation(mesh, elastic, &bending);
-  Eigen::Matrix3Xd    x = mesh.reference_positions();
+  Membrane            m(1, 0.05);
+  const ShellMesh    &mesh       = m.mesh;
+  const ElasticForce &elastic    = m.elastic;
+  MembraneRelaxation &relaxation = m.relaxation;
+  CotangentBending   &bending    = m.bending;
+  Eigen::Matrix3Xd    x          = mesh.reference_positions();
   x.row(0) *= 1.4;
   const int        n = 3 * x.cols();
   Eigen::MatrixXd  H(n, n);
@@ -166,11 +179,9 @@ TEST(MembraneRelaxation, FireReachesTheOverdampedEquilibrium)
   // A NH sphere with bending pulled by two opposite nodal loads at fixed
   // volume: the inertial descent must stop where the overdamped one does,
   // in far fewer steps.
-  const ShellMesh        mesh = ShellMeshFactory::icosphere(2, 1.);
-  const NeoHookeanLaw    law(1.);
-  const ElasticForce     elastic(mesh, law);
-  CotangentBending       bending(mesh, 0.05, 0.);
-  MembraneRelaxation     relaxation(mesh, elastic, &bending);
+  Membrane               m(2, 0.05);
+  const ShellMesh       &mesh       = m.mesh;
+  MembraneRelaxation    &relaxation = m.relaxation;
   const Eigen::Matrix3Xd loads = axial_pair(mesh.reference_positions(), 0.05);
   Eigen::Matrix3Xd       overdamped = mesh.reference_positions();
   Eigen::Matrix3Xd       inertial   = overdamped;
@@ -195,11 +206,11 @@ TEST(MembraneRelaxation, SmallLoadsObeyClapeyron)
   // load: a check that the equilibrium and the energy belong together.
   // Elastic only: the discrete sphere is not a bending equilibrium, its
   // prestress would do work of first order.
-  const ShellMesh        mesh = ShellMeshFactory::icosphere(2, 1.);
-  const NeoHookeanLaw    law(1.);
-  const ElasticForce     elastic(mesh, law);
-  MembraneRelaxation     relaxation(mesh, elastic, nullptr);
-  const Eigen::Matrix3Xd X = mesh.reference_positions();
+  Membrane               m(2, 0.);
+  const ShellMesh       &mesh       = m.mesh;
+  const ElasticForce    &elastic    = m.elastic;
+  MembraneRelaxation    &relaxation = m.relaxation;
+  const Eigen::Matrix3Xd X          = mesh.reference_positions();
   std::vector<double>    error;
   for (const double f : {1e-3, 1e-4, 1e-5})
     {
@@ -228,12 +239,10 @@ TEST(MembraneRelaxation, RigidGroupsMoveAsOneTranslation)
   // The nodes within 0.4 R of either pole, bonded: pulled apart at fixed
   // volume, each group keeps its shape to round-off while the membrane
   // between them stretches, and the equilibrium is reached.
-  const ShellMesh        mesh = ShellMeshFactory::icosphere(2, 1.);
-  const NeoHookeanLaw    law(1.);
-  const ElasticForce     elastic(mesh, law);
-  CotangentBending       bending(mesh, 0.05, 0.);
-  MembraneRelaxation     relaxation(mesh, elastic, &bending);
-  const Eigen::Matrix3Xd X = mesh.reference_positions();
+  Membrane                               m(2, 0.05);
+  const ShellMesh                       &mesh       = m.mesh;
+  MembraneRelaxation                    &relaxation = m.relaxation;
+  const Eigen::Matrix3Xd                 X = mesh.reference_positions();
   std::vector<std::vector<unsigned int>> groups(2);
   Eigen::Matrix3Xd loads = Eigen::Matrix3Xd::Zero(3, X.cols());
   for (int i = 0; i < X.cols(); ++i)
