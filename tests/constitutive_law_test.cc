@@ -114,4 +114,15 @@ TEST(ConstitutiveLaw, SmallStrainAreaDilatationModulus)
     EXPECT_NEAR(SkalakLaw(G, C).tensions(1. + d, 1. + d)[0] / area_change,
                 (1. + 2. * C) * G,
                 1e-5 * G * (1. + 2. * C));
+  // area_modulus(), which bounds the time step, is that quotient for every
+  // law; the drop's tension does not change with the area.
+  for (const auto &law : all_laws())
+    {
+      const double tau_change =
+        law->tensions(1. + d, 1. + d)[0] - law->tensions(1., 1.)[0];
+      EXPECT_NEAR(tau_change / area_change,
+                  law->area_modulus(),
+                  1e-5 * (law->area_modulus() + G))
+        << law->name();
+    }
 }

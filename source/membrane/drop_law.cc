@@ -32,6 +32,14 @@ namespace Capsule
 
 
 
+  double
+  DropLaw::area_modulus() const
+  {
+    return 0.;
+  }
+
+
+
   std::string
   DropLaw::name() const
   {

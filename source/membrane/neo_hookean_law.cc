@@ -35,6 +35,14 @@ namespace Capsule
 
 
 
+  double
+  NeoHookeanLaw::area_modulus() const
+  {
+    return 3. * shear_modulus;
+  }
+
+
+
   std::string
   NeoHookeanLaw::name() const
   {

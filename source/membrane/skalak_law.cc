@@ -37,6 +37,14 @@ namespace Capsule
 
 
 
+  double
+  SkalakLaw::area_modulus() const
+  {
+    return (1. + 2. * c) * shear_modulus;
+  }
+
+
+
   std::string
   SkalakLaw::name() const
   {

@@ -5,6 +5,8 @@
 #include <capsule/coupling/kernel.h>
 #include <capsule/coupling/marker_coupling.h>
 #include <capsule/fluid/discretization.h>
+#include <capsule/fluid/fluid_solver.h>
+#include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -134,6 +136,49 @@ namespace Capsule
 
 
     /**
+     * Refuses a time step above the explicit stability limit of the
+     * in-plane force, dt < C mu Delta / K (K the law's small-strain area
+     * modulus, Delta the finest fluid spacing, mu the mean of the two
+     * viscosities): the rate of a grid-scale membrane mode. C = 11 was
+     * measured with Skalak C = 50 and 10, Adams-Bashforth 2 nodes and the
+     * divergence-conforming pair at two grids (doc/rbc.md); the other
+     * kernels and forward Euler, not measured, are held to it too.
+     */
+    void
+    check_membrane_time_step(const RunParameters &p)
+    {
+      // The fluid's own limit first, so that a time step beyond both is
+      // refused with the convective message the fluid gives anyway.
+      FluidSolver::checked_time_step(p.fluid);
+      const double K = ConstitutiveLaw::create(p.membrane)->area_modulus();
+      if (K == 0.)
+        return;
+      const auto   h     = p.fluid.spacing();
+      const double delta = std::min({h[0], h[1], h[2]});
+      const double mu =
+        0.5 * p.fluid.viscosity * (1. + p.front_tracking.viscosity_ratio);
+      const double c     = 11.;
+      const double limit = c * mu * delta / K;
+      if (p.fluid.time_step > limit)
+        {
+          std::ostringstream message;
+          message << "is " << p.fluid.time_step
+                  << ", above the stability limit of the membrane's in-plane "
+                     "force, "
+                  << limit << " = " << c << " mu Delta / K (K = " << K
+                  << ", the law's area modulus from 'Capillary number' and "
+                     "'Skalak C'; finest fluid spacing Delta = "
+                  << delta
+                  << "; the constant is measured, doc/rbc.md). Reduce 'Time "
+                     "step' below it.";
+          throw InputError(
+            ParameterReader::entry_error("Fluid", "Time step", message.str()));
+        }
+    }
+
+
+
+    /**
      * The membrane of @p p, refused with an InputError if the kernel
      * support of a node reaches a wall or the capsule with its support
      * spans a whole period (it would overlap its own image). Checked
@@ -177,6 +222,7 @@ namespace Capsule
               ": it would overlap its periodic image." + advice);
         }
       check_bending_time_step(p, mesh);
+      check_membrane_time_step(p);
       return mesh;
     }
 

@@ -40,6 +40,12 @@ namespace Capsule
     virtual double
     modulus() const = 0;
 
+    /** The small-strain area-dilatation modulus (0 for a drop, whose
+     * tension does not depend on the stretch): the stiffness that bounds
+     * the explicit time step. */
+    virtual double
+    area_modulus() const = 0;
+
     /** The name used in parameter files. */
     virtual std::string
     name() const = 0;

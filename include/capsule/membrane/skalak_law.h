@@ -28,6 +28,9 @@ namespace Capsule
     double
     modulus() const override;
 
+    double
+    area_modulus() const override;
+
     std::string
     name() const override;
 
