@@ -153,14 +153,23 @@ TEST(FrontTracking, DenseInteriorIsCarriedWithTheCapsule)
 
 TEST(FrontTracking, UnstableRunStopsAndCheckpointsTheLastGoodStep)
 {
-  // A membrane far too stiff for the time step (Ca 1e-5, dt 0.02) explodes
-  // within a few steps, out of the box. The run must stop with a message
-  // naming the step, report failure, and leave a readable checkpoint of the
-  // last completed step.
+  // A membrane far too stiff for the time step explodes within a few
+  // steps, out of the box. The start-up check bounds the step by the
+  // small-strain area modulus, 11 mu Delta / K = 0.0164 here (Skalak C = 10,
+  // Ca 0.1, Stokes flow, where that bound was measured); prestretched by 2
+  // the strain-hardening membrane is about 100 times stiffer, which no
+  // start-up check sees (measured: stopped at step 4; without the
+  // prestretch the run is stable). The run must stop with a message naming
+  // the step, report failure, and leave a readable checkpoint of the last
+  // completed step.
   RunParameters p                        = small_case("simple shear");
   p.output_folder                        = p.output_folder + "/unstable";
-  p.membrane.capillary_number            = 1e-5;
-  p.fluid.time_step                      = 2e-2;
+  p.membrane.law                         = "skalak";
+  p.membrane.skalak_c                    = 10.;
+  p.membrane.prestretch                  = 2.;
+  p.fluid.flow_regime                    = "Stokes";
+  p.fluid.grid_arrangement               = "staggered";
+  p.fluid.time_step                      = 1.5e-2;
   p.fluid.end_time                       = 1.;
   p.log_every                            = 1000;
   p.front_tracking.vtu_interval          = 0;
