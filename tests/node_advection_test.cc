@@ -26,7 +26,7 @@ namespace
       {
         for (int j = 0; j < 3; ++j)
           u.col(j) = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(x.col(j)));
-        advection.advance(x, u, dt);
+        advection.advance(x, u, dt, {0u, 3u});
       }
     const Eigen::Matrix3d rotation =
       Eigen::AngleAxisd(1., Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -52,4 +52,24 @@ TEST(NodeAdvection, ConvergenceOrders)
 TEST(NodeAdvection, UnknownSchemeIsRefused)
 {
   EXPECT_THROW(NodeAdvection("Runge-Kutta 4"), InputError);
+}
+
+TEST(NodeAdvection, ARangeMovesItsNodesAsTheWholeDoes)
+{
+  // One rank's capsules: nodes [1, 3) of four. Two Adams-Bashforth steps
+  // so that the history (kept for every node) enters.
+  Eigen::Matrix3Xd       x = Eigen::Matrix3Xd::Random(3, 4), whole = x;
+  const Eigen::Matrix3Xd u1    = Eigen::Matrix3Xd::Random(3, 4),
+                         u2    = Eigen::Matrix3Xd::Random(3, 4);
+  const Eigen::Matrix3Xd start = x;
+  NodeAdvection          part("Adams-Bashforth 2"), all("Adams-Bashforth 2");
+  for (const Eigen::Matrix3Xd *u : {&u1, &u2})
+    {
+      part.advance(x, *u, 0.1, {1u, 3u});
+      all.advance(whole, *u, 0.1, {0u, 4u});
+    }
+  EXPECT_EQ((x.middleCols(1, 2) - whole.middleCols(1, 2)).norm(), 0.);
+  EXPECT_NE((x.middleCols(1, 2) - start.middleCols(1, 2)).norm(), 0.);
+  EXPECT_EQ((x.col(0) - start.col(0)).norm(), 0.);
+  EXPECT_EQ((x.col(3) - start.col(3)).norm(), 0.);
 }

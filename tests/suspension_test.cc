@@ -255,6 +255,48 @@ TEST(Suspension, ContactForceIsTheGradientOfItsEnergyAndKeepsMomentum)
   EXPECT_LT(total(0)[0], 0.);
 }
 
+TEST(Suspension, ContactForceSplitByCapsuleAddsUpToTheWhole)
+{
+  // The same three capsules in contact as above, split as two ranks would
+  // split them (capsule 1 | capsules 2 and 3, and at other boundaries):
+  // each part's forces on its own nodes are the whole's, its energies sum
+  // to the whole's.
+  const std::array<double, 3> none = {{0., 0., 0.}};
+  ShellMesh                   mesh = capsules({{{{3.96, 0., 0.}}, 1., none},
+                                               {{{-3.96, 0.05, 0.02}}, 1., none},
+                                               {{{0., -3.55, 0.}}, 1., none}},
+                            2);
+  mesh.current_positions +=
+    0.01 * CapsuleTest::random_deformation(0. * mesh.current_positions, 1., 3);
+  ContactForce     contact(mesh, 2., 0.3, shear_box());
+  Eigen::Matrix3Xd whole  = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
+  const double     energy = contact.add_force(mesh.current_positions, whole);
+  ASSERT_GT(contact.n_pairs(), 3u);
+  for (const unsigned int split : {1u, 2u})
+    {
+      const unsigned int middle = mesh.component_nodes(split).first;
+      double             sum    = 0;
+      Eigen::Matrix3Xd   parts  = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
+      for (const std::pair<unsigned int, unsigned int> nodes :
+           {std::make_pair(0u, middle), std::make_pair(middle, mesh.n_nodes())})
+        {
+          Eigen::Matrix3Xd part = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
+          sum += contact.add_force(mesh.current_positions, part, nodes);
+          const Eigen::Index n = nodes.second - nodes.first;
+          // Nothing outside the part.
+          EXPECT_EQ(
+            part.leftCols(nodes.first).cwiseAbs().sum() +
+              part.rightCols(mesh.n_nodes() - nodes.second).cwiseAbs().sum(),
+            0.);
+          parts.middleCols(nodes.first, n) = part.middleCols(nodes.first, n);
+        }
+      EXPECT_LT((parts - whole).cwiseAbs().maxCoeff(),
+                1e-14 * whole.cwiseAbs().maxCoeff())
+        << "split at capsule " << split + 1;
+      EXPECT_NEAR(sum, energy, 1e-14 * energy);
+    }
+}
+
 TEST(Suspension, CapsulesPressedTogetherNeverOverlap)
 {
   // Two spherical membranes (642 nodes each, edges about 0.12) 0.18

@@ -90,13 +90,12 @@ namespace Capsule
 
   void
   MarkerCoupling::interpolate(const std::array<std::vector<double>, 3> &u,
-                              Eigen::Matrix3Xd &velocities) const
+                              Eigen::Matrix3Xd &velocities,
+                              const NodeRange  &nodes) const
   {
     velocities.resize(3, first.size());
-    interpolate_components({{u[0].data(), u[1].data(), u[2].data()}},
-                           velocities,
-                           0,
-                           3);
+    interpolate_components(
+      {{u[0].data(), u[1].data(), u[2].data()}}, velocities, 0, 3, nodes);
   }
 
 
@@ -104,12 +103,13 @@ namespace Capsule
   void
   MarkerCoupling::interpolate(const std::vector<double> &u,
                               Eigen::Matrix3Xd          &velocities,
-                              const unsigned int         c) const
+                              const unsigned int         c,
+                              const NodeRange           &nodes) const
   {
     AssertDimension(velocities.cols(), first.size());
     std::array<const double *, 3> source = {{nullptr, nullptr, nullptr}};
     source[c]                            = u.data();
-    interpolate_components(source, velocities, c, c + 1);
+    interpolate_components(source, velocities, c, c + 1, nodes);
   }
 
 
@@ -155,13 +155,15 @@ namespace Capsule
   MarkerCoupling::interpolate_components(const std::array<const double *, 3> &u,
                                          Eigen::Matrix3Xd  &velocities,
                                          const unsigned int c_begin,
-                                         const unsigned int c_end) const
+                                         const unsigned int c_end,
+                                         const NodeRange   &nodes) const
   {
     const auto wrap = [this](const unsigned int d, const int i) {
       const int n = layout.n_points(d);
       return static_cast<unsigned int>(((i % n) + n) % n);
     };
-    for (unsigned int j = 0; j < first.size(); ++j)
+    const unsigned int end = std::min<std::size_t>(nodes.second, first.size());
+    for (unsigned int j = nodes.first; j < end; ++j)
       {
         const double   *w   = &weights[std::size_t(j) * 3 * width];
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();

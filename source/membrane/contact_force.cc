@@ -1,5 +1,7 @@
 #include <capsule/membrane/contact_force.h>
 
+#include <deal.II/base/exceptions.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -77,12 +79,18 @@ namespace Capsule
 
 
   double
-  ContactForce::evaluate(const Eigen::Matrix3Xd &x, Eigen::Matrix3Xd *forces)
+  ContactForce::evaluate(const Eigen::Matrix3Xd                      &x,
+                         Eigen::Matrix3Xd                            *forces,
+                         const std::pair<unsigned int, unsigned int> &nodes)
   {
     double energy = 0;
     pairs         = 0;
     if (stiffness == 0.)
       return energy;
+    // Every node: each pair once, both nodes take its force. Some nodes:
+    // each of theirs takes its side of every pair.
+    const bool   all = nodes.first == 0 && nodes.second == mesh.n_nodes();
+    const double pair_share = all ? 1. : 0.5;
     // The walls: a node within the range of the band it must keep clear.
     for (unsigned int d = 0; d < 3; ++d)
       if (!box.periodic[d])
@@ -90,7 +98,7 @@ namespace Capsule
           const double low = box.lower[d] + box.wall_clearance[d] + range;
           const double high =
             box.lower[d] + box.extent[d] - box.wall_clearance[d] - range;
-          for (unsigned int i = 0; i < mesh.n_nodes(); ++i)
+          for (unsigned int i = nodes.first; i < nodes.second; ++i)
             {
               const double s = x(d, i) < low  ? low - x(d, i) :
                                x(d, i) > high ? high - x(d, i) :
@@ -136,30 +144,35 @@ namespace Capsule
           std::unique(cells.begin(), cells.begin() + n_neighbours) -
           cells.begin();
         for (int i = head[cell]; i >= 0; i = next[i])
-          for (unsigned int n = 0; n < n_neighbours; ++n)
-            for (int j = head[cells[n]]; j >= 0; j = next[j])
-              {
-                if (j <= i || component[j] == component[i])
-                  continue;
-                Eigen::Vector3d r = x.col(i) - x.col(j);
-                for (unsigned int d = 0; d < 3; ++d)
-                  if (box.periodic[d])
-                    r[d] -= box.extent[d] * std::round(r[d] / box.extent[d]);
-                const double r_2 = r.squaredNorm();
-                if (r_2 >= range_2 || r_2 == 0.)
-                  continue;
-                const double distance = std::sqrt(r_2);
-                const double overlap  = range - distance;
-                energy += 0.5 * stiffness * overlap * overlap;
-                ++pairs;
-                if (forces)
-                  {
-                    const Eigen::Vector3d f =
-                      (stiffness * overlap / distance) * r;
-                    forces->col(i) += f;
-                    forces->col(j) -= f;
-                  }
-              }
+          {
+            if (unsigned(i) < nodes.first || unsigned(i) >= nodes.second)
+              continue;
+            for (unsigned int n = 0; n < n_neighbours; ++n)
+              for (int j = head[cells[n]]; j >= 0; j = next[j])
+                {
+                  if ((all && j <= i) || component[j] == component[i])
+                    continue;
+                  Eigen::Vector3d r = x.col(i) - x.col(j);
+                  for (unsigned int d = 0; d < 3; ++d)
+                    if (box.periodic[d])
+                      r[d] -= box.extent[d] * std::round(r[d] / box.extent[d]);
+                  const double r_2 = r.squaredNorm();
+                  if (r_2 >= range_2 || r_2 == 0.)
+                    continue;
+                  const double distance = std::sqrt(r_2);
+                  const double overlap  = range - distance;
+                  energy += pair_share * 0.5 * stiffness * overlap * overlap;
+                  ++pairs;
+                  if (forces)
+                    {
+                      const Eigen::Vector3d f =
+                        (stiffness * overlap / distance) * r;
+                      forces->col(i) += f;
+                      if (all)
+                        forces->col(j) -= f;
+                    }
+                }
+          }
       }
     return energy;
   }
@@ -170,7 +183,18 @@ namespace Capsule
   ContactForce::add_force(const Eigen::Matrix3Xd &positions,
                           Eigen::Matrix3Xd       &forces)
   {
-    return evaluate(positions, &forces);
+    return evaluate(positions, &forces, {0u, mesh.n_nodes()});
+  }
+
+
+
+  double
+  ContactForce::add_force(const Eigen::Matrix3Xd &positions,
+                          Eigen::Matrix3Xd       &forces,
+                          const std::pair<unsigned int, unsigned int> &nodes)
+  {
+    AssertIndexRange(nodes.second, mesh.n_nodes() + 1);
+    return evaluate(positions, &forces, nodes);
   }
 
 
@@ -178,7 +202,7 @@ namespace Capsule
   double
   ContactForce::energy(const Eigen::Matrix3Xd &positions)
   {
-    return evaluate(positions, nullptr);
+    return evaluate(positions, nullptr, {0u, mesh.n_nodes()});
   }
 
 

@@ -75,10 +75,24 @@ namespace Capsule
   ElasticForce::compute(const Eigen::Matrix3Xd &x,
                         Eigen::Matrix3Xd       &forces) const
   {
+    return compute(x,
+                   forces,
+                   {0u, static_cast<unsigned int>(reference.size())});
+  }
+
+
+
+  double
+  ElasticForce::compute(
+    const Eigen::Matrix3Xd                      &x,
+    Eigen::Matrix3Xd                            &forces,
+    const std::pair<unsigned int, unsigned int> &triangles) const
+  {
+    AssertIndexRange(triangles.second, reference.size() + 1);
     forces.resize(3, x.cols());
     forces.setZero();
     double total_energy = 0;
-    for (unsigned int e = 0; e < reference.size(); ++e)
+    for (unsigned int e = triangles.first; e < triangles.second; ++e)
       {
         const Kinematics k = kinematics(x, e);
         const auto       w = law.energy_derivatives(k.lambda_1, k.lambda_2);

@@ -11,14 +11,19 @@ namespace Capsule
 
 
   void
-  NodeAdvection::advance(Eigen::Matrix3Xd       &positions,
-                         const Eigen::Matrix3Xd &velocity,
-                         const double            time_step)
+  NodeAdvection::advance(Eigen::Matrix3Xd                            &positions,
+                         const Eigen::Matrix3Xd                      &velocity,
+                         const double                                 time_step,
+                         const std::pair<unsigned int, unsigned int> &nodes)
   {
+    const Eigen::Index first = nodes.first, n = nodes.second - nodes.first;
     if (second_order && has_history)
-      positions += time_step * (1.5 * velocity - 0.5 * previous_velocity);
+      positions.middleCols(first, n) +=
+        time_step * (1.5 * velocity.middleCols(first, n) -
+                     0.5 * previous_velocity.middleCols(first, n));
     else
-      positions += time_step * velocity;
+      positions.middleCols(first, n) +=
+        time_step * velocity.middleCols(first, n);
     if (second_order)
       {
         // Same size every step: Eigen reuses the storage.

@@ -45,6 +45,7 @@ namespace Capsule
                parameters.front_tracking.density_ratio)
     , coupling(fluid.make_coupling(kernel))
     , advection(parameters.front_tracking.node_advection)
+    , partition(mesh, fluid.get_communicator())
   {
     // The indicator serves the viscosity field and the fluid output.
     if (parameters.front_tracking.has_material_contrast() ||
@@ -58,11 +59,18 @@ namespace Capsule
   void
   FrontTrackingCoupling::compute_force()
   {
-    elastic.compute(mesh.current_positions, forces);
+    // This rank's capsules; bending is cheap and computed for every node.
+    elastic.compute(mesh.current_positions,
+                    forces,
+                    partition.owned_triangles());
     if (bending)
       bending->add_force(mesh.current_positions, forces);
     if (contact)
-      contact->add_force(mesh.current_positions, forces);
+      contact->add_force(mesh.current_positions,
+                         forces,
+                         partition.owned_nodes());
+    partition.share(forces);
+    // After share(): every rank sees the same forces and throws alike.
     if (!forces.allFinite())
       throw std::runtime_error(
         "the membrane force is not finite (NaN or Inf): the membrane "
@@ -101,7 +109,8 @@ namespace Capsule
   bool
   FrontTrackingCoupling::interpolate_velocity()
   {
-    coupling->interpolate(node_velocity);
+    coupling->interpolate(node_velocity, partition.owned_nodes());
+    partition.share(node_velocity);
     return node_velocity.allFinite();
   }
 
@@ -112,7 +121,11 @@ namespace Capsule
                                  const double      time_step)
   {
     force_positions = positions;
-    advection.advance(positions, node_velocity, time_step);
+    advection.advance(positions,
+                      node_velocity,
+                      time_step,
+                      partition.owned_nodes());
+    partition.share(positions);
   }
 
 

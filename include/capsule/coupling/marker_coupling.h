@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace Capsule
@@ -22,11 +24,19 @@ namespace Capsule
    * With the same weights the two are adjoint:
    * sum_q f_q . u_q Delta V = sum_j F_j . U_j. Periodic directions wrap; a
    * stencil that would reach a wall point is refused. The membrane is
-   * replicated on every rank and so is this work: it is small.
+   * replicated on every rank: every rank spreads every node, and
+   * interpolates at the nodes it moves (a node range).
    */
   class MarkerCoupling
   {
   public:
+    /** Nodes [first, second). */
+    using NodeRange = std::pair<unsigned int, unsigned int>;
+
+    /** Every node. */
+    static constexpr NodeRange all_nodes =
+      {0u, std::numeric_limits<unsigned int>::max()};
+
     /** @p lower is the position of lattice point (0, 0, 0). */
     MarkerCoupling(const LatticeLayout         &layout,
                    const std::array<double, 3> &lower,
@@ -62,16 +72,20 @@ namespace Capsule
            std::vector<double>    &density,
            unsigned int            c) const;
 
-    /** The velocity @p u interpolated at the nodes. */
+    /** The velocity @p u interpolated at @p nodes (sized 3 x nodes; the
+     * other columns are left as they are). */
     void
     interpolate(const std::array<std::vector<double>, 3> &u,
-                Eigen::Matrix3Xd                         &velocities) const;
+                Eigen::Matrix3Xd                         &velocities,
+                const NodeRange &nodes = all_nodes) const;
 
-    /** Row @p c of @p velocities (sized 3 x nodes) from component @p u. */
+    /** Row @p c of @p velocities (sized 3 x nodes) from component @p u, at
+     * @p nodes. */
     void
     interpolate(const std::vector<double> &u,
                 Eigen::Matrix3Xd          &velocities,
-                unsigned int               c) const;
+                unsigned int               c,
+                const NodeRange           &nodes = all_nodes) const;
 
   private:
     /** Adds components [c_begin, c_end) of @p forces to density[c]. */
@@ -81,12 +95,13 @@ namespace Capsule
                       unsigned int                   c_begin,
                       unsigned int                   c_end) const;
 
-    /** Rows [c_begin, c_end) of @p velocities from u[c]. */
+    /** Rows [c_begin, c_end) of @p velocities from u[c], at @p nodes. */
     void
     interpolate_components(const std::array<const double *, 3> &u,
                            Eigen::Matrix3Xd                    &velocities,
                            unsigned int                         c_begin,
-                           unsigned int                         c_end) const;
+                           unsigned int                         c_end,
+                           const NodeRange                     &nodes) const;
 
     const LatticeLayout                &layout;
     std::array<double, 3>               lower;

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace Capsule
 {
@@ -38,9 +39,13 @@ namespace Capsule
     virtual void
     spread(const Eigen::Matrix3Xd &forces) = 0;
 
-    /** The fluid's velocity at the nodes (on every rank). */
+    /** The fluid's velocity at nodes [first, second) of @p nodes, the
+     * nodes this rank moves; @p velocities is sized 3 x nodes. A coupling
+     * whose interpolation is collective (the adaptive mesh's, each rank
+     * evaluating in its own cells) computes every node on every rank. */
     virtual void
-    interpolate(Eigen::Matrix3Xd &velocities) const = 0;
+    interpolate(Eigen::Matrix3Xd                            &velocities,
+                const std::pair<unsigned int, unsigned int> &nodes) const = 0;
 
     /** The indicator function on the fluid's points, spread with this
      * coupling's weights (which must outlive it). */

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace Capsule
@@ -49,18 +50,31 @@ namespace Capsule
     double
     add_force(const Eigen::Matrix3Xd &positions, Eigen::Matrix3Xd &forces);
 
+    /** The same for nodes [first, second) alone (one rank's capsules):
+     * each takes its side of every pair, the other nodes nothing; the
+     * energy is half of each such pair's and the owned nodes' wall terms,
+     * so that the ranks' energies sum to the whole. With every node this
+     * is add_force() above. */
+    double
+    add_force(const Eigen::Matrix3Xd                      &positions,
+              Eigen::Matrix3Xd                            &forces,
+              const std::pair<unsigned int, unsigned int> &nodes);
+
     /** The contact energy alone. */
     double
     energy(const Eigen::Matrix3Xd &positions);
 
-    /** The number of node pairs within range in the last call. */
+    /** The number of node pairs within range in the last call (with some
+     * nodes: the pairs seen from their side). */
     unsigned int
     n_pairs() const;
 
   private:
     /** The pair and wall terms; forces only if @p forces is not null. */
     double
-    evaluate(const Eigen::Matrix3Xd &positions, Eigen::Matrix3Xd *forces);
+    evaluate(const Eigen::Matrix3Xd                      &positions,
+             Eigen::Matrix3Xd                            *forces,
+             const std::pair<unsigned int, unsigned int> &nodes);
 
     /** Fills the cell list with @p positions. */
     void

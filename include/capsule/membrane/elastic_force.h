@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <utility>
 #include <vector>
 
 namespace Capsule
@@ -52,6 +53,13 @@ namespace Capsule
      */
     double
     compute(const Eigen::Matrix3Xd &positions, Eigen::Matrix3Xd &forces) const;
+
+    /** The same from triangles [first, second) alone (one rank's capsules):
+     * the forces of the other nodes are zero, the energy theirs. */
+    double
+    compute(const Eigen::Matrix3Xd                      &positions,
+            Eigen::Matrix3Xd                            &forces,
+            const std::pair<unsigned int, unsigned int> &triangles) const;
 
     /** The elastic energy alone. */
     double

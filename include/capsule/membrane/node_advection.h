@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include <string>
+#include <utility>
 
 namespace Capsule
 {
@@ -38,11 +39,14 @@ namespace Capsule
   public:
     explicit NodeAdvection(const Option<NodeAdvectionScheme> &scheme);
 
-    /** X += dt * (scheme's combination of @p velocity and the last one). */
+    /** X += dt * (scheme's combination of @p velocity and the last one)
+     * for nodes [first, second) of @p nodes (one rank's capsules); the
+     * history keeps all of @p velocity. */
     void
-    advance(Eigen::Matrix3Xd       &positions,
-            const Eigen::Matrix3Xd &velocity,
-            double                  time_step);
+    advance(Eigen::Matrix3Xd                            &positions,
+            const Eigen::Matrix3Xd                      &velocity,
+            double                                       time_step,
+            const std::pair<unsigned int, unsigned int> &nodes);
 
     /** Puts the state into @p checkpoint (entries named "advection.*"). */
     void

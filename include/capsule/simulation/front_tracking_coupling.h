@@ -13,6 +13,7 @@
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/contact_force.h>
 #include <capsule/membrane/elastic_force.h>
+#include <capsule/membrane/membrane_partition.h>
 #include <capsule/membrane/node_advection.h>
 #include <capsule/membrane/shell_mesh.h>
 #include <capsule/simulation/run_parameters.h>
@@ -143,6 +144,8 @@ namespace Capsule
     const MaterialModel              material;
     std::unique_ptr<NodeCoupling>    coupling;
     NodeAdvection                    advection;
+    /** The capsules whose forces and nodes this rank computes. */
+    const MembranePartition partition;
     /** With a material contrast or fluid output. */
     std::unique_ptr<CapsuleIndicator> indicator_function;
     Eigen::Matrix3Xd                  forces, node_velocity;

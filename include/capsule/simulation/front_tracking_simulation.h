@@ -47,8 +47,9 @@ namespace Capsule
   public:
     using Sample = CapsuleSeries::Sample;
 
-    /** The fluid is distributed over @p communicator; the membrane is
-     * replicated on each of its ranks. */
+    /** The fluid is distributed over @p communicator; every rank holds the
+     * whole membrane and computes the forces and moves the nodes of its
+     * own capsules (MembranePartition). */
     FrontTrackingSimulation(const RunParameters &parameters,
                             MPI_Comm             communicator = MPI_COMM_WORLD);
 

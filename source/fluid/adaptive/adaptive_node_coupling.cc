@@ -31,7 +31,9 @@ namespace Capsule
 
 
   void
-  AdaptiveNodeCoupling::interpolate(Eigen::Matrix3Xd &velocities) const
+  AdaptiveNodeCoupling::interpolate(
+    Eigen::Matrix3Xd &velocities,
+    const std::pair<unsigned int, unsigned int> &) const
   {
     coupling.interpolate(fluid.stepper().velocity_field(), velocities);
   }

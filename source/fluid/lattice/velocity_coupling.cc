@@ -55,16 +55,17 @@ namespace Capsule
 
   void
   VelocityCoupling::interpolate(const std::array<std::vector<double>, 3> &u,
-                                Eigen::Matrix3Xd &velocities) const
+                                Eigen::Matrix3Xd                &velocities,
+                                const MarkerCoupling::NodeRange &nodes) const
   {
     if (component_couplings.empty())
       {
-        vertex_coupling.interpolate(u, velocities);
+        vertex_coupling.interpolate(u, velocities, nodes);
         return;
       }
     velocities.resize(3, vertex_coupling.n_nodes());
     for (unsigned int c = 0; c < 3; ++c)
-      component_couplings[c].interpolate(u[c], velocities, c);
+      component_couplings[c].interpolate(u[c], velocities, c, nodes);
   }
 
 
@@ -78,9 +79,11 @@ namespace Capsule
 
 
   void
-  VelocityCoupling::interpolate(Eigen::Matrix3Xd &velocities) const
+  VelocityCoupling::interpolate(
+    Eigen::Matrix3Xd                            &velocities,
+    const std::pair<unsigned int, unsigned int> &nodes) const
   {
-    interpolate(fluid.velocity_field(), velocities);
+    interpolate(fluid.velocity_field(), velocities, nodes);
   }
 
 

@@ -28,8 +28,12 @@ namespace Capsule
     void
     spread(const Eigen::Matrix3Xd &forces) override;
 
+    /** Every node, whatever @p nodes: collective (each rank evaluates in
+     * its own cells). */
     void
-    interpolate(Eigen::Matrix3Xd &velocities) const override;
+    interpolate(
+      Eigen::Matrix3Xd                            &velocities,
+      const std::pair<unsigned int, unsigned int> &nodes) const override;
 
     /** The weights of the last update(), which the indicator spreads
      * with. */

@@ -45,7 +45,9 @@ namespace Capsule
 
     /** From the fluid's velocity_field(). */
     void
-    interpolate(Eigen::Matrix3Xd &velocities) const override;
+    interpolate(
+      Eigen::Matrix3Xd                            &velocities,
+      const std::pair<unsigned int, unsigned int> &nodes) const override;
 
     /** Adds the spread nodal forces to @p density (per component on its
      * points). */
@@ -56,8 +58,10 @@ namespace Capsule
     /** The velocity @p u interpolated at the nodes, each component from its
      * points. */
     void
-    interpolate(const std::array<std::vector<double>, 3> &u,
-                Eigen::Matrix3Xd                         &velocities) const;
+    interpolate(
+      const std::array<std::vector<double>, 3> &u,
+      Eigen::Matrix3Xd                         &velocities,
+      const MarkerCoupling::NodeRange &nodes = MarkerCoupling::all_nodes) const;
 
     /** The weights on the grid vertices (the indicator's spreading). */
     const MarkerCoupling &
