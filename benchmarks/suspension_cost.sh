@@ -3,9 +3,13 @@
 # 1, 8, 27 and 64 randomly placed Neo-Hookean capsules (icosphere level 4,
 # 2562 nodes each: 164k nodes at 64) in a 16 x 16 x 8 box at 128 x 128 x 64
 # (R/Delta = 8), Stokes shear on the staggered grid with the
-# divergence-conforming kernel, serial; the wall time per step over STEPS
-# steps (set-up excluded) with its TimerOutput breakdown and the peak
-# memory. Writes doc/benchmarks/suspension_cost.md.
+# divergence-conforming kernel, on one rank and on two (the ranks split the
+# capsules' forces, interpolation and node updates; every rank spreads every
+# node and, on this grid, solves its share of the Stokes modes); the wall
+# time per step over STEPS steps (set-up excluded) with its TimerOutput
+# breakdown (rank 0) and the peak memory (of rank 0 under mpirun: the
+# largest of the launched processes as /usr/bin/time sees mpirun's).
+# Writes doc/benchmarks/suspension_cost.md.
 # Usage: benchmarks/suspension_cost.sh [STEPS]   (default 10)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +25,7 @@ tmp="$out.partial"
 {
   echo "# Suspension step timings"
   echo
-  echo "Written by \`benchmarks/suspension_cost.sh $steps\` on $(date -u +%Y-%m-%d), one rank of $(nproc) cores"
+  echo "Written by \`benchmarks/suspension_cost.sh $steps\` on $(date -u +%Y-%m-%d), $(nproc) cores"
   echo "($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'))."
   echo "Box 16 x 16 x 8 at 128 x 128 x 64 (R/Delta 8), Stokes simple shear, staggered"
   echo "grid, divergence-conforming B-spline kernel, Adams-Bashforth 2, dt 5e-3,"
@@ -30,8 +34,8 @@ tmp="$out.partial"
   echo "(set-up excluded) from summary.txt; peak resident memory from /usr/bin/time."
   echo "Goal: a 64-capsule step under 1 s on this machine."
   echo
-  echo "| capsules | nodes | s / step | Stokes solve | membrane force | kernel weights, spreading | interpolation, advance | peak memory |"
-  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+  echo "| capsules | ranks | nodes | s / step | Stokes solve | membrane force | kernel weights, spreading | interpolation, advance | peak memory (one process) |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 } > "$tmp"
 # The seconds per step of a breakdown line of summary.txt.
 section() { awk -v s="$1" 'index($0, "  " s) == 1 {print $(NF-3)}' "$work/out/summary.txt"; }
@@ -63,11 +67,15 @@ subsection Front tracking
   set Fluid output interval    = 0
 end
 PRM
-  /usr/bin/time -f "%M" -o "$work/memory" "$exe" --overwrite --steps "$steps" "$work/case.prm" > "$work/log"
-  nodes=$(grep -oE "[0-9]+ nodes" "$work/log" | head -1 | cut -d' ' -f1)
-  per_step=$(awk '/^time per step/ {print $4}' "$work/out/summary.txt")
-  memory=$(awk '{printf "%.2f GB", $1 / 1048576}' "$work/memory")
-  echo "| $n | $nodes | $per_step | $(section "Stokes solve") | $(section "membrane force") | $(section "kernel weights, spreading") | $(section "interpolation, advance") | $memory |" >> "$tmp"
+  for ranks in 1 2; do
+    launch=()
+    [[ $ranks = 1 ]] || launch=(mpirun --allow-run-as-root --oversubscribe -np "$ranks")
+    /usr/bin/time -f "%M" -o "$work/memory" "${launch[@]}" "$exe" --overwrite --steps "$steps" "$work/case.prm" > "$work/log"
+    nodes=$(grep -oE "[0-9]+ nodes" "$work/log" | head -1 | cut -d' ' -f1)
+    per_step=$(awk '/^time per step/ {print $4}' "$work/out/summary.txt")
+    memory=$(awk '{printf "%.2f GB", $1 / 1048576}' "$work/memory")
+    echo "| $n | $ranks | $nodes | $per_step | $(section "Stokes solve") | $(section "membrane force") | $(section "kernel weights, spreading") | $(section "interpolation, advance") | $memory |" >> "$tmp"
+  done
 done
 mv "$tmp" "$out"
 rm -rf "$work"

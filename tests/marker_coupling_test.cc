@@ -139,6 +139,57 @@ TEST(MarkerCoupling, ConservationAdjointnessAndUniformFlow)
     }
 }
 
+TEST(MarkerCoupling, SpreadingOntoLayersIsTheWholeSpreadingThere)
+{
+  // Two ranks' z layers [0, 3) and [3, 8) of the box above, with stencils
+  // wrapping through the periodic z boundary: on its layers each part is
+  // the whole spreading to the bit (the same sums in the same order), and
+  // nothing elsewhere; a node range interpolates those nodes alone.
+  const LatticeLayout         layout({{16, 8, 8}},
+                             {{true, false, true}},
+                             {{0.25, 0.25, 0.25}});
+  const std::array<double, 3> lower = {{-2., -1., -1.}};
+  std::mt19937                rng(4);
+  const auto                  kernel = Kernel::create("cosine");
+  MarkerCoupling              coupling(layout, lower, *kernel);
+  const Eigen::Matrix3Xd      x = markers(40, rng);
+  coupling.update(x);
+  const Eigen::Matrix3Xd             F = Eigen::Matrix3Xd::Random(3, 40);
+  std::array<std::vector<double>, 3> whole;
+  for (auto &c : whole)
+    c.assign(layout.size(), 0.);
+  coupling.spread(F, whole);
+  for (const std::pair<unsigned int, unsigned int> layers :
+       {std::make_pair(0u, 3u), std::make_pair(3u, 8u)})
+    {
+      std::array<std::vector<double>, 3> part;
+      for (auto &c : part)
+        c.assign(layout.size(), 0.);
+      coupling.spread(F, part, layers);
+      for (unsigned int d = 0; d < 3; ++d)
+        for (unsigned int k = 0; k < 8; ++k)
+          for (unsigned int j = 0; j < 8; ++j)
+            for (unsigned int i = 0; i < 16; ++i)
+              {
+                const std::size_t q = layout.index(i, j, k);
+                const bool inside   = k >= layers.first && k < layers.second;
+                ASSERT_EQ(part[d][q], inside ? whole[d][q] : 0.)
+                  << "point " << i << ", " << j << ", " << k;
+              }
+    }
+  std::array<std::vector<double>, 3> u;
+  for (unsigned int d = 0; d < 3; ++d)
+    u[d].assign(layout.size(), 1. + d);
+  Eigen::Matrix3Xd U = Eigen::Matrix3Xd::Zero(3, 40);
+  coupling.interpolate(u, U, {10u, 25u});
+  EXPECT_EQ(U.leftCols(10).norm() + U.rightCols(15).norm(), 0.);
+  EXPECT_NEAR((U.middleCols(10, 15).colwise() - Eigen::Vector3d(1., 2., 3.))
+                .cwiseAbs()
+                .maxCoeff(),
+              0.,
+              1e-14);
+}
+
 TEST(MarkerCoupling, StencilReachingAWallIsRefused)
 {
   const LatticeLayout layout({{16, 8, 8}},

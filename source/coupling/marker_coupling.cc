@@ -65,13 +65,15 @@ namespace Capsule
 
   void
   MarkerCoupling::spread(const Eigen::Matrix3Xd             &forces,
-                         std::array<std::vector<double>, 3> &density) const
+                         std::array<std::vector<double>, 3> &density,
+                         const NodeRange                    &layers) const
   {
     spread_components(
       forces,
       {{density[0].data(), density[1].data(), density[2].data()}},
       0,
-      3);
+      3,
+      layers);
   }
 
 
@@ -79,11 +81,12 @@ namespace Capsule
   void
   MarkerCoupling::spread(const Eigen::Matrix3Xd &forces,
                          std::vector<double>    &density,
-                         const unsigned int      c) const
+                         const unsigned int      c,
+                         const NodeRange        &layers) const
   {
     std::array<double *, 3> target = {{nullptr, nullptr, nullptr}};
     target[c]                      = density.data();
-    spread_components(forces, target, c, c + 1);
+    spread_components(forces, target, c, c + 1, layers);
   }
 
 
@@ -118,7 +121,8 @@ namespace Capsule
   MarkerCoupling::spread_components(const Eigen::Matrix3Xd        &forces,
                                     const std::array<double *, 3> &density,
                                     const unsigned int             c_begin,
-                                    const unsigned int             c_end) const
+                                    const unsigned int             c_end,
+                                    const NodeRange               &layers) const
   {
     const double inv_volume =
       1. / (layout.spacing(0) * layout.spacing(1) * layout.spacing(2));
@@ -132,6 +136,8 @@ namespace Capsule
         for (unsigned int c = 0; c < width; ++c)
           {
             const unsigned int k = wrap(2, first[j][2] + int(c));
+            if (k < layers.first || k >= layers.second)
+              continue;
             for (unsigned int b = 0; b < width; ++b)
               {
                 const unsigned int i_y = wrap(1, first[j][1] + int(b));

@@ -24,16 +24,16 @@ namespace Capsule
    * With the same weights the two are adjoint:
    * sum_q f_q . u_q Delta V = sum_j F_j . U_j. Periodic directions wrap; a
    * stencil that would reach a wall point is refused. The membrane is
-   * replicated on every rank: every rank spreads every node, and
-   * interpolates at the nodes it moves (a node range).
+   * replicated on every rank: every rank spreads every node onto its own z
+   * layers, and interpolates at the nodes it moves (a node range).
    */
   class MarkerCoupling
   {
   public:
-    /** Nodes [first, second). */
+    /** Nodes (or lattice layers) [first, second). */
     using NodeRange = std::pair<unsigned int, unsigned int>;
 
-    /** Every node. */
+    /** Every node (every layer). */
     static constexpr NodeRange all_nodes =
       {0u, std::numeric_limits<unsigned int>::max()};
 
@@ -60,17 +60,22 @@ namespace Capsule
       return first.size();
     }
 
-    /** Adds the spread nodal forces @p forces to @p density. */
+    /** Adds the spread nodal forces @p forces to @p density, at the
+     * lattice points of the z layers @p layers (one rank's k-slab; every
+     * node contributes to them, in node order: on every layer the result
+     * is the whole spreading's to the bit). */
     void
     spread(const Eigen::Matrix3Xd             &forces,
-           std::array<std::vector<double>, 3> &density) const;
+           std::array<std::vector<double>, 3> &density,
+           const NodeRange                    &layers = all_nodes) const;
 
     /** The same for component @p c alone: the staggered grid spreads each
      * component onto its own lattice. */
     void
     spread(const Eigen::Matrix3Xd &forces,
            std::vector<double>    &density,
-           unsigned int            c) const;
+           unsigned int            c,
+           const NodeRange        &layers = all_nodes) const;
 
     /** The velocity @p u interpolated at @p nodes (sized 3 x nodes; the
      * other columns are left as they are). */
@@ -88,12 +93,14 @@ namespace Capsule
                 const NodeRange           &nodes = all_nodes) const;
 
   private:
-    /** Adds components [c_begin, c_end) of @p forces to density[c]. */
+    /** Adds components [c_begin, c_end) of @p forces to density[c] on
+     * the z layers @p layers. */
     void
     spread_components(const Eigen::Matrix3Xd        &forces,
                       const std::array<double *, 3> &density,
                       unsigned int                   c_begin,
-                      unsigned int                   c_end) const;
+                      unsigned int                   c_end,
+                      const NodeRange               &layers) const;
 
     /** Rows [c_begin, c_end) of @p velocities from u[c], at @p nodes. */
     void

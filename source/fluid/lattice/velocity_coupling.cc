@@ -9,6 +9,9 @@ namespace Capsule
     : fluid(fluid)
     , vertex_coupling(fluid.layout(), fluid.grid().lower_corner(), kernel)
   {
+    slabs.reserve(3);
+    for (unsigned int c = 0; c < 3; ++c)
+      slabs.emplace_back(fluid.velocity_layout(c), fluid.get_communicator());
     bool collocated = true;
     for (unsigned int c = 0; c < 3; ++c)
       collocated = collocated && &fluid.velocity_layout(c) == &fluid.layout();
@@ -73,7 +76,19 @@ namespace Capsule
   void
   VelocityCoupling::spread(const Eigen::Matrix3Xd &forces)
   {
-    spread(forces, fluid.reset_force());
+    std::array<std::vector<double>, 3> &density = fluid.reset_force();
+    if (component_couplings.empty())
+      vertex_coupling.spread(forces,
+                             density,
+                             {slabs[0].k_begin, slabs[0].k_end});
+    else
+      for (unsigned int c = 0; c < 3; ++c)
+        component_couplings[c].spread(forces,
+                                      density[c],
+                                      c,
+                                      {slabs[c].k_begin, slabs[c].k_end});
+    for (unsigned int c = 0; c < 3; ++c)
+      slabs[c].share_k_slab(density[c].data());
   }
 
 

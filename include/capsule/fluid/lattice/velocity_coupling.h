@@ -5,6 +5,7 @@
 #include <capsule/coupling/marker_coupling.h>
 #include <capsule/coupling/node_coupling.h>
 #include <capsule/fluid/lattice/lattice_fluid_solver.h>
+#include <capsule/fluid/lattice_slabs.h>
 
 #include <Eigen/Core>
 
@@ -39,7 +40,10 @@ namespace Capsule
     update(const Eigen::Matrix3Xd &positions,
            bool                    with_vertices = true) override;
 
-    /** Into the fluid's reset_force(). */
+    /** Into the fluid's reset_force(): each rank spreads every node onto
+     * its own z layers of each component's lattice (LatticeSlabs), then the
+     * layers are shared, so every rank holds the whole force and each did
+     * a share of the work. */
     void
     spread(const Eigen::Matrix3Xd &forces) override;
 
@@ -84,6 +88,8 @@ namespace Capsule
     /** One per component on the staggered grid; empty when every component
      * lives on the vertices. */
     std::vector<MarkerCoupling> component_couplings;
+    /** Each component lattice's z layers per rank. */
+    std::vector<LatticeSlabs> slabs;
   };
 } // namespace Capsule
 
