@@ -8,7 +8,8 @@
 # node and, on this grid, solves its share of the Stokes modes); the wall
 # time per step over STEPS steps (set-up excluded) with its TimerOutput
 # breakdown (rank 0) and the peak memory (of rank 0 under mpirun: the
-# largest of the launched processes as /usr/bin/time sees mpirun's).
+# largest of the launched processes as /usr/bin/time sees mpirun's);
+# then 64 capsules on the adaptive mesh at the same finest spacing.
 # Writes doc/benchmarks/suspension_cost.md.
 # Usage: benchmarks/suspension_cost.sh [STEPS]   (default 10)
 set -euo pipefail
@@ -77,6 +78,50 @@ PRM
     echo "| $n | $ranks | $nodes | $per_step | $(section "Stokes solve") | $(section "membrane force") | $(section "kernel weights, spreading") | $(section "interpolation, advance") | $memory |" >> "$tmp"
   done
 done
+# The adaptive mesh at the same finest spacing: 32 x 32 x 16 coarse cells,
+# two levels refined in the band around every capsule, the cosine kernel
+# (the adaptive coupling's), two ranks. Its first step builds the band;
+# the time per step of the last steps is printed by the progress line.
+cat > "$work/case.prm" <<PRM
+set Problem       = capsule in flow
+set Output folder = $work/out
+set Log every     = 1
+subsection Membrane
+  set Icosphere level  = 4
+  set Capillary number = 0.1
+end
+subsection Capsules
+  set Number of capsules = 64
+end
+subsection Fluid
+  set Flow regime      = Stokes
+  set Box extent       = 16, 16, 8
+  set Cells            = 32, 32, 16
+  set Grid arrangement = adaptive
+  subsection Adaptive mesh
+    set Finest level = 2
+  end
+  set Time step        = 5e-3
+  set End time         = 1
+end
+subsection Front tracking
+  set Kernel                   = cosine
+  set Node advection           = Adams-Bashforth 2
+  set Membrane output interval = 0
+  set Fluid output interval    = 0
+end
+PRM
+/usr/bin/time -f "%M" -o "$work/memory" mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" --overwrite --steps "$steps" "$work/case.prm" > "$work/log"
+{
+  echo
+  echo "Adaptive mesh, 64 capsules, two ranks: $(grep -m1 -oE '[0-9]+ cells, [0-9]+ vertices per component' "$work/log"),"
+  echo "finest h 0.125 (R/Delta 8), cosine kernel, $(grep -m1 -oE '[0-9]+ re-meshes' "$work/out/summary.txt") after the first step's band."
+  echo "Mean over $steps steps $(awk '/^time per step/ {print $4}' "$work/out/summary.txt") s per step, the first step's band included. Per step on rank 0"
+  echo "(sections may nest: a re-mesh rebuilds the Stokes solver): re-mesh $(section "re-mesh"), Stokes solve $(section "Stokes solve"),"
+  echo "membrane force $(section "membrane force"), kernel weights and spreading $(section "kernel weights, spreading"),"
+  echo "interpolation and advance $(section "interpolation, advance") s. GMRES iterations per step: $(awk '$1 == "step" && $2 > 1 {printf "%s ", $12}' "$work/log")."
+  echo "Peak memory $(awk '{printf "%.2f GB", $1 / 1048576}' "$work/memory") (one process)."
+} >> "$tmp"
 mv "$tmp" "$out"
 rm -rf "$work"
 cat "$out"
