@@ -19,7 +19,9 @@ if [ -n "${CAPSULE_FT:-}" ]; then
   exe=$CAPSULE_FT
 else
   bash scripts/build.sh > /dev/null
-  exe="$PWD/${CAPSULE_BUILD_DIR:-build}/capsule-ft"
+  build_dir="${CAPSULE_BUILD_DIR:-build}"
+  [[ "$build_dir" = /* ]] || build_dir="$PWD/$build_dir"
+  exe="$build_dir/capsule-ft"
 fi
 eps=$1; shift
 store=doc/benchmarks/adaptive_study

@@ -9,7 +9,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh > /dev/null
 steps="${1:-40}"
-exe="$PWD/${CAPSULE_BUILD_DIR:-build}/capsule-ft"
+build_dir="${CAPSULE_BUILD_DIR:-build}"
+[[ "$build_dir" = /* ]] || build_dir="$PWD/$build_dir"
+exe="$build_dir/capsule-ft"
 work=$(mktemp -d)
 out=doc/benchmarks/capsule_step.md
 mkdir -p doc/benchmarks

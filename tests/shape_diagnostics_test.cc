@@ -1,5 +1,6 @@
 // Shape measures: second-order convergence of icosphere area and volume, and
 // exact recovery of a known rotated ellipsoid.
+#include <capsule/membrane/membrane_parameters.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 using namespace Capsule;
@@ -105,4 +107,20 @@ TEST(ShapeDiagnostics, InclinationRangeAndNegativeAngles)
       EXPECT_GT(shape.theta, -M_PI / 2);
       EXPECT_LE(shape.theta, M_PI / 2);
     }
+}
+
+TEST(ShapeDiagnostics, SeveralCapsulesMustBeNamed)
+{
+  // Without a capsule number a suspension's mesh is refused rather than
+  // silently measured as its first capsule.
+  MembraneParameters m;
+  m.icosphere_level = 2;
+  std::vector<CapsulePlacement> placements(2);
+  placements[1].center = {{3., 0., 0.}};
+  const ShellMesh mesh = ShellMeshFactory::create(m, placements);
+  EXPECT_THROW(ShapeDiagnostics(mesh, mesh.reference_positions()),
+               std::logic_error);
+  EXPECT_NEAR(ShapeDiagnostics(mesh, mesh.reference_positions(), 1).centroid[0],
+              3.,
+              1e-12);
 }

@@ -6,9 +6,34 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace Capsule
 {
+  namespace
+  {
+    /** @p mesh's only component. */
+    unsigned int
+    only_component(const ShellMesh &mesh)
+    {
+      if (mesh.n_components() != 1)
+        throw std::logic_error("ShapeDiagnostics of a mesh of " +
+                               std::to_string(mesh.n_components()) +
+                               " capsules needs the capsule's number.");
+      return 0;
+    }
+  } // namespace
+
+
+
+  ShapeDiagnostics::ShapeDiagnostics(const ShellMesh        &mesh,
+                                     const Eigen::Matrix3Xd &x)
+    : ShapeDiagnostics(mesh, x, only_component(mesh))
+  {}
+
+
+
   ShapeDiagnostics::ShapeDiagnostics(const ShellMesh        &mesh,
                                      const Eigen::Matrix3Xd &x,
                                      const unsigned int      component)

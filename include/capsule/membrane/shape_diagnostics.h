@@ -20,11 +20,14 @@ namespace Capsule
   {
   public:
     /** Computes every measure for @p positions on the triangles of
-     * component @p component of @p mesh (a single capsule: the whole
-     * mesh). */
+     * component @p component of @p mesh. */
     ShapeDiagnostics(const ShellMesh        &mesh,
                      const Eigen::Matrix3Xd &positions,
-                     unsigned int            component = 0);
+                     unsigned int            component);
+
+    /** The same for a single capsule; throws std::logic_error for a mesh
+     * of several, whose capsule must be named. */
+    ShapeDiagnostics(const ShellMesh &mesh, const Eigen::Matrix3Xd &positions);
 
     double          volume;
     double          area;
