@@ -68,6 +68,22 @@ namespace
             }
     return closest;
   }
+  /** Two spheres 0.08 apart across the periodic boundary in x, and a
+   * third 0.15 into the band off the wall at y = -5 (shear_box()); the
+   * nodes moved by up to 0.01 at random. */
+  ShellMesh
+  three_in_contact()
+  {
+    const std::array<double, 3> none = {{0., 0., 0.}};
+    ShellMesh                   mesh = capsules({{{{3.96, 0., 0.}}, 1., none},
+                                                 {{{-3.96, 0.05, 0.02}}, 1., none},
+                                                 {{{0., -3.55, 0.}}, 1., none}},
+                              2);
+    mesh.current_positions +=
+      0.01 *
+      CapsuleTest::random_deformation(0. * mesh.current_positions, 1., 3);
+    return mesh;
+  }
 } // namespace
 
 TEST(Suspension, ComponentsAreContiguousClosedSurfaces)
@@ -218,21 +234,12 @@ TEST(Suspension, OverlapsImagesAndWallsAreRefusedByName)
 
 TEST(Suspension, ContactForceIsTheGradientOfItsEnergyAndKeepsMomentum)
 {
-  // Two spheres 0.08 apart across the periodic boundary in x, and a third
-  // 0.15 into the band off the wall at y = -5; the nodes moved by up to
-  // 0.01 at random.
-  const ContactForce::Box     box  = shear_box();
-  const std::array<double, 3> none = {{0., 0., 0.}};
-  ShellMesh                   mesh = capsules({{{{3.96, 0., 0.}}, 1., none},
-                                               {{{-3.96, 0.05, 0.02}}, 1., none},
-                                               {{{0., -3.55, 0.}}, 1., none}},
-                            2);
-  mesh.current_positions +=
-    0.01 * CapsuleTest::random_deformation(0. * mesh.current_positions, 1., 3);
-  const double     range = 0.3;
-  ContactForce     contact(mesh, 2., range, box);
-  Eigen::Matrix3Xd forces = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
-  const double     energy = contact.add_force(mesh.current_positions, forces);
+  const ContactForce::Box box   = shear_box();
+  ShellMesh               mesh  = three_in_contact();
+  const double            range = 0.3;
+  ContactForce            contact(mesh, 2., range, box);
+  Eigen::Matrix3Xd        forces = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
+  const double energy = contact.add_force(mesh.current_positions, forces);
   EXPECT_GT(energy, 0.);
   EXPECT_GT(contact.n_pairs(), 3u);
   const Eigen::Matrix3Xd expected =
@@ -261,13 +268,7 @@ TEST(Suspension, ContactForceSplitByCapsuleAddsUpToTheWhole)
   // split them (capsule 1 | capsules 2 and 3, and at other boundaries):
   // each part's forces on its own nodes are the whole's, its energies sum
   // to the whole's.
-  const std::array<double, 3> none = {{0., 0., 0.}};
-  ShellMesh                   mesh = capsules({{{{3.96, 0., 0.}}, 1., none},
-                                               {{{-3.96, 0.05, 0.02}}, 1., none},
-                                               {{{0., -3.55, 0.}}, 1., none}},
-                            2);
-  mesh.current_positions +=
-    0.01 * CapsuleTest::random_deformation(0. * mesh.current_positions, 1., 3);
+  ShellMesh        mesh = three_in_contact();
   ContactForce     contact(mesh, 2., 0.3, shear_box());
   Eigen::Matrix3Xd whole  = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
   const double     energy = contact.add_force(mesh.current_positions, whole);
