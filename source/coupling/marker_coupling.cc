@@ -66,7 +66,7 @@ namespace Capsule
   void
   MarkerCoupling::spread(const Eigen::Matrix3Xd             &forces,
                          std::array<std::vector<double>, 3> &density,
-                         const NodeRange                    &layers) const
+                         const IndexRange                   &layers) const
   {
     spread_components(
       forces,
@@ -82,7 +82,7 @@ namespace Capsule
   MarkerCoupling::spread(const Eigen::Matrix3Xd &forces,
                          std::vector<double>    &density,
                          const unsigned int      c,
-                         const NodeRange        &layers) const
+                         const IndexRange       &layers) const
   {
     std::array<double *, 3> target = {{nullptr, nullptr, nullptr}};
     target[c]                      = density.data();
@@ -94,7 +94,7 @@ namespace Capsule
   void
   MarkerCoupling::interpolate(const std::array<std::vector<double>, 3> &u,
                               Eigen::Matrix3Xd &velocities,
-                              const NodeRange  &nodes) const
+                              const IndexRange &nodes) const
   {
     velocities.resize(3, first.size());
     interpolate_components(
@@ -107,7 +107,7 @@ namespace Capsule
   MarkerCoupling::interpolate(const std::vector<double> &u,
                               Eigen::Matrix3Xd          &velocities,
                               const unsigned int         c,
-                              const NodeRange           &nodes) const
+                              const IndexRange          &nodes) const
   {
     AssertDimension(velocities.cols(), first.size());
     std::array<const double *, 3> source = {{nullptr, nullptr, nullptr}};
@@ -122,7 +122,7 @@ namespace Capsule
                                     const std::array<double *, 3> &density,
                                     const unsigned int             c_begin,
                                     const unsigned int             c_end,
-                                    const NodeRange               &layers) const
+                                    const IndexRange              &layers) const
   {
     const double inv_volume =
       1. / (layout.spacing(0) * layout.spacing(1) * layout.spacing(2));
@@ -162,7 +162,7 @@ namespace Capsule
                                          Eigen::Matrix3Xd  &velocities,
                                          const unsigned int c_begin,
                                          const unsigned int c_end,
-                                         const NodeRange   &nodes) const
+                                         const IndexRange  &nodes) const
   {
     const auto wrap = [this](const unsigned int d, const int i) {
       const int n = layout.n_points(d);

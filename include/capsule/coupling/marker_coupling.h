@@ -30,11 +30,11 @@ namespace Capsule
   class MarkerCoupling
   {
   public:
-    /** Nodes (or lattice layers) [first, second). */
-    using NodeRange = std::pair<unsigned int, unsigned int>;
+    /** Nodes, or lattice layers, [first, second). */
+    using IndexRange = std::pair<unsigned int, unsigned int>;
 
-    /** Every node (every layer). */
-    static constexpr NodeRange all_nodes =
+    /** Every node, or every layer. */
+    static constexpr IndexRange all_indices =
       {0u, std::numeric_limits<unsigned int>::max()};
 
     /** @p lower is the position of lattice point (0, 0, 0). */
@@ -67,7 +67,7 @@ namespace Capsule
     void
     spread(const Eigen::Matrix3Xd             &forces,
            std::array<std::vector<double>, 3> &density,
-           const NodeRange                    &layers = all_nodes) const;
+           const IndexRange                   &layers = all_indices) const;
 
     /** The same for component @p c alone: the staggered grid spreads each
      * component onto its own lattice. */
@@ -75,14 +75,14 @@ namespace Capsule
     spread(const Eigen::Matrix3Xd &forces,
            std::vector<double>    &density,
            unsigned int            c,
-           const NodeRange        &layers = all_nodes) const;
+           const IndexRange       &layers = all_indices) const;
 
     /** The velocity @p u interpolated at @p nodes (sized 3 x nodes; the
      * other columns are left as they are). */
     void
     interpolate(const std::array<std::vector<double>, 3> &u,
                 Eigen::Matrix3Xd                         &velocities,
-                const NodeRange &nodes = all_nodes) const;
+                const IndexRange &nodes = all_indices) const;
 
     /** Row @p c of @p velocities (sized 3 x nodes) from component @p u, at
      * @p nodes. */
@@ -90,7 +90,7 @@ namespace Capsule
     interpolate(const std::vector<double> &u,
                 Eigen::Matrix3Xd          &velocities,
                 unsigned int               c,
-                const NodeRange           &nodes = all_nodes) const;
+                const IndexRange          &nodes = all_indices) const;
 
   private:
     /** Adds components [c_begin, c_end) of @p forces to density[c] on
@@ -100,7 +100,7 @@ namespace Capsule
                       const std::array<double *, 3> &density,
                       unsigned int                   c_begin,
                       unsigned int                   c_end,
-                      const NodeRange               &layers) const;
+                      const IndexRange              &layers) const;
 
     /** Rows [c_begin, c_end) of @p velocities from u[c], at @p nodes. */
     void
@@ -108,7 +108,7 @@ namespace Capsule
                            Eigen::Matrix3Xd                    &velocities,
                            unsigned int                         c_begin,
                            unsigned int                         c_end,
-                           const NodeRange                     &nodes) const;
+                           const IndexRange                    &nodes) const;
 
     const LatticeLayout                &layout;
     std::array<double, 3>               lower;

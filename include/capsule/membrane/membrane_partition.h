@@ -14,8 +14,9 @@ namespace Capsule
 {
   /**
    * Splits a membrane's work between the MPI ranks by capsule: rank r owns
-   * a contiguous block of components, balanced by their node counts, and
-   * computes their elastic forces and moves their nodes. share() then
+   * a contiguous block of components, balanced by their node counts,
+   * computes their elastic and contact forces, interpolates the velocity
+   * at their nodes and moves them. share() then
    * gives every rank the owners' columns of a nodal array (one
    * MPI_Allgatherv), because every rank spreads and interpolates with
    * the whole membrane: the lattice fluids hold whole arrays on every rank.

@@ -58,8 +58,8 @@ namespace Capsule
 
   void
   VelocityCoupling::interpolate(const std::array<std::vector<double>, 3> &u,
-                                Eigen::Matrix3Xd                &velocities,
-                                const MarkerCoupling::NodeRange &nodes) const
+                                Eigen::Matrix3Xd                 &velocities,
+                                const MarkerCoupling::IndexRange &nodes) const
   {
     if (component_couplings.empty())
       {

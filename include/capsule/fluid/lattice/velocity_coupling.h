@@ -62,10 +62,10 @@ namespace Capsule
     /** The velocity @p u interpolated at the nodes, each component from its
      * points. */
     void
-    interpolate(
-      const std::array<std::vector<double>, 3> &u,
-      Eigen::Matrix3Xd                         &velocities,
-      const MarkerCoupling::NodeRange &nodes = MarkerCoupling::all_nodes) const;
+    interpolate(const std::array<std::vector<double>, 3> &u,
+                Eigen::Matrix3Xd                         &velocities,
+                const MarkerCoupling::IndexRange         &nodes =
+                  MarkerCoupling::all_indices) const;
 
     /** The weights on the grid vertices (the indicator's spreading). */
     const MarkerCoupling &
