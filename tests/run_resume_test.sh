@@ -32,8 +32,11 @@ run "$work/reference.prm" > "$work/reference.log"
 
 # The killed run, in its own process group so that SIGKILL reaches mpirun
 # and every rank at once. It dies at a random logged step between the
-# first checkpoint (step 20) and step 320 of 400.
-target=$(( 25 + 5 * (RANDOM % 60) ))
+# first checkpoint (step 20) and step 255, before the last checkpoint of
+# the shortest case (data/resume_suspension.prm: 300 steps, a checkpoint
+# every 20): a later target may never be logged, or the kill may come
+# after the final checkpoint, and the test would fail for want of a kill.
+target=$(( 25 + 5 * (RANDOM % 47) ))
 setsid bash -c "$(declare -f run); exe='$exe' mpiexec='$mpiexec' np=$np; \
   run '$work/killed.prm'" > "$work/killed.log" 2>&1 &
 pid=$!
