@@ -220,6 +220,45 @@ TEST(FrontTracking, OneCapsuleInAListIsTheSingleCapsuleBitForBit)
   EXPECT_EQ(a.sample().taylor_deformation, b.sample().taylor_deformation);
 }
 
+TEST(FrontTracking, ACapsuleWithItsOwnLawInAListIsThatSingleCapsule)
+{
+  // The list's law and capillary number replace subsection Membrane's for
+  // that capsule alone: a Skalak capsule at epsilon 0.15 listed under an
+  // NH membrane at 0.3 is the single Skalak capsule at 0.15 bit for bit,
+  // and differs from the same list without the two columns.
+  RunParameters single             = small_case("simple shear");
+  single.fluid.extent              = {{8., 8., 4.}};
+  single.fluid.n_cells             = {{32, 32, 16}};
+  single.membrane.law              = "skalak";
+  single.membrane.skalak_c         = 2.;
+  single.membrane.capillary_number = 0.15;
+  RunParameters listed             = single;
+  listed.membrane.law              = "neo-hookean";
+  listed.membrane.capillary_number = 0.3;
+  listed.capsules.capsule_list     = single.output_folder + "/own_law.csv";
+  RunParameters plain              = listed;
+  plain.capsules.capsule_list      = single.output_folder + "/plain.csv";
+  {
+    std::ofstream csv(listed.capsules.capsule_list);
+    csv << "x,y,z,radius,law,capillary number\n0,0,0,1,skalak,0.15\n";
+    std::ofstream plain_csv(plain.capsules.capsule_list);
+    plain_csv << "x,y,z,radius\n0,0,0,1\n";
+  }
+  FrontTrackingSimulation a(single), b(listed), c(plain);
+  for (unsigned int n = 0; n < 20; ++n)
+    {
+      a.step();
+      b.step();
+      c.step();
+    }
+  EXPECT_TRUE(a.membrane().current_positions == b.membrane().current_positions);
+  EXPECT_EQ(a.sample().taylor_deformation, b.sample().taylor_deformation);
+  EXPECT_GT((a.membrane().current_positions - c.membrane().current_positions)
+              .cwiseAbs()
+              .maxCoeff(),
+            1e-4);
+}
+
 TEST(FrontTracking, TwoCapsulesInShearKeepThePointSymmetry)
 {
   // Capsules at +-(-1.3, 0.3, 0), approaching: simple shear between walls

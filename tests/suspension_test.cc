@@ -150,6 +150,108 @@ TEST(Suspension, ListIsReadWithHeaderCommentsAndRotations)
   EXPECT_THROW(CapsuleLayout::read_csv(folder + "/missing.csv"), InputError);
 }
 
+TEST(Suspension, ListGivesCapsulesTheirOwnLawAndCapillaryNumber)
+{
+  const std::string folder = CapsuleTest::scratch_folder("suspension_laws");
+  {
+    std::ofstream csv(folder + "/laws.csv");
+    csv << "X, y, z, Radius, capillary number, law, rx, ry, rz\n"
+           "0,0,0,1,0.15,skalak\n"
+           "3,0,0,1,,neo-hookean,0,0,90\n"
+           "-3,0,0,1\n";
+  }
+  const auto list = CapsuleLayout::read_csv(folder + "/laws.csv");
+  ASSERT_EQ(list.size(), 3u);
+  EXPECT_EQ(*list[0].capillary_number, 0.15);
+  EXPECT_EQ(*list[0].law, "skalak");
+  EXPECT_FALSE(list[1].capillary_number.has_value());
+  EXPECT_EQ(*list[1].law, "neo-hookean");
+  EXPECT_EQ(list[1].rotation[2], 90.);
+  EXPECT_FALSE(list[2].law.has_value());
+  EXPECT_FALSE(list[2].capillary_number.has_value());
+
+  MembraneParameters membrane;
+  membrane.law              = "drop";
+  membrane.capillary_number = 0.4;
+  const auto each = CapsuleLayout::membranes(membrane, list, "the list");
+  ASSERT_EQ(each.size(), 3u);
+  EXPECT_EQ(each[0].law, LawType::skalak);
+  EXPECT_EQ(each[0].capillary_number, 0.15);
+  EXPECT_EQ(each[1].law, LawType::neo_hookean);
+  EXPECT_EQ(each[1].capillary_number, 0.4);
+  EXPECT_EQ(each[2].law, LawType::drop);
+  EXPECT_EQ(each[2].capillary_number, 0.4);
+  // Bending has one modulus for all capsules.
+  membrane.bending_modulus = 0.01;
+  EXPECT_THROW(CapsuleLayout::membranes(membrane, list, "the list"),
+               InputError);
+  // A capsule without its own values takes bending.
+  EXPECT_NO_THROW(CapsuleLayout::membranes(membrane, {list[2]}, "the list"));
+
+  const auto refused = [&folder](const std::string &text,
+                                 const std::string &expected) {
+    {
+      std::ofstream csv(folder + "/bad.csv");
+      csv << text;
+    }
+    try
+      {
+        CapsuleLayout::read_csv(folder + "/bad.csv");
+        ADD_FAILURE() << "not refused: " << text;
+      }
+    catch (const InputError &e)
+      {
+        EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
+          << e.what();
+      }
+  };
+  refused("x,y,z,radius,stiffness\n0,0,0,1,2\n", "the column <stiffness>");
+  refused("x,y,radius\n0,0,1\n", "no column <z>");
+  refused("x,y,z,radius,rx\n0,0,0,1,5\n", "1 of the three rotation");
+  refused("x,y,z,radius,x\n0,0,0,1,0\n", "names <x> twice");
+  refused("x,y,z,radius,law\n0,0,0,1,hookean\n", "line 2: the law <hookean>");
+  refused("x,y,z,radius,capillary number\n0,0,0,1,0\n",
+          "line 2: the capillary number must be at least");
+  refused("x,y,z,radius,capillary number\n0,0,0,1,0.1,7\n", "at most 5");
+  refused("x,y,z,radius\n0,0,0\n", "x, y, z and radius are required");
+  refused("x,y,z,radius,rx,ry,rz\n0,0,0,1,5\n", "1 of the three rotations");
+}
+
+TEST(Suspension, EachCapsuleTakesItsOwnLawsForces)
+{
+  // Two capsules, NH and Skalak, deformed at random: the forces of the
+  // force with a law per capsule are on each capsule those of its law
+  // alone, to the last bit, and the energies add up.
+  ShellMesh mesh = capsules({{{{-2., 0., 0.}}, 1., {{0., 0., 0.}}},
+                             {{{2., 0., 0.}}, 1., {{0., 0., 0.}}}},
+                            2);
+  mesh.current_positions +=
+    0.05 * CapsuleTest::random_deformation(0. * mesh.current_positions, 1., 5);
+  MembraneParameters a, b;
+  a.capillary_number       = 0.3;
+  b.law                    = "skalak";
+  b.skalak_c               = 3.;
+  b.capillary_number       = 0.1;
+  const auto         law_a = ConstitutiveLaw::create(a);
+  const auto         law_b = ConstitutiveLaw::create(b);
+  const ElasticForce both(mesh, {law_a.get(), law_b.get()});
+  const ElasticForce only_a(mesh, *law_a), only_b(mesh, *law_b);
+  Eigen::Matrix3Xd   f, f_a, f_b;
+  const double       e   = both.compute(mesh.current_positions, f);
+  const auto         one = mesh.component_triangles(0);
+  const auto         two = mesh.component_triangles(1);
+  const double       e_a = only_a.compute(mesh.current_positions, f_a, one);
+  const double       e_b = only_b.compute(mesh.current_positions, f_b, two);
+  const auto [n0, n1]    = mesh.component_nodes(0);
+  const auto [m0, m1]    = mesh.component_nodes(1);
+  EXPECT_TRUE(f.middleCols(n0, n1 - n0) == f_a.middleCols(n0, n1 - n0));
+  EXPECT_TRUE(f.middleCols(m0, m1 - m0) == f_b.middleCols(m0, m1 - m0));
+  EXPECT_GT(f_b.middleCols(m0, m1 - m0).cwiseAbs().maxCoeff(), 0.);
+  EXPECT_NEAR(e, e_a + e_b, 1e-12 * e);
+  EXPECT_NEAR(both.energy(mesh.current_positions), e, 1e-12 * e);
+  EXPECT_THROW(ElasticForce(mesh, {law_a.get()}), std::invalid_argument);
+}
+
 TEST(Suspension, RandomPlacementKeepsGapsImagesAndWalls)
 {
   const ContactForce::Box box = shear_box();
@@ -278,7 +380,7 @@ TEST(Suspension, ContactForceSplitByCapsuleAddsUpToTheWhole)
       const unsigned int middle = mesh.component_nodes(split).first;
       double             sum    = 0;
       Eigen::Matrix3Xd   parts  = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
-      for (const std::pair<unsigned int, unsigned int> nodes :
+      for (const std::pair<unsigned int, unsigned int> &nodes :
            {std::make_pair(0u, middle), std::make_pair(middle, mesh.n_nodes())})
         {
           Eigen::Matrix3Xd part = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());

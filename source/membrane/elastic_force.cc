@@ -2,18 +2,41 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace Capsule
 {
   ElasticForce::ElasticForce(const ShellMesh       &mesh,
                              const ConstitutiveLaw &law,
                              const ForceArea        force_area)
+    : ElasticForce(mesh,
+                   std::vector<const ConstitutiveLaw *>(mesh.n_components(),
+                                                        &law),
+                   force_area)
+  {}
+
+
+
+  ElasticForce::ElasticForce(const ShellMesh                            &mesh,
+                             const std::vector<const ConstitutiveLaw *> &laws,
+                             const ForceArea force_area)
     : mesh(mesh)
-    , law(law)
     , current_area(force_area == ForceArea::current)
     , reference(mesh.n_triangles())
+    , law(mesh.n_triangles())
   {
+    if (laws.size() != mesh.n_components())
+      throw std::invalid_argument(
+        "ElasticForce: " + std::to_string(laws.size()) + " laws for " +
+        std::to_string(mesh.n_components()) + " components of the mesh.");
+    for (unsigned int k = 0; k < mesh.n_components(); ++k)
+      {
+        const auto [first, last] = mesh.component_triangles(k);
+        std::fill(law.begin() + first, law.begin() + last, laws[k]);
+      }
     const Eigen::Matrix3Xd &X = mesh.reference_positions();
     for (unsigned int e = 0; e < mesh.n_triangles(); ++e)
       {
@@ -95,9 +118,9 @@ namespace Capsule
     for (unsigned int e = triangles.first; e < triangles.second; ++e)
       {
         const Kinematics k = kinematics(x, e);
-        const auto       w = law.energy_derivatives(k.lambda_1, k.lambda_2);
+        const auto       w = law[e]->energy_derivatives(k.lambda_1, k.lambda_2);
         total_energy +=
-          reference[e].area * law.energy_density(k.lambda_1, k.lambda_2);
+          reference[e].area * law[e]->energy_density(k.lambda_1, k.lambda_2);
 
         // dW/dF = F sum_i (w_i / lambda_i) v_i v_i^T: the chain rule through
         // C = F^T F, lambda_i^2 = eigenvalues of C. For lambda_1 = lambda_2,
@@ -129,7 +152,7 @@ namespace Capsule
       {
         const Kinematics k = kinematics(x, e);
         total_energy +=
-          reference[e].area * law.energy_density(k.lambda_1, k.lambda_2);
+          reference[e].area * law[e]->energy_density(k.lambda_1, k.lambda_2);
       }
     return total_energy;
   }
@@ -144,7 +167,7 @@ namespace Capsule
     for (unsigned int e = 0; e < reference.size(); ++e)
       {
         const Kinematics k   = kinematics(x, e);
-        const auto       tau = law.tensions(k.lambda_1, k.lambda_2);
+        const auto       tau = law[e]->tensions(k.lambda_1, k.lambda_2);
         ElementState    &s   = states[e];
         s.lambda_1           = k.lambda_1;
         s.lambda_2           = k.lambda_2;
@@ -153,15 +176,7 @@ namespace Capsule
         s.direction_1        = k.F * k.v_1 / k.lambda_1;
         s.direction_2        = k.F * k.v_2 / k.lambda_2;
         s.reference_area     = reference[e].area;
-        s.compressive = std::min(tau[0], tau[1]) < -1e-10 * law.modulus();
+        s.compressive = std::min(tau[0], tau[1]) < -1e-10 * law[e]->modulus();
       }
-  }
-
-
-
-  const ConstitutiveLaw &
-  ElasticForce::constitutive_law() const
-  {
-    return law;
   }
 } // namespace Capsule

@@ -3,10 +3,13 @@
 #include <capsule/simulation/capsule_layout.h>
 #include <capsule/simulation/run_parameters.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <tuple>
@@ -52,6 +55,234 @@ namespace Capsule
       return angle / (4. * M_PI);
     }
 
+    /** The columns a capsule list may have. */
+    enum class Column
+    {
+      x,
+      y,
+      z,
+      radius,
+      rotation_x,
+      rotation_y,
+      rotation_z,
+      law,
+      capillary_number
+    };
+
+    /** The header names of each column (the first is the documented). */
+    const std::vector<std::pair<Column, std::vector<std::string>>> &
+    column_names()
+    {
+      static const std::vector<std::pair<Column, std::vector<std::string>>>
+        names = {{Column::x, {"x"}},
+                 {Column::y, {"y"}},
+                 {Column::z, {"z"}},
+                 {Column::radius, {"radius"}},
+                 {Column::rotation_x, {"rotation x", "rx"}},
+                 {Column::rotation_y, {"rotation y", "ry"}},
+                 {Column::rotation_z, {"rotation z", "rz"}},
+                 {Column::law, {"law", "constitutive law"}},
+                 {Column::capillary_number, {"capillary number"}}};
+      return names;
+    }
+
+    std::string
+    trimmed(const std::string &text)
+    {
+      const auto begin = text.find_first_not_of(" \t\r");
+      if (begin == std::string::npos)
+        return "";
+      return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
+    }
+
+    std::vector<std::string>
+    split_fields(const std::string &line)
+    {
+      std::vector<std::string> fields;
+      std::istringstream       input(line);
+      std::string              field;
+      while (std::getline(input, field, ','))
+        fields.push_back(trimmed(field));
+      return fields;
+    }
+
+    /** @p field as a number, or none if it is not one. */
+    std::optional<double>
+    number(const std::string &field)
+    {
+      std::istringstream word(field);
+      double             v;
+      std::string        rest;
+      if (!(word >> v) || (word >> rest))
+        return std::nullopt;
+      return v;
+    }
+
+    bool
+    all_numbers(const std::vector<std::string> &fields)
+    {
+      return std::all_of(fields.begin(), fields.end(), [](const auto &f) {
+        return number(f).has_value();
+      });
+    }
+
+    /** The columns a header row names, refused if a name is unknown or
+     * repeated, x, y, z or radius is missing, or the rotations are not
+     * all three or none. */
+    std::vector<Column>
+    header_columns(const std::vector<std::string> &fields,
+                   const std::string              &where)
+    {
+      std::string allowed;
+      for (const auto &[column, names] : column_names())
+        allowed += (allowed.empty() ? "" : ", ") + names[0];
+      std::vector<Column> columns;
+      for (const std::string &field : fields)
+        {
+          std::string name = field;
+          std::transform(name.begin(), name.end(), name.begin(), [](char c) {
+            return std::tolower(static_cast<unsigned char>(c));
+          });
+          const auto known = std::find_if(
+            column_names().begin(), column_names().end(), [&](const auto &c) {
+              return std::find(c.second.begin(), c.second.end(), name) !=
+                     c.second.end();
+            });
+          if (known == column_names().end())
+            throw InputError(where + "the header names the column <" + field +
+                             ">; the columns are " + allowed +
+                             " (x, y, z and radius required).");
+          if (std::find(columns.begin(), columns.end(), known->first) !=
+              columns.end())
+            throw InputError(where + "the header names <" + field + "> twice.");
+          columns.push_back(known->first);
+        }
+      const auto has = [&columns](const Column c) {
+        return std::find(columns.begin(), columns.end(), c) != columns.end();
+      };
+      for (const Column c : {Column::x, Column::y, Column::z, Column::radius})
+        if (!has(c))
+          throw InputError(where + "the header has no column <" +
+                           column_names()[static_cast<int>(c)].second[0] +
+                           ">; the columns are " + allowed +
+                           " (x, y, z and radius required).");
+      const int rotations = has(Column::rotation_x) + has(Column::rotation_y) +
+                            has(Column::rotation_z);
+      if (rotations != 0 && rotations != 3)
+        throw InputError(where + "the header names " +
+                         std::to_string(rotations) +
+                         " of the three rotation columns; give all or none.");
+      return columns;
+    }
+
+    /** A row without a header: x,y,z,radius[,rx,ry,rz]. */
+    CapsulePlacement
+    positional_row(const std::vector<std::string> &fields,
+                   const std::string              &where,
+                   const std::string              &line)
+    {
+      if (!all_numbers(fields) || (fields.size() != 4 && fields.size() != 7))
+        throw InputError(where +
+                         "expected 4 or 7 numbers separated by commas "
+                         "(x,y,z,radius[,rotation x,rotation y,rotation z])"
+                         ", got <" +
+                         line + ">.");
+      CapsulePlacement p;
+      p.center = {{*number(fields[0]), *number(fields[1]), *number(fields[2])}};
+      p.radius = *number(fields[3]);
+      if (fields.size() == 7)
+        p.rotation = {
+          {*number(fields[4]), *number(fields[5]), *number(fields[6])}};
+      if (!(p.radius > 0.))
+        throw InputError(where + "the radius must be positive, got " +
+                         std::to_string(p.radius) + ".");
+      return p;
+    }
+
+    /** A row under a header of @p columns: trailing columns may be left
+     * off, and an empty law or capillary number is subsection Membrane's. */
+    CapsulePlacement
+    named_row(const std::vector<std::string> &fields,
+              const std::vector<Column>      &columns,
+              const std::string              &where,
+              const std::string              &line)
+    {
+      if (fields.size() > columns.size())
+        throw InputError(where + "expected at most " +
+                         std::to_string(columns.size()) +
+                         " fields (the header's), got <" + line + ">.");
+      CapsulePlacement p;
+      unsigned int     rotations = 0;
+      bool             found[4]  = {false, false, false, false};
+      for (unsigned int i = 0; i < fields.size(); ++i)
+        {
+          const Column       c = columns[i];
+          const std::string &name =
+            column_names()[static_cast<int>(c)].second[0];
+          if (c == Column::law)
+            {
+              if (!fields[i].empty())
+                try
+                  {
+                    p.law = Option<LawType>(fields[i]).name();
+                  }
+                catch (const InputError &e)
+                  {
+                    throw InputError(where + "the law " + e.what());
+                  }
+              continue;
+            }
+          if (c == Column::capillary_number && fields[i].empty())
+            continue;
+          const std::optional<double> v = number(fields[i]);
+          if (!v)
+            throw InputError(where + "the " + name + " <" + fields[i] +
+                             "> is not a number, in <" + line + ">.");
+          switch (c)
+            {
+              case Column::x:
+              case Column::y:
+              case Column::z:
+                p.center[static_cast<int>(c)] = *v;
+                found[static_cast<int>(c)]    = true;
+                break;
+              case Column::radius:
+                if (!(*v > 0.))
+                  throw InputError(where + "the radius must be positive, got " +
+                                   fields[i] + ".");
+                p.radius = *v;
+                found[3] = true;
+                break;
+              case Column::rotation_x:
+              case Column::rotation_y:
+              case Column::rotation_z:
+                p.rotation[static_cast<int>(c) -
+                           static_cast<int>(Column::rotation_x)] = *v;
+                ++rotations;
+                break;
+              case Column::capillary_number:
+                if (!(*v >= 1e-8))
+                  throw InputError(where +
+                                   "the capillary number must be at least "
+                                   "1e-8 (as 'Capillary number'), got " +
+                                   fields[i] + ".");
+                p.capillary_number = *v;
+                break;
+              case Column::law:
+                break;
+            }
+        }
+      if (!found[0] || !found[1] || !found[2] || !found[3])
+        throw InputError(where + "x, y, z and radius are required, got <" +
+                         line + ">.");
+      if (rotations != 0 && rotations != 3)
+        throw InputError(where + "gives " + std::to_string(rotations) +
+                         " of the three rotations; give all or none.");
+      return p;
+    }
+
+
+
     std::string
     vector_text(const Eigen::Vector3d &x)
     {
@@ -79,7 +310,7 @@ namespace Capsule
     if (!s.capsule_list.empty())
       return read_csv(s.capsule_list);
     if (s.number_of_capsules == 1)
-      return {CapsulePlacement{m.center, m.radius, m.rotation}};
+      return {CapsulePlacement(m.center, m.radius, m.rotation)};
     unsigned int n = s.number_of_capsules;
     if (n == 0)
       {
@@ -108,6 +339,15 @@ namespace Capsule
                                                     "Capsule list",
                                                     "cannot open the file <" +
                                                       filename + ">."));
+    // The columns by position: the header's, or x,y,z,radius,rx,ry,rz.
+    std::vector<Column>           columns = {Column::x,
+                                             Column::y,
+                                             Column::z,
+                                             Column::radius,
+                                             Column::rotation_x,
+                                             Column::rotation_y,
+                                             Column::rotation_z};
+    bool                          named   = false;
     std::vector<CapsulePlacement> result;
     std::string                   line;
     unsigned int                  row          = 0;
@@ -118,47 +358,51 @@ namespace Capsule
         line = line.substr(0, line.find('#'));
         if (line.find_first_not_of(" \t\r,") == std::string::npos)
           continue;
-        std::vector<double> values;
-        std::istringstream  fields(line);
-        std::string         field;
-        bool                numbers = true;
-        while (std::getline(fields, field, ','))
-          {
-            std::istringstream word(field);
-            double             v;
-            std::string        rest;
-            if (!(word >> v) || (word >> rest))
-              {
-                numbers = false;
-                break;
-              }
-            values.push_back(v);
-          }
+        const std::string where =
+          "<" + filename + ">, line " + std::to_string(row) + ": ";
+        const std::vector<std::string> fields = split_fields(line);
         // A header: the first row with anything, if it is not numbers.
         const bool first = !seen_content;
         seen_content     = true;
-        if (!numbers && first)
-          continue;
-        const std::string where =
-          "<" + filename + ">, line " + std::to_string(row) + ": ";
-        if (!numbers || (values.size() != 4 && values.size() != 7))
-          throw InputError(where +
-                           "expected 4 or 7 numbers separated by commas "
-                           "(x,y,z,radius[,rotation x,rotation y,rotation z])"
-                           ", got <" +
-                           line + ">.");
-        if (!(values[3] > 0.))
-          throw InputError(where + "the radius must be positive, got " +
-                           std::to_string(values[3]) + ".");
-        CapsulePlacement p;
-        p.center = {{values[0], values[1], values[2]}};
-        p.radius = values[3];
-        if (values.size() == 7)
-          p.rotation = {{values[4], values[5], values[6]}};
-        result.push_back(p);
+        if (first && !all_numbers(fields))
+          {
+            columns = header_columns(fields, where);
+            named   = true;
+            continue;
+          }
+        result.push_back(named ? named_row(fields, columns, where, line) :
+                                 positional_row(fields, where, line));
       }
     if (result.empty())
       throw InputError("<" + filename + "> lists no capsules.");
+    return result;
+  }
+
+
+
+  std::vector<MembraneParameters>
+  CapsuleLayout::membranes(const MembraneParameters            &membrane,
+                           const std::vector<CapsulePlacement> &placements,
+                           const std::string                   &source)
+  {
+    std::vector<MembraneParameters> result(placements.size(), membrane);
+    bool                            own = false;
+    for (unsigned int k = 0; k < placements.size(); ++k)
+      {
+        if (placements[k].law)
+          result[k].law = *placements[k].law;
+        if (placements[k].capillary_number)
+          result[k].capillary_number = *placements[k].capillary_number;
+        own = own || placements[k].law || placements[k].capillary_number;
+      }
+    if (own && membrane.bending_modulus > 0.)
+      throw InputError(ParameterReader::entry_error(
+        "Membrane",
+        "Bending modulus",
+        "is " + std::to_string(membrane.bending_modulus) + ", but " + source +
+          " gives capsules their own law or capillary number: the bending "
+          "modulus is one for all capsules; set it to 0 or remove the law "
+          "and capillary number columns."));
     return result;
   }
 

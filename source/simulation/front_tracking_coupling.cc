@@ -17,24 +17,60 @@ namespace Capsule
       const auto h = f.spacing();
       return std::min({h[0], h[1], h[2]});
     }
+
+
+
+    std::vector<std::unique_ptr<ConstitutiveLaw>>
+    created_laws(const std::vector<MembraneParameters> &membranes)
+    {
+      std::vector<std::unique_ptr<ConstitutiveLaw>> laws;
+      for (const MembraneParameters &m : membranes)
+        laws.push_back(ConstitutiveLaw::create(m));
+      return laws;
+    }
+
+
+
+    std::vector<const ConstitutiveLaw *>
+    pointers(const std::vector<std::unique_ptr<ConstitutiveLaw>> &laws)
+    {
+      std::vector<const ConstitutiveLaw *> result;
+      for (const auto &law : laws)
+        result.push_back(law.get());
+      return result;
+    }
+
+
+
+    /** The contact springs' modulus: the stiffest capsule's. */
+    double
+    largest_modulus(const std::vector<std::unique_ptr<ConstitutiveLaw>> &laws)
+    {
+      double modulus = 0;
+      for (const auto &law : laws)
+        modulus = std::max(modulus, law->modulus());
+      return modulus;
+    }
   } // namespace
 
 
 
-  FrontTrackingCoupling::FrontTrackingCoupling(const RunParameters &parameters,
-                                               const ShellMesh     &mesh,
-                                               FluidSolver         &fluid,
-                                               const Kernel        &kernel)
+  FrontTrackingCoupling::FrontTrackingCoupling(
+    const RunParameters                   &parameters,
+    const std::vector<MembraneParameters> &membranes,
+    const ShellMesh                       &mesh,
+    FluidSolver                           &fluid,
+    const Kernel                          &kernel)
     : parameters(parameters)
     , mesh(mesh)
-    , constitutive_law(ConstitutiveLaw::create(parameters.membrane))
-    , elastic(mesh, *constitutive_law, parameters.membrane.force_area)
+    , laws(created_laws(membranes))
+    , elastic(mesh, pointers(laws), parameters.membrane.force_area)
     , bending(BendingForce::create(parameters.membrane, mesh))
     , contact(
         parameters.capsules.contact_strength > 0. ?
           std::make_unique<ContactForce>(mesh,
                                          parameters.capsules.contact_strength *
-                                           constitutive_law->modulus(),
+                                           largest_modulus(laws),
                                          parameters.capsules.contact_range *
                                            contact_spacing(parameters.fluid),
                                          contact_box(parameters, kernel)) :
@@ -192,14 +228,6 @@ namespace Capsule
   FrontTrackingCoupling::elastic_force() const
   {
     return elastic;
-  }
-
-
-
-  const ConstitutiveLaw &
-  FrontTrackingCoupling::law() const
-  {
-    return *constitutive_law;
   }
 
 

@@ -177,19 +177,30 @@ namespace Capsule
      * with forward Euler (measured with three kernels).
      */
     void
-    check_membrane_time_step(const RunParameters &p)
+    check_membrane_time_step(const RunParameters                   &p,
+                             const std::vector<MembraneParameters> &membranes)
     {
       // The fluid's own limit first, so that a time step beyond both is
       // refused with the convective message the fluid gives anyway.
       FluidSolver::checked_time_step(p.fluid);
-      const auto   law = ConstitutiveLaw::create(p.membrane);
-      const double K   = law->area_modulus();
+      // The stiffest capsule's sheet, and the contact spring, which takes
+      // the largest modulus (FrontTrackingCoupling).
+      double K = 0, G = 0, G_max = 0;
+      for (const MembraneParameters &m : membranes)
+        {
+          const auto law = ConstitutiveLaw::create(m);
+          G_max          = std::max(G_max, law->modulus());
+          if (law->area_modulus() + law->modulus() > K + G)
+            {
+              K = law->area_modulus();
+              G = law->modulus();
+            }
+        }
       if (K == 0.)
         return;
       // A contact spring stiffer than the sheet takes its place (the
       // default, G_s, is softer than K + G_s; a stiffer one is unmeasured).
-      const double M     = std::max(K + law->modulus(),
-                                p.capsules.contact_strength * law->modulus());
+      const double M     = std::max(K + G, p.capsules.contact_strength * G_max);
       const auto   h     = p.fluid.spacing();
       const double delta = std::min({h[0], h[1], h[2]});
       // The geometric mean of the two viscosities: it collapses the limits
@@ -205,8 +216,9 @@ namespace Capsule
                   << ", above the stability limit of the membrane's in-plane "
                      "force, "
                   << limit << " = " << c << " mu Delta / M (M = K + G_s = " << M
-                  << ", the sheet's longitudinal modulus from 'Capillary "
-                     "number' and 'Skalak C'; finest fluid spacing Delta = "
+                  << ", the sheet's longitudinal modulus of the stiffest "
+                     "capsule from 'Capillary number' or the capsule list's "
+                     "and 'Skalak C'; finest fluid spacing Delta = "
                   << delta << "; the constant " << c
                   << " is the measured limit of this node advection and "
                      "kernel, doc/rbc.md). Reduce 'Time step' below it.";
@@ -222,30 +234,65 @@ namespace Capsule
      * components, refused with an InputError naming them if two overlap or
      * come within the contact range, or one comes that near a wall's band.
      */
-    ShellMesh
-    suspension(const RunParameters &p, const Kernel &kernel)
+    /** Where the capsules of subsection Capsules start, described for
+     * messages. */
+    std::string
+    layout_source(const RunParameters &p)
     {
-      const ContactForce::Box box =
-        FrontTrackingCoupling::contact_box(p, kernel);
-      const auto   h = p.fluid.spacing();
-      const double gap =
-        p.capsules.contact_range * std::min({h[0], h[1], h[2]});
+      return p.capsules.capsule_list.empty() ?
+               "the random placement (seed " +
+                 std::to_string(p.capsules.placement_seed) + ")" :
+               "<" + p.capsules.capsule_list + ">";
+    }
+
+
+
+    /** The contact gap: 'Contact range' finest spacings. */
+    double
+    contact_gap(const RunParameters &p)
+    {
+      const auto h = p.fluid.spacing();
+      return p.capsules.contact_range * std::min({h[0], h[1], h[2]});
+    }
+
+
+
+    /** The placements of subsection Capsules (the single capsule of
+     * subsection Membrane by default). */
+    std::vector<CapsulePlacement>
+    capsule_placements(const RunParameters &p, const Kernel &kernel)
+    {
+      if (!p.capsules.many())
+        return CapsuleLayout::placements(p, 0., {}, 0.);
       // The random placement's capsules: subsection Membrane's mesh about
       // the origin, at 'Radius'.
       MembraneParameters one = p.membrane;
       one.center             = {{0., 0., 0.}};
       const ShellMesh single = ShellMeshFactory::create(one);
       const double reach = single.current_positions.colwise().norm().maxCoeff();
-      const std::vector<CapsulePlacement> placements =
-        CapsuleLayout::placements(p, reach, box, gap);
+      return CapsuleLayout::placements(
+        p,
+        reach,
+        FrontTrackingCoupling::contact_box(p, kernel),
+        contact_gap(p));
+    }
+
+
+
+    /** The capsules of @p placements as one membrane of several
+     * components, refused with an InputError naming them if two overlap or
+     * come within the contact range, or one comes that near a wall's band.
+     */
+    ShellMesh
+    suspension(const RunParameters                 &p,
+               const std::vector<CapsulePlacement> &placements,
+               const Kernel                        &kernel)
+    {
       ShellMesh mesh = ShellMeshFactory::create(p.membrane, placements);
       CapsuleLayout::check(mesh,
-                           box,
-                           gap,
-                           p.capsules.capsule_list.empty() ?
-                             "the random placement (seed " +
-                               std::to_string(p.capsules.placement_seed) + ")" :
-                             "<" + p.capsules.capsule_list + ">");
+                           FrontTrackingCoupling::contact_box(p, kernel),
+                           contact_gap(p),
+                           layout_source(p));
       return mesh;
     }
 
@@ -258,11 +305,14 @@ namespace Capsule
      * before the fluid is built, so that a refused case costs nothing.
      */
     ShellMesh
-    fitting_membrane(const RunParameters &p, const Kernel &kernel)
+    fitting_membrane(const RunParameters                   &p,
+                     const std::vector<CapsulePlacement>   &placements,
+                     const std::vector<MembraneParameters> &membranes,
+                     const Kernel                          &kernel)
     {
       const FluidParameters      &f = p.fluid;
       const std::array<double, 3> h = f.spacing();
-      ShellMesh mesh = p.capsules.many() ? suspension(p, kernel) :
+      ShellMesh mesh = p.capsules.many() ? suspension(p, placements, kernel) :
                                            ShellMeshFactory::create(p.membrane);
       // The lattice the kernel sees (the finest level of an adaptive mesh).
       const std::array<unsigned int, 3> n = f.finest_cells();
@@ -300,7 +350,7 @@ namespace Capsule
                 ": it would overlap its periodic image." + advice);
           }
       check_bending_time_step(p, mesh);
-      check_membrane_time_step(p);
+      check_membrane_time_step(p, membranes);
       return mesh;
     }
 
@@ -331,13 +381,17 @@ namespace Capsule
     : parameters(parameters)
     , root(dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
     , kernel(Kernel::create(parameters.front_tracking.kernel))
-    , mesh(fitting_membrane(parameters, *kernel))
+    , placements(capsule_placements(parameters, *kernel))
+    , membranes(CapsuleLayout::membranes(parameters.membrane,
+                                         placements,
+                                         layout_source(parameters)))
+    , mesh(fitting_membrane(parameters, placements, membranes, *kernel))
     , timer(communicator,
             std::cout,
             dealii::TimerOutput::never,
             dealii::TimerOutput::wall_times)
     , fluid_solver(fluid_around(communicator, parameters, mesh, *kernel, timer))
-    , coupling(parameters, mesh, *fluid_solver, *kernel)
+    , coupling(parameters, membranes, mesh, *fluid_solver, *kernel)
     , membrane_writer(parameters.output_folder, "membrane")
     , fluid_output(coupling.make_output(parameters.output_folder, "fluid"))
     , series(parameters.fluid.time_step, parameters.log_every)
@@ -387,6 +441,45 @@ namespace Capsule
 
   namespace
   {
+    /** ", law L, capillary number e", or with capsules of several laws or
+     * capillary numbers each pair with its number of capsules. */
+    std::string
+    laws_text(const std::vector<MembraneParameters> &membranes)
+    {
+      std::vector<std::pair<std::string, unsigned int>> kinds;
+      for (const MembraneParameters &m : membranes)
+        {
+          std::ostringstream kind;
+          kind << m.law.name() << " " << m.capillary_number;
+          if (kinds.empty() || kinds.back().first != kind.str())
+            {
+              const auto seen =
+                std::find_if(kinds.begin(), kinds.end(), [&](const auto &k) {
+                  return k.first == kind.str();
+                });
+              if (seen != kinds.end())
+                ++seen->second;
+              else
+                kinds.emplace_back(kind.str(), 1);
+            }
+          else
+            ++kinds.back().second;
+        }
+      if (kinds.size() == 1)
+        {
+          std::ostringstream text;
+          text << ", law " << membranes[0].law.name() << ", capillary number "
+               << membranes[0].capillary_number;
+          return text.str();
+        }
+      std::string text = ", laws and capillary numbers";
+      for (const auto &[kind, n] : kinds)
+        text += " " + kind + " (" + std::to_string(n) + ")";
+      return text;
+    }
+
+
+
     std::string
     entries_text(const std::map<std::string, std::string> &entries)
     {
@@ -700,8 +793,7 @@ namespace Capsule
                 ", volume fraction " + std::to_string(volume_fraction()) +
                 "): " + std::to_string(mesh.n_nodes()) + " nodes in all" :
               "Capsule: " + std::to_string(mesh.n_nodes()) + " nodes")
-        << ", law " << coupling.law().name() << ", capillary number "
-        << parameters.membrane.capillary_number;
+        << laws_text(membranes);
     if (coupling.bending_force())
       log << ", bending E_b " << parameters.membrane.bending_modulus << " ("
           << parameters.membrane.bending_model << ", c0 R "

@@ -24,7 +24,8 @@ namespace Capsule
    * triangle is scaled by its area ratio J (the convention of some
    * front-tracking codes, for comparison with them): no longer a gradient.
    *
-   * The reference geometry (area and shape-function gradients per triangle)
+   * Each component of the mesh (capsule) may carry its own law. The
+   * reference geometry (area and shape-function gradients per triangle)
    * is computed once; compute() allocates nothing.
    */
   class ElasticForce
@@ -46,6 +47,12 @@ namespace Capsule
     ElasticForce(const ShellMesh       &mesh,
                  const ConstitutiveLaw &law,
                  ForceArea              force_area = ForceArea::reference);
+
+    /** The law @p laws[k] on component k of @p mesh (one per component);
+     * the mesh and the laws must outlive this. */
+    ElasticForce(const ShellMesh                            &mesh,
+                 const std::vector<const ConstitutiveLaw *> &laws,
+                 ForceArea force_area = ForceArea::reference);
 
     /**
      * Writes the nodal forces for @p positions (3 x n_nodes) into @p forces
@@ -70,9 +77,6 @@ namespace Capsule
     element_states(const Eigen::Matrix3Xd    &positions,
                    std::vector<ElementState> &states) const;
 
-    const ConstitutiveLaw &
-    constitutive_law() const;
-
   private:
     struct ReferenceTriangle
     {
@@ -93,9 +97,10 @@ namespace Capsule
     kinematics(const Eigen::Matrix3Xd &positions, unsigned int e) const;
 
     const ShellMesh               &mesh;
-    const ConstitutiveLaw         &law;
     const bool                     current_area;
     std::vector<ReferenceTriangle> reference;
+    /** The law of each triangle: its component's. */
+    std::vector<const ConstitutiveLaw *> law;
   };
 } // namespace Capsule
 

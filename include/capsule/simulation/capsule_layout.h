@@ -3,6 +3,7 @@
 
 #include <capsule/membrane/capsule_placement.h>
 #include <capsule/membrane/contact_force.h>
+#include <capsule/membrane/membrane_parameters.h>
 #include <capsule/membrane/shell_mesh.h>
 
 #include <array>
@@ -33,7 +34,9 @@ namespace Capsule
                const ContactForce::Box &box,
                double                   gap);
 
-    /** The rows of the CSV file @p filename: x,y,z,radius[,rx,ry,rz]. */
+    /** The rows of the CSV file @p filename: x,y,z,radius[,rx,ry,rz], or
+     * the columns its header names, which may add each capsule's law and
+     * capillary number (doc/suspension.md). */
     static std::vector<CapsulePlacement>
     read_csv(const std::string &filename);
 
@@ -51,6 +54,15 @@ namespace Capsule
            const ContactForce::Box &box,
            double                   gap,
            unsigned int             seed);
+
+    /** Subsection Membrane's @p membrane with the law and capillary number
+     * of each of @p placements where it gives its own: one per capsule.
+     * Throws InputError if a capsule's own law or capillary number comes
+     * with bending, whose modulus is one for all capsules. */
+    static std::vector<MembraneParameters>
+    membranes(const MembraneParameters            &membrane,
+              const std::vector<CapsulePlacement> &placements,
+              const std::string                   &source);
 
     /** Throws InputError naming the capsules (by @p source and row) if two
      * components of @p mesh come closer than @p gap or overlap (periodic

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <vector>
 
 namespace Capsule
 {
@@ -41,11 +42,13 @@ namespace Capsule
   {
   public:
     /** Couples @p mesh to @p fluid with @p kernel; all three must outlive
-     * this object. */
-    FrontTrackingCoupling(const RunParameters &parameters,
-                          const ShellMesh     &mesh,
-                          FluidSolver         &fluid,
-                          const Kernel        &kernel);
+     * this object. @p membranes holds the law of each component of @p mesh
+     * (CapsuleLayout::membranes()). */
+    FrontTrackingCoupling(const RunParameters                   &parameters,
+                          const std::vector<MembraneParameters> &membranes,
+                          const ShellMesh                       &mesh,
+                          FluidSolver                           &fluid,
+                          const Kernel                          &kernel);
 
     /** The elastic nodal forces of the current positions, with the bending
      * forces if the membrane bends and the contact forces; throws
@@ -109,9 +112,6 @@ namespace Capsule
     const ElasticForce &
     elastic_force() const;
 
-    const ConstitutiveLaw &
-    law() const;
-
     /** The bending scheme, or nullptr without bending. */
     const BendingForce *
     bending_force() const;
@@ -135,15 +135,16 @@ namespace Capsule
     load(const Checkpoint &checkpoint) override;
 
   private:
-    const RunParameters             &parameters;
-    const ShellMesh                 &mesh;
-    std::unique_ptr<ConstitutiveLaw> constitutive_law;
-    ElasticForce                     elastic;
-    std::unique_ptr<BendingForce>    bending;
-    std::unique_ptr<ContactForce>    contact;
-    const MaterialModel              material;
-    std::unique_ptr<NodeCoupling>    coupling;
-    NodeAdvection                    advection;
+    const RunParameters &parameters;
+    const ShellMesh     &mesh;
+    /** One per capsule. */
+    const std::vector<std::unique_ptr<ConstitutiveLaw>> laws;
+    ElasticForce                                        elastic;
+    std::unique_ptr<BendingForce>                       bending;
+    std::unique_ptr<ContactForce>                       contact;
+    const MaterialModel                                 material;
+    std::unique_ptr<NodeCoupling>                       coupling;
+    NodeAdvection                                       advection;
     /** The capsules whose forces and nodes this rank computes. */
     const MembranePartition partition;
     /** With a material contrast or fluid output. */

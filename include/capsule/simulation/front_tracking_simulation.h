@@ -5,7 +5,9 @@
 #include <capsule/coupling/kernel.h>
 #include <capsule/fluid/fluid_output.h>
 #include <capsule/fluid/fluid_solver.h>
+#include <capsule/membrane/capsule_placement.h>
 #include <capsule/membrane/elastic_force.h>
+#include <capsule/membrane/membrane_parameters.h>
 #include <capsule/membrane/shell_mesh.h>
 #include <capsule/simulation/capsule_series.h>
 #include <capsule/simulation/front_tracking_coupling.h>
@@ -169,6 +171,12 @@ namespace Capsule
     const bool           root;
     /** The coupling's kernel: the fit check's and the coupling's. */
     const std::unique_ptr<Kernel> kernel;
+    /** Where each capsule starts, with its own law where the list gives
+     * one. */
+    const std::vector<CapsulePlacement> placements;
+    /** Subsection Membrane's parameters with each capsule's own law and
+     * capillary number. */
+    const std::vector<MembraneParameters> membranes;
     /** Built and checked before the timer exists, so that a refused case
      * stops without the timer's note on an exception. */
     ShellMesh mesh;
