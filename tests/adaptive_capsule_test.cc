@@ -12,9 +12,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "adaptive_shear_case.h"
+#include "rheology_csv.h"
 
 using namespace Capsule;
 
@@ -127,4 +132,49 @@ TEST(AdaptiveCapsule, ShearFollowsTheUniformGridAcrossReMeshes)
       EXPECT_NEAR(serial.volume.back(), adaptive.volume.back(), 1e-9);
       EXPECT_EQ(serial.remeshes.back(), adaptive.remeshes.back());
     }
+}
+
+namespace
+{
+  /** One capsule of the shear case in Stokes flow on the adaptive mesh
+   * with @p kernel, to t = 0.5: its last rheology.csv row. */
+  std::array<double, 5>
+  adaptive_rheology(const std::string &kernel)
+  {
+    RunParameters p = shear_case(true);
+    p.output_folder += "/rheology_" + kernel.substr(0, 5);
+    std::filesystem::create_directories(p.output_folder);
+    p.fluid.flow_regime                    = "Stokes";
+    p.fluid.time_step                      = 1e-2;
+    p.fluid.end_time                       = 0.5;
+    p.front_tracking.kernel                = kernel;
+    p.front_tracking.vtu_interval          = 0;
+    p.front_tracking.fluid_output_interval = 0;
+    p.log_every                            = 25;
+    FrontTrackingSimulation simulation(p);
+    std::ostringstream      log;
+    EXPECT_EQ(simulation.run(log), FrontTrackingSimulation::Outcome::finished)
+      << log.str();
+    const auto v = CapsuleTest::last_rheology_row(p.output_folder);
+    std::printf("adaptive, Stokes, %s kernel: relative viscosity %.10f "
+                "(particle stress), %.10f (walls)\n",
+                kernel.c_str(),
+                v[1],
+                v[2]);
+    return v;
+  }
+} // namespace
+
+TEST(AdaptiveCapsule, ParticleStressEqualsTheWallReaction)
+{
+  // The walls' consistent reaction balances the solve's momentum
+  // equations tested with the interpolant of y: mu gamma_dot V minus
+  // sum_i m_i f_i y_i, which a kernel with exact first moments (the cubic
+  // B-spline) carries to -sum y F_x over the nodes, the particle stress's.
+  // (The cosine kernel's first moment is off by up to 0.021 h: measured
+  // 1% of the excess apart here, doc/suspension.md.)
+  const auto v = adaptive_rheology("cubic B-spline");
+  // At least half of a rigid sphere's 5/2 phi.
+  EXPECT_GT(v[1] - 1., 0.5 * 2.5 * 4. / 3. * M_PI / 256.);
+  EXPECT_NEAR(v[2], v[1], 1e-6 * (v[1] - 1.));
 }

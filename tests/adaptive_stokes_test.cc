@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <set>
 
 #include "test_helpers.h"
 
@@ -114,10 +115,42 @@ TEST(AdaptiveStokes, CouetteIsExactToRoundOffOnABandedMeshAndAcrossReMeshes)
       EXPECT_LT(max_error(grid, fluid.velocity_field()[1], zero), 1e-9);
       EXPECT_LT(max_error(grid, fluid.velocity_field()[2], zero), 1e-9);
       EXPECT_LT(max_error(grid, fluid.pressure_field(), zero), 1e-9);
+      EXPECT_NEAR(fluid.wall_shear_rate(), 1., 1e-9);
       x.row(0).array() += 0.4;
       remeshes += fluid.refine(x) ? 1 : 0;
     }
   EXPECT_GE(remeshes, 5u);
+}
+
+TEST(AdaptiveStokes, WallReactionIsTheShearStressWithHangingNodesOnTheWall)
+{
+  // The band reaches the top wall, so that hanging nodes lie on it and
+  // next to it: the walls' consistent reaction still gives the imposed
+  // shear rate of Couette flow to round-off. With a body force f_x = g the
+  // top and bottom stresses differ by g H, their mean is still mu gamma_dot
+  // (the reaction's force term weighs the wall layer's force alike on both
+  // walls), and the solve's balance keeps it to its tolerance.
+  FluidParameters p = stokes_parameters({{10., 10., 5.}});
+  AdaptiveGrid    grid(
+    MPI_COMM_WORLD, p.extent, {{4, 4, 2}}, p.periodic(), 2, 2, 2);
+  grid.adapt(
+    CapsuleTest::sphere_points(300, 1., Eigen::Vector3d(0.3, 2.2, 0.2)));
+  AdaptiveStepper fluid(grid, p);
+  // Fine and coarse cells meet on the top wall (boundary id 3).
+  std::set<unsigned int> levels;
+  for (const auto &cell : grid.dof_handler().active_cell_iterators())
+    if (cell->is_locally_owned())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 3)
+          levels.insert(cell->level());
+  const unsigned int coarse_and_fine = levels.size() > 1 ? 1 : 0;
+  EXPECT_GT(dealii::Utilities::MPI::max(coarse_and_fine, MPI_COMM_WORLD), 0u);
+  fluid.reset_force({{0., 0., 0.}});
+  fluid.step();
+  EXPECT_NEAR(fluid.wall_shear_rate(), 1., 1e-9);
+  fluid.reset_force({{0.3, 0., 0.}});
+  fluid.step();
+  EXPECT_NEAR(fluid.wall_shear_rate(), 1., 1e-8);
 }
 
 TEST(AdaptiveStokes, PlanarExtensionWithoutForceIsTheImposedFlow)

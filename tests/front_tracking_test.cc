@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "rheology_csv.h"
 #include "scratch_folder.h"
 
 using namespace Capsule;
@@ -294,25 +295,6 @@ TEST(FrontTracking, TwoCapsulesInShearKeepThePointSymmetry)
 
 namespace
 {
-  /** The last row of rheology.csv in @p folder. */
-  std::array<double, 5>
-  last_rheology_row(const std::string &folder)
-  {
-    std::ifstream in(folder + "/rheology.csv");
-    std::string   line, last;
-    while (std::getline(in, line))
-      last = line;
-    std::istringstream    fields(last);
-    std::array<double, 5> v;
-    for (double &x : v)
-      {
-        std::string field;
-        std::getline(fields, field, ',');
-        x = std::stod(field);
-      }
-    return v;
-  }
-
   /** One capsule in Stokes shear between walls at ratio @p lambda on
    * @p cells cells of an 8 x 8 x 4 box, run to t = @p end: its last
    * rheology.csv row. */
@@ -339,7 +321,7 @@ namespace
     std::ostringstream      log;
     EXPECT_EQ(simulation.run(log), FrontTrackingSimulation::Outcome::finished)
       << log.str();
-    const auto v = last_rheology_row(p.output_folder);
+    const auto v = CapsuleTest::last_rheology_row(p.output_folder);
     std::cout << "lambda " << lambda << ", " << cells[0] << " cells: relative "
               << "viscosity " << std::setprecision(10) << v[1]
               << " (particle stress), " << v[2] << " (walls), N1 " << v[3]

@@ -132,7 +132,7 @@ namespace Capsule
 
     /** The mean of du_x/dy over the two walls normal to y, in the
      * discretization's own wall flux; NaN where it does not offer one
-     * (no walls in y, or the adaptive mesh today). */
+     * (no walls in y). */
     virtual double
     wall_shear_rate() const;
 

@@ -178,6 +178,14 @@ namespace Capsule
 
 
 
+  double
+  AdaptiveFluidSolver::wall_shear_rate() const
+  {
+    return adaptive_stepper.wall_shear_rate();
+  }
+
+
+
   std::vector<std::string>
   AdaptiveFluidSolver::write_distributed_state(const std::string &folder,
                                                const unsigned int step)

@@ -8,9 +8,12 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 
@@ -72,6 +75,17 @@ namespace Capsule
     std::vector<types::global_dof_index> dofs;
     std::vector<int>                     entries;
     std::vector<std::array<double, 3>>   extents;
+
+    /** The wall reaction (wall_shear_rate()), built per mesh with walls
+     * normal to y: per wall (bottom, top) psi, the sum of its DoFs' basis
+     * functions (ghosted, hanging values distributed), and the condensed
+     * lumped mass at its owned DoFs; the owned cells where a psi is not
+     * zero; ghosted copies of u and p for the cell loop. */
+    std::array<Vector, 2> wall_test;
+    std::array<std::vector<std::pair<types::global_dof_index, double>>, 2>
+                                                     wall_mass;
+    std::vector<DoFHandler<3>::active_cell_iterator> wall_cells;
+    std::array<Vector, 4>                            reaction_state;
   };
 
 
@@ -209,6 +223,142 @@ namespace Capsule
     acceleration.reinit(owned, comm);
     divergence_rhs.reinit(owned, comm);
     distributor.reinit(grid.constraints(), acceleration);
+    setup_wall_reaction();
+  }
+
+
+
+  void
+  AdaptiveStepper::setup_wall_reaction()
+  {
+    Scratch &s = *scratch;
+    s.wall_cells.clear();
+    for (auto &m : s.wall_mass)
+      m.clear();
+    if (parameters.periodic()[1])
+      return;
+    const MPI_Comm  comm     = grid.triangulation().get_communicator();
+    const IndexSet &owned    = grid.locally_owned_dofs();
+    const IndexSet &relevant = grid.locally_relevant_dofs();
+    const auto     &dofs     = grid.dof_handler();
+    const unsigned  n_v      = Scratch::n_v;
+    std::vector<types::global_dof_index> local(n_v);
+    for (unsigned int w = 0; w < 2; ++w)
+      {
+        // 1 at the wall's vertices (colorized ids: 2 at y = min, 3 at
+        // y = max), hanging ones as their constraints give them.
+        Vector psi(owned, comm);
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == 2 + w)
+                for (unsigned int v = 0; v < cell->face(f)->n_vertices(); ++v)
+                  {
+                    const auto dof = cell->face(f)->vertex_dof_index(v, 0);
+                    if (owned.is_element(dof))
+                      psi[dof] = 1.;
+                  }
+        psi.compress(VectorOperation::insert);
+        distributor.distribute(psi);
+        s.wall_test[w].reinit(owned, relevant, comm);
+        s.wall_test[w] = psi;
+      }
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(local);
+          if (std::any_of(local.begin(), local.end(), [&](const auto dof) {
+                return s.wall_test[0][dof] != 0. || s.wall_test[1][dof] != 0.;
+              }))
+            s.wall_cells.push_back(cell);
+        }
+    // The lumped mass (phi_i, 1) = V_K / 8 per cell vertex, condensed as
+    // the solves' force weights are; complete at the wall DoFs, whose
+    // cells are all wall cells.
+    Vector                 mass(owned, comm);
+    dealii::Vector<double> cell_mass(n_v);
+    for (const auto &cell : s.wall_cells)
+      {
+        cell->get_dof_indices(local);
+        cell_mass = cell->measure() / n_v;
+        grid.constraints().distribute_local_to_global(cell_mass, local, mass);
+      }
+    mass.compress(VectorOperation::add);
+    for (unsigned int w = 0; w < 2; ++w)
+      for (const auto dof : owned)
+        if (s.wall_test[w][dof] == 1. && mass[dof] != 0.)
+          s.wall_mass[w].emplace_back(dof, mass[dof]);
+    for (auto &v : s.reaction_state)
+      v.reinit(owned, relevant, comm);
+  }
+
+
+
+  double
+  AdaptiveStepper::wall_shear_rate() const
+  {
+    return stokes && !std::isnan(solve_wall_shear_rate) ?
+             solve_wall_shear_rate :
+             wall_reaction_rate();
+  }
+
+
+
+  double
+  AdaptiveStepper::wall_reaction_rate() const
+  {
+    if (parameters.periodic()[1])
+      return std::numeric_limits<double>::quiet_NaN();
+    Scratch &s = *scratch;
+    for (unsigned int c = 0; c < 3; ++c)
+      s.reaction_state[c] = velocity[c];
+    s.reaction_state[3] = pressure;
+    const QGauss<3>    quadrature(2);
+    FEValues<3>        fe_values(grid.dof_handler().get_fe(),
+                          quadrature,
+                          update_values | update_gradients | update_JxW_values);
+    const unsigned int n_q = quadrature.size();
+    std::array<std::vector<Tensor<1, 3>>, 3> grad_u;
+    for (auto &g : grad_u)
+      g.resize(n_q);
+    std::vector<double>                      p(n_q), mu(n_q);
+    std::array<std::vector<Tensor<1, 3>>, 2> grad_psi;
+    for (auto &g : grad_psi)
+      g.resize(n_q);
+    // R_w = a(u, psi_w e_x) - (p, d_x psi_w) - (f_x, psi_w)_h: the x
+    // force the wall exerts on the fluid, int sigma_xy n_y dA.
+    std::array<double, 2> reaction = {{0., 0.}};
+    for (const auto &cell : s.wall_cells)
+      {
+        fe_values.reinit(cell);
+        for (unsigned int c = 0; c < 3; ++c)
+          fe_values.get_function_gradients(s.reaction_state[c], grad_u[c]);
+        fe_values.get_function_values(s.reaction_state[3], p);
+        fe_values.get_function_values(ghosted_viscosity, mu);
+        for (unsigned int w = 0; w < 2; ++w)
+          fe_values.get_function_gradients(s.wall_test[w], grad_psi[w]);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            // mu (d_j u_x + d_x u_j) for j = x, y, z.
+            Tensor<1, 3> stress;
+            for (unsigned int j = 0; j < 3; ++j)
+              stress[j] = mu[q] * (grad_u[0][q][j] + grad_u[j][q][0]);
+            for (unsigned int w = 0; w < 2; ++w)
+              reaction[w] += fe_values.JxW(q) * (stress * grad_psi[w][q] -
+                                                 p[q] * grad_psi[w][q][0]);
+          }
+      }
+    for (unsigned int w = 0; w < 2; ++w)
+      for (const auto &[dof, mass] : s.wall_mass[w])
+        reaction[w] -= mass * force[0][dof];
+    const MPI_Comm comm   = grid.triangulation().get_communicator();
+    const double   bottom = Utilities::MPI::sum(reaction[0], comm),
+                 top      = Utilities::MPI::sum(reaction[1], comm);
+    // sigma_xy = R_top / A on the top wall (n_y = 1), -R_bottom / A on the
+    // bottom one; their mean over mu.
+    const double area = parameters.extent[0] * parameters.extent[2];
+    return (top - bottom) / (2. * area * parameters.viscosity);
   }
 
 
@@ -436,6 +586,11 @@ namespace Capsule
         section("Stokes solve");
         const SolveReport report =
           stokes->solve(force, velocity, pressure, parameters.stokes_tolerance);
+        // The walls' reaction in the solve's own balance, before the
+        // projection passes move u off it (they break the identity with
+        // the particle stress by 6e-4 of the shear rate in
+        // adaptive_stokes_test's body-force case).
+        solve_wall_shear_rate = wall_reaction_rate();
         for (unsigned int k = 0; k < stokes_projection_passes; ++k)
           pressure_operators->project(
             1., 1., wall_dofs, velocity, phi, parameters.pressure_tolerance);

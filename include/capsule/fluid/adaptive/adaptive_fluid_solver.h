@@ -74,6 +74,10 @@ namespace Capsule
     double
     max_divergence() override;
 
+    /** The walls' consistent reaction (AdaptiveStepper::wall_shear_rate()). */
+    double
+    wall_shear_rate() const override;
+
     /** The time, the re-mesh count and the mesh files of the last
      * write_distributed_state() (throws std::logic_error without one). */
     void

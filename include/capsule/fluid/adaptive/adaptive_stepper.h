@@ -14,6 +14,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -107,6 +108,21 @@ namespace Capsule
     double
     time() const;
 
+    /**
+     * The mean of du_x/dy over the two walls normal to y (NaN without
+     * them): each wall's consistent reaction R = a(u, psi e_x) - (p, d_x
+     * psi) - (f_x, psi)_h, psi the sum of the wall DoFs' basis functions,
+     * the x force the wall exerts on the fluid in the momentum equations'
+     * own weak form; sigma_xy = +-R / A on the top and bottom walls. With
+     * 'Flow regime = Stokes' it is that of the last solve's u and p,
+     * before the projection passes, whose balance makes it the particle
+     * stress's mu gamma_dot - (1/V) sum y F_x to the solve's tolerance; in
+     * the projection step it omits the wall layer's inertia (a layer one
+     * cell thick). Collective.
+     */
+    double
+    wall_shear_rate() const;
+
     /** The viscosity at the owned DoFs; re-assembles the viscous
      * operator. */
     void
@@ -188,6 +204,15 @@ namespace Capsule
     void
     predictor();
 
+    /** The test functions, weights and cells of wall_shear_rate() on the
+     * current mesh. */
+    void
+    setup_wall_reaction();
+
+    /** wall_shear_rate() of the current u and p (collective). */
+    double
+    wall_reaction_rate() const;
+
     /** target += scale increment, the increment zeroed first on the
      * walls (which keep the imposed flow). */
     void
@@ -200,6 +225,9 @@ namespace Capsule
     dealii::TimerOutput  *timer;
     const double          density;
     double                current_time = 0;
+    /** wall_reaction_rate() after the last Stokes solve (NaN before one:
+     * a resumed run's first sample follows a step). */
+    double solve_wall_shear_rate = std::numeric_limits<double>::quiet_NaN();
 
     std::unique_ptr<FiniteElementPressure> pressure_operators;
     /** The projection's viscous step, or with 'Flow regime = Stokes' the
