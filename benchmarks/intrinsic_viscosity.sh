@@ -38,28 +38,18 @@ fits=""
 run() {
   local eps=$1 L=$2 n=$3
     cat > "$work/case.prm" <<PRM
-set Problem       = capsule in flow
+include $PWD/benchmarks/cases/stokes_shear.prm
 set Output folder = $work/out
-set Log every     = 100
 subsection Membrane
-  set Icosphere level  = 4
   set Capillary number = $eps
 end
 subsection Fluid
-  set Flow regime      = Stokes
-  set Box extent       = $L, $L, $((L / 2))
-  set Cells            = $n, $n, $((n / 2))
-  set Grid arrangement = staggered
-  set Pressure solver  = finite difference FFT
-  set Time step        = 5e-3
-  set End time         = 8
+  set Box extent = $L, $L, $((L / 2))
+  set Cells      = $n, $n, $((n / 2))
+  set End time   = 8
 end
 subsection Front tracking
-  set Kernel                   = divergence-conforming B-spline
-  set Node advection           = Adams-Bashforth 2
-  set Membrane output interval = 0
-  set Fluid output interval    = 0
-  set Averaging window         = 0.25
+  set Averaging window = 0.25
 end
 PRM
     "$exe" --overwrite "$work/case.prm" > "$work/log"

@@ -28,7 +28,7 @@ case_run() {
   local L=${1%_*} n=${1#*_} dir="$work/$1"
   mkdir -p "$dir"
   cat > "$dir/case.prm" <<PRM
-set Problem       = capsule in flow
+include $PWD/benchmarks/cases/stokes_shear.prm
 set Output folder = $dir/out
 set Log every     = 50
 subsection Membrane
@@ -37,19 +37,10 @@ subsection Membrane
   set Bending modulus  = 0.002
 end
 subsection Fluid
-  set Flow regime      = Stokes
-  set Box extent       = $L, $L, $(awk -v L="$L" 'BEGIN {print L / 2}')
-  set Cells            = $n, $n, $((n / 2))
-  set Grid arrangement = staggered
-  set Pressure solver  = finite difference FFT
-  set Time step        = 4e-3
-  set End time         = 3
-end
-subsection Front tracking
-  set Kernel                   = divergence-conforming B-spline
-  set Node advection           = Adams-Bashforth 2
-  set Membrane output interval = 0
-  set Fluid output interval    = 0
+  set Box extent = $L, $L, $(awk -v L="$L" 'BEGIN {print L / 2}')
+  set Cells      = $n, $n, $((n / 2))
+  set Time step  = 4e-3
+  set End time   = 3
 end
 PRM
   "$exe" --overwrite "$dir/case.prm" > "$dir/log"

@@ -39,30 +39,19 @@ tmp="$out.partial"
 section() { awk -v s="$1" 'index($0, "  " s) == 1 {print $(NF-3)}' "$work/out/summary.txt"; }
 for n in 1 8 27 64; do
   cat > "$work/case.prm" <<PRM
-set Problem       = capsule in flow
+include $PWD/benchmarks/cases/stokes_shear.prm
 set Output folder = $work/out
 set Log every     = $steps
 subsection Membrane
-  set Icosphere level  = 4
   set Capillary number = 0.1
 end
 subsection Capsules
   set Number of capsules = $n
 end
 subsection Fluid
-  set Flow regime      = Stokes
-  set Box extent       = 16, 16, 8
-  set Cells            = 128, 128, 64
-  set Grid arrangement = staggered
-  set Pressure solver  = finite difference FFT
-  set Time step        = 5e-3
-  set End time         = 1
-end
-subsection Front tracking
-  set Kernel                   = divergence-conforming B-spline
-  set Node advection           = Adams-Bashforth 2
-  set Membrane output interval = 0
-  set Fluid output interval    = 0
+  set Box extent = 16, 16, 8
+  set Cells      = 128, 128, 64
+  set End time   = 1
 end
 PRM
   for ranks in 1 2; do

@@ -33,9 +33,8 @@ tmp="$out.partial"
 rows=""
 for phi in 0.05 0.1 0.15 0.2; do
   cat > "$work/case.prm" <<PRM
-set Problem       = capsule in flow
+include $PWD/benchmarks/cases/stokes_shear.prm
 set Output folder = $work/out
-set Log every     = 100
 subsection Membrane
   set Icosphere level  = 3
   set Capillary number = 0.1
@@ -45,20 +44,12 @@ subsection Capsules
   set Volume fraction    = $phi
 end
 subsection Fluid
-  set Flow regime      = Stokes
-  set Box extent       = 10, 10, 5
-  set Cells            = 64, 64, 32
-  set Grid arrangement = staggered
-  set Pressure solver  = finite difference FFT
-  set Time step        = 5e-3
-  set End time         = 10
+  set Box extent = 10, 10, 5
+  set Cells      = 64, 64, 32
+  set End time   = 10
 end
 subsection Front tracking
-  set Kernel                   = divergence-conforming B-spline
-  set Node advection           = Adams-Bashforth 2
-  set Membrane output interval = 0
-  set Fluid output interval    = 0
-  set Averaging window         = 0.5
+  set Averaging window = 0.5
 end
 PRM
   "$exe" --overwrite "$work/case.prm" > "$work/log"
