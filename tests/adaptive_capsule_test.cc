@@ -1,7 +1,8 @@
 // The whole capsule simulation on the adaptive mesh (Grid arrangement =
 // adaptive): at rest it stays at rest; in shear its D_xy follows the
 // uniform Q1 grid of the same finest spacing, it keeps its volume and shape
-// across the re-meshes, and two ranks give the serial run's numbers.
+// across the re-meshes, and two ranks give the serial run's numbers; in
+// Stokes flow its walls' reaction equals the particle stress.
 #include <capsule/fluid/adaptive/adaptive_fluid_solver.h>
 #include <capsule/fluid/lattice/lattice_fluid_solver.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -13,13 +14,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <sstream>
-#include <string>
 #include <vector>
 
 #include "adaptive_shear_case.h"
-#include "rheology_csv.h"
+#include "rheology_run.h"
 
 using namespace Capsule;
 
@@ -134,37 +132,6 @@ TEST(AdaptiveCapsule, ShearFollowsTheUniformGridAcrossReMeshes)
     }
 }
 
-namespace
-{
-  /** One capsule of the shear case in Stokes flow on the adaptive mesh
-   * with @p kernel, to t = 0.5: its last rheology.csv row. */
-  std::array<double, 5>
-  adaptive_rheology(const std::string &kernel)
-  {
-    RunParameters p = shear_case(true);
-    p.output_folder += "/rheology_" + kernel.substr(0, 5);
-    std::filesystem::create_directories(p.output_folder);
-    p.fluid.flow_regime                    = "Stokes";
-    p.fluid.time_step                      = 1e-2;
-    p.fluid.end_time                       = 0.5;
-    p.front_tracking.kernel                = kernel;
-    p.front_tracking.vtu_interval          = 0;
-    p.front_tracking.fluid_output_interval = 0;
-    p.log_every                            = 25;
-    FrontTrackingSimulation simulation(p);
-    std::ostringstream      log;
-    EXPECT_EQ(simulation.run(log), FrontTrackingSimulation::Outcome::finished)
-      << log.str();
-    const auto v = CapsuleTest::last_rheology_row(p.output_folder);
-    std::printf("adaptive, Stokes, %s kernel: relative viscosity %.10f "
-                "(particle stress), %.10f (walls)\n",
-                kernel.c_str(),
-                v[1],
-                v[2]);
-    return v;
-  }
-} // namespace
-
 TEST(AdaptiveCapsule, ParticleStressEqualsTheWallReaction)
 {
   // The walls' consistent reaction balances the solve's momentum
@@ -173,7 +140,18 @@ TEST(AdaptiveCapsule, ParticleStressEqualsTheWallReaction)
   // B-spline) carries to -sum y F_x over the nodes, the particle stress's.
   // (The cosine kernel's first moment is off by up to 0.021 h: measured
   // 1% of the excess apart here, doc/suspension.md.)
-  const auto v = adaptive_rheology("cubic B-spline");
+  RunParameters p = shear_case(true);
+  p.output_folder += "/rheology";
+  p.fluid.flow_regime     = "Stokes";
+  p.fluid.time_step       = 1e-2;
+  p.fluid.end_time        = 0.5;
+  p.front_tracking.kernel = "cubic B-spline";
+  p.log_every             = 25;
+  const auto v            = CapsuleTest::last_rheology_row(p);
+  std::printf("adaptive, Stokes: relative viscosity %.10f (particle "
+              "stress), %.10f (walls)\n",
+              v[1],
+              v[2]);
   // At least half of a rigid sphere's 5/2 phi.
   EXPECT_GT(v[1] - 1., 0.5 * 2.5 * 4. / 3. * M_PI / 256.);
   EXPECT_NEAR(v[2], v[1], 1e-6 * (v[1] - 1.));

@@ -15,7 +15,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "rheology_csv.h"
+#include "rheology_run.h"
 #include "scratch_folder.h"
 
 using namespace Capsule;
@@ -305,23 +305,16 @@ namespace
   {
     RunParameters p = small_case("simple shear");
     p.output_folder += "/rheology_" + std::to_string(cells[0]);
-    std::filesystem::create_directories(p.output_folder);
-    p.fluid.extent                         = {{8., 8., 4.}};
-    p.fluid.n_cells                        = cells;
-    p.fluid.flow_regime                    = "Stokes";
-    p.fluid.grid_arrangement               = "staggered";
-    p.fluid.end_time                       = end;
-    p.front_tracking.kernel                = "divergence-conforming B-spline";
-    p.front_tracking.node_advection        = "Adams-Bashforth 2";
-    p.front_tracking.viscosity_ratio       = lambda;
-    p.front_tracking.vtu_interval          = 0;
-    p.front_tracking.fluid_output_interval = 0;
-    p.log_every                            = 50;
-    FrontTrackingSimulation simulation(p);
-    std::ostringstream      log;
-    EXPECT_EQ(simulation.run(log), FrontTrackingSimulation::Outcome::finished)
-      << log.str();
-    const auto v = CapsuleTest::last_rheology_row(p.output_folder);
+    p.fluid.extent                   = {{8., 8., 4.}};
+    p.fluid.n_cells                  = cells;
+    p.fluid.flow_regime              = "Stokes";
+    p.fluid.grid_arrangement         = "staggered";
+    p.fluid.end_time                 = end;
+    p.front_tracking.kernel          = "divergence-conforming B-spline";
+    p.front_tracking.node_advection  = "Adams-Bashforth 2";
+    p.front_tracking.viscosity_ratio = lambda;
+    p.log_every                      = 50;
+    const auto v                     = CapsuleTest::last_rheology_row(p);
     std::cout << "lambda " << lambda << ", " << cells[0] << " cells: relative "
               << "viscosity " << std::setprecision(10) << v[1]
               << " (particle stress), " << v[2] << " (walls), N1 " << v[3]
