@@ -338,6 +338,32 @@ TEST(FrontTracking, ParticleStressEqualsTheWallShearStress)
   EXPECT_NEAR(v[2], v[1], 1e-9 * (v[1] - 1.));
 }
 
+TEST(FrontTracking, ParticleStressEqualsTheWallShearStressOnTheCollocatedGrid)
+{
+  // The collocated lattice has no Stokes solve: at Re 0.01 the two
+  // measures differ by the slab's momentum, which decays with the box's
+  // viscous time rho H^2 / mu = 0.64 (measured gap over the excess
+  // -9.4e-4, -2.9e-4, -6.7e-5, -1.2e-5 at t = 1.25, 1.5, 1.75, 2, and
+  // 3.3e-5 at t = 3, where the capsule still creeps; 3e-5 at t = 3 on 64
+  // cells as well: inertia, not the spacing).
+  RunParameters p = small_case("simple shear");
+  p.output_folder += "/rheology_collocated";
+  p.fluid.extent                  = {{8., 8., 4.}};
+  p.fluid.n_cells                 = {{32, 32, 16}};
+  p.fluid.reynolds_number         = 0.01;
+  p.fluid.pressure_solver         = "finite difference";
+  p.fluid.end_time                = 2.;
+  p.front_tracking.kernel         = "cubic B-spline";
+  p.front_tracking.node_advection = "Adams-Bashforth 2";
+  p.log_every                     = 50;
+  const auto v                    = CapsuleTest::last_rheology_row(p);
+  std::cout << "collocated, Re 0.01: relative viscosity "
+            << std::setprecision(10) << v[1] << " (particle stress), " << v[2]
+            << " (walls)" << std::endl;
+  EXPECT_GT(v[1] - 1., 0.5 * 2.5 * 4. / 3. * M_PI / 256.);
+  EXPECT_NEAR(v[2], v[1], 2e-4 * (v[1] - 1.));
+}
+
 TEST(FrontTracking, ParticleStressWithAViscousInteriorConvergesToTheWalls)
 {
   // With lambda = 5 the interior's extra stress enters the particle
