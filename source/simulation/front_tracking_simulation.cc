@@ -229,11 +229,6 @@ namespace Capsule
 
 
 
-    /**
-     * The capsules of subsection Capsules as one membrane of several
-     * components, refused with an InputError naming them if two overlap or
-     * come within the contact range, or one comes that near a wall's band.
-     */
     /** Where the capsules of subsection Capsules start, described for
      * messages. */
     std::string
@@ -451,19 +446,14 @@ namespace Capsule
         {
           std::ostringstream kind;
           kind << m.law.name() << " " << m.capillary_number;
-          if (kinds.empty() || kinds.back().first != kind.str())
-            {
-              const auto seen =
-                std::find_if(kinds.begin(), kinds.end(), [&](const auto &k) {
-                  return k.first == kind.str();
-                });
-              if (seen != kinds.end())
-                ++seen->second;
-              else
-                kinds.emplace_back(kind.str(), 1);
-            }
+          const auto seen =
+            std::find_if(kinds.begin(), kinds.end(), [&](const auto &k) {
+              return k.first == kind.str();
+            });
+          if (seen != kinds.end())
+            ++seen->second;
           else
-            ++kinds.back().second;
+            kinds.emplace_back(kind.str(), 1);
         }
       if (kinds.size() == 1)
         {
@@ -472,9 +462,10 @@ namespace Capsule
                << membranes[0].capillary_number;
           return text.str();
         }
-      std::string text = ", laws and capillary numbers";
-      for (const auto &[kind, n] : kinds)
-        text += " " + kind + " (" + std::to_string(n) + ")";
+      std::string text = ", laws and capillary numbers ";
+      for (unsigned int k = 0; k < kinds.size(); ++k)
+        text += (k > 0 ? " + " : "") + kinds[k].first + " (" +
+                std::to_string(kinds[k].second) + ")";
       return text;
     }
 
