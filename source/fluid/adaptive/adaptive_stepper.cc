@@ -46,7 +46,16 @@ namespace Capsule
     static constexpr unsigned int n_v = 8, n_q = 8;
 
     explicit Scratch(const FiniteElement<3> &fe)
+      : wall_values(fe,
+                    QGauss<3>(2),
+                    update_values | update_gradients | update_JxW_values)
+      , wall_p(n_q)
+      , wall_mu(n_q)
     {
+      for (auto &g : wall_grad_u)
+        g.resize(n_q);
+      for (auto &g : wall_grad_psi)
+        g.resize(n_q);
       AssertDimension(fe.n_dofs_per_cell(), n_v);
       const QGauss<3> quadrature(2);
       AssertDimension(quadrature.size(), n_q);
@@ -86,6 +95,11 @@ namespace Capsule
                                                      wall_mass;
     std::vector<DoFHandler<3>::active_cell_iterator> wall_cells;
     std::array<Vector, 4>                            reaction_state;
+    /** The wall cells' values and gradients at the 2-point Gauss points. */
+    FEValues<3>                              wall_values;
+    std::array<std::vector<Tensor<1, 3>>, 3> wall_grad_u;
+    std::array<std::vector<Tensor<1, 3>>, 2> wall_grad_psi;
+    std::vector<double>                      wall_p, wall_mu;
   };
 
 
@@ -313,19 +327,13 @@ namespace Capsule
     Scratch &s = *scratch;
     for (unsigned int c = 0; c < 3; ++c)
       s.reaction_state[c] = velocity[c];
-    s.reaction_state[3] = pressure;
-    const QGauss<3>    quadrature(2);
-    FEValues<3>        fe_values(grid.dof_handler().get_fe(),
-                          quadrature,
-                          update_values | update_gradients | update_JxW_values);
-    const unsigned int n_q = quadrature.size();
-    std::array<std::vector<Tensor<1, 3>>, 3> grad_u;
-    for (auto &g : grad_u)
-      g.resize(n_q);
-    std::vector<double>                      p(n_q), mu(n_q);
-    std::array<std::vector<Tensor<1, 3>>, 2> grad_psi;
-    for (auto &g : grad_psi)
-      g.resize(n_q);
+    s.reaction_state[3]          = pressure;
+    FEValues<3>       &fe_values = s.wall_values;
+    auto              &grad_u    = s.wall_grad_u;
+    auto              &grad_psi  = s.wall_grad_psi;
+    auto              &p         = s.wall_p;
+    auto              &mu        = s.wall_mu;
+    const unsigned int n_q       = Scratch::n_q;
     // R_w = a(u, psi_w e_x) - (p, d_x psi_w) - (f_x, psi_w)_h: the x
     // force the wall exerts on the fluid, int sigma_xy n_y dA.
     std::array<double, 2> reaction = {{0., 0.}};
