@@ -46,10 +46,7 @@ namespace Capsule
     static constexpr unsigned int n_v = 8, n_q = 8;
 
     explicit Scratch(const FiniteElement<3> &fe)
-      : wall_values(fe,
-                    QGauss<3>(2),
-                    update_values | update_gradients | update_JxW_values)
-      , wall_p(n_q)
+      : wall_p(n_q)
       , wall_mu(n_q)
     {
       for (auto &g : wall_grad_u)
@@ -95,8 +92,9 @@ namespace Capsule
                                                      wall_mass;
     std::vector<DoFHandler<3>::active_cell_iterator> wall_cells;
     std::array<Vector, 4>                            reaction_state;
-    /** The wall cells' values and gradients at the 2-point Gauss points. */
-    FEValues<3>                              wall_values;
+    /** The wall cells' values and gradients at the 2-point Gauss points,
+     * built per mesh (an FEValues remembers the last cell it saw). */
+    std::unique_ptr<FEValues<3>>             wall_values;
     std::array<std::vector<Tensor<1, 3>>, 3> wall_grad_u;
     std::array<std::vector<Tensor<1, 3>>, 2> wall_grad_psi;
     std::vector<double>                      wall_p, wall_mu;
@@ -305,6 +303,11 @@ namespace Capsule
           s.wall_mass[w].emplace_back(dof, mass[dof]);
     for (auto &v : s.reaction_state)
       v.reinit(owned, relevant, comm);
+    s.wall_values =
+      std::make_unique<FEValues<3>>(dofs.get_fe(),
+                                    QGauss<3>(2),
+                                    update_values | update_gradients |
+                                      update_JxW_values);
   }
 
 
@@ -328,7 +331,7 @@ namespace Capsule
     for (unsigned int c = 0; c < 3; ++c)
       s.reaction_state[c] = velocity[c];
     s.reaction_state[3]          = pressure;
-    FEValues<3>       &fe_values = s.wall_values;
+    FEValues<3>       &fe_values = *s.wall_values;
     auto              &grad_u    = s.wall_grad_u;
     auto              &grad_psi  = s.wall_grad_psi;
     auto              &p         = s.wall_p;
