@@ -77,6 +77,8 @@ run_parallel one_run "${runs[@]}"
 /usr/bin/python3 - "$work" "$out" <<'PY'
 import sys, datetime
 import numpy as np
+sys.path.insert(0, "benchmarks")
+from plot_suspension_spacing import extrapolate
 work, out = sys.argv[1], sys.argv[2]
 lines = [
     "# Relative viscosity of the random suspensions against the spacing",
@@ -113,21 +115,9 @@ for phi in ("0.1", "0.2"):
         excess.append(m[0] - 1.)
     h = np.array([10. / 64, 10. / 96, 10. / 128])
     e = np.array(excess)
-    linear = e[2] - (e[1] - e[2]) * h[2] / (h[1] - h[2])
-    # a + b h^p through the three: the ratio of differences fixes p.
-    ratio = (e[0] - e[1]) / (e[1] - e[2])
-    f = lambda p: (h[0]**p - h[1]**p) / (h[1]**p - h[2]**p) - ratio
-    lo, hi = 0.2, 4.
-    if f(lo) * f(hi) < 0:
-        for _ in range(100):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
-        p = 0.5 * (lo + hi)
-        b = (e[1] - e[2]) / (h[1]**p - h[2]**p)
-        fitted = e[2] - b * h[2]**p
-        text = f"order {p:.2f}: mu_r {1 + fitted:.4f}"
-    else:
-        text = "no order in (0.2, 4) fits the three grids"
+    linear, fit = extrapolate(h, e)
+    text = ("no order in (0.2, 4) fits the three grids" if fit is None else
+            f"order {fit[0]:.2f}: mu_r {1 + fit[1]:.4f}")
     limits.append(f"- phi {volume_fraction:.4f}, Delta -> 0: linear on the "
                   f"two finest grids mu_r {1 + linear:.4f}; {text}; the "
                   f"coarsest grid's excess is {e[0] / linear:.3f} times the "
