@@ -17,7 +17,9 @@ limit surface is the quartic box spline of the 12 control points (Stam 1998,
 the numbering of Cirak, Ortiz & Schroeder 2000), so no irregular-vertex
 evaluation is needed to see the trend. H is taken at the six points of a
 degree-4 triangle rule in each patch and compared with the exact H at the
-same polar angle (icosphere) or the same (x, y) (control). The bending force
+same polar angle (icosphere) or the same (x, y) (control); and the lattice's
+own smoothness: the tangential second difference of the nodes along lattice
+lines, bounded for a smooth map of the plane. The bending force
 takes two more derivatives than H: where H does not converge pointwise, the
 force cannot. Prints a table and, with --figure, draws it. Usage:
   benchmarks/subdivision_curvature.py [--figure doc/subdivision_curvature.png]
@@ -222,6 +224,35 @@ def lattice_errors(sizes, amplitude=0.15):
     return rows
 
 
+def lattice_kinks(levels):
+    """The icosphere's lattice itself: at each node of valence 6 the
+    tangential part of x_j + x_j' - 2 x_i over its three pairs of opposite
+    neighbours, divided by h^2. A lattice that is a smooth map of the plane
+    keeps it bounded; a kink along a line makes it O(h), so it grows as 1/h
+    there."""
+    for level in levels:
+        nodes, triangles = icosphere(level)
+        turn = {}
+        for i, j, k in triangles:
+            turn.setdefault(i, {})[j] = k
+            turn.setdefault(j, {})[k] = i
+            turn.setdefault(k, {})[i] = j
+        h = mean_edge(nodes, triangles)
+        values = []
+        for i, ring in turn.items():
+            if len(ring) != 6:
+                continue
+            around = [next(iter(ring))]
+            for _ in range(5):
+                around.append(ring[around[-1]])
+            n = nodes[i]
+            for a in range(3):
+                d = nodes[around[a]] + nodes[around[a + 3]] - 2 * nodes[i]
+                values.append(np.linalg.norm(d - (d @ n) * n) / h ** 2)
+        print(f"  level {level}: max {max(values):6.2f}, median "
+              f"{np.median(values):.3f}")
+
+
 def order(e0, e1, h0, h1):
     return math.log(e0 / e1) / math.log(h0 / h1)
 
@@ -252,6 +283,9 @@ def main():
            spheroid)
     report("control, smooth periodic lattice: |H - H_exact| / rms H_exact "
            "(nodes per period)", lattice)
+    print("icosphere's lattice: tangential second difference along lattice "
+          "lines / h^2")
+    lattice_kinks(range(3, 8))
     if args.figure:
         import matplotlib
         matplotlib.use("Agg")
