@@ -166,6 +166,8 @@ foreach(_np 1 2)
 endforeach()
 capsule_add_resume_test(resume_after_kill_adaptive_np2 2 resume_adaptive.prm)
 capsule_add_resume_test(resume_after_kill_suspension 1 resume_suspension.prm)
+capsule_add_resume_test(resume_after_kill_viscosity_ratio_np2 2
+                        resume_viscosity_ratio.prm)
 # To 1e-6: its solves agree with the uninterrupted run's to the GMRES
 # tolerance, not to round-off (the data file says why).
 capsule_add_resume_test(resume_after_kill_adaptive_stokes_np2 2

@@ -204,6 +204,11 @@ namespace Capsule
     Vector<double>                     correction, rhs;
     std::array<std::vector<double>, 3> velocity, terms;
     std::vector<double>                pressure, divergence;
+    /** The solution of the step before the last (with its ghosts), for
+     * the extrapolated start; valid once has_last. */
+    std::array<std::vector<double>, 3> last_velocity;
+    std::vector<double>                last_pressure;
+    bool                               has_last = false;
     /** Where u, v, w and p start in the stacked vectors. */
     std::array<std::size_t, 4> start;
 
@@ -217,6 +222,31 @@ namespace Capsule
       std::copy_n(x.begin() + start[3], pressure.size(), pressure.begin());
     }
   };
+
+
+
+  namespace
+  {
+    /** x <- 2 x - last and last <- x (the old x) if @p has_last, else only
+     * last <- x. */
+    void
+    extrapolate_start(std::vector<double> &x,
+                      std::vector<double> &last,
+                      const bool           has_last)
+    {
+      if (!has_last)
+        {
+          last = x;
+          return;
+        }
+      for (std::size_t q = 0; q < x.size(); ++q)
+        {
+          const double now = x[q];
+          x[q]             = 2. * now - last[q];
+          last[q]          = now;
+        }
+    }
+  } // namespace
 
 
 
@@ -665,6 +695,13 @@ namespace Capsule
         w.rhs.reinit(n + cells.size());
         w.correction.reinit(n + cells.size());
       }
+    // Start from 2 x_n - x_(n-1), which is O(dt^2) from the new solution
+    // where x_n is O(dt): about half the iterations. Both satisfy the walls'
+    // ghost relation, so their extrapolation does too.
+    for (unsigned int c = 0; c < 3; ++c)
+      extrapolate_start(velocity[c], w.last_velocity[c], w.has_last);
+    extrapolate_start(pressure, w.last_pressure, w.has_last);
+    w.has_last = true;
     const auto [low, high] =
       std::minmax_element(vertex_viscosity.begin(), vertex_viscosity.end());
     // The direct solve is for mu_c; for mu_ref its velocity is scaled by
@@ -733,6 +770,10 @@ namespace Capsule
       }
     catch (const SolverControl::NoConvergence &)
       {
+        // Back to the last solution, not the extrapolated start.
+        for (unsigned int c = 0; c < 3; ++c)
+          velocity[c] = w.last_velocity[c];
+        pressure = w.last_pressure;
         throw std::runtime_error(
           "the Stokes GMRES did not converge in 500 iterations (t = " +
           std::to_string(current_time + parameters.time_step) +
@@ -977,6 +1018,15 @@ namespace Capsule
     checkpoint.set("fluid.density", vertex_density);
     checkpoint.set("fluid.viscosity", vertex_viscosity);
     checkpoint.set_scalar("fluid.time", current_time);
+    // The Krylov Stokes solve's extrapolated start, so that a resumed run
+    // takes the same first step.
+    if (krylov && krylov->has_last)
+      {
+        for (unsigned int c = 0; c < 3; ++c)
+          checkpoint.set("fluid.last_velocity_" + std::to_string(c),
+                         krylov->last_velocity[c]);
+        checkpoint.set("fluid.last_pressure", krylov->last_pressure);
+      }
   }
 
 
@@ -994,6 +1044,21 @@ namespace Capsule
     take("fluid.density", vertex_density);
     take("fluid.viscosity", vertex_viscosity);
     current_time = checkpoint.get_scalar("fluid.time");
+    if (krylov)
+      {
+        const auto names = checkpoint.array_names();
+        krylov->has_last = std::find(names.begin(),
+                                     names.end(),
+                                     "fluid.last_pressure") != names.end();
+        if (krylov->has_last)
+          {
+            for (unsigned int c = 0; c < 3; ++c)
+              krylov->last_velocity[c] = checkpoint.get(
+                "fluid.last_velocity_" + std::to_string(c), velocity[c].size());
+            krylov->last_pressure =
+              checkpoint.get("fluid.last_pressure", pressure.size());
+          }
+      }
     update_material();
     fill_ghosts();
   }

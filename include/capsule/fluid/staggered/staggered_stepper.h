@@ -208,7 +208,8 @@ namespace Capsule
 
     /** The variable-viscosity Stokes solution into #increment and #phi:
      * GMRES (right-preconditioned by the direct solve at the geometric mean
-     * viscosity) for the correction of the previous step's solution, to
+     * viscosity) for the correction of the start 2 x_n - x_(n-1) (x_n on the
+     * first step and after a checkpoint without x_(n-1)), to
      * 'Stokes tolerance' times the force's norm. Returns the
      * iterations and the final residual in @p residual. */
     unsigned int
