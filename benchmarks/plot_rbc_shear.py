@@ -16,6 +16,7 @@ import os
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LABELS = {"ca0.1": "Ca 0.1, lambda 5", "ca1": "Ca 1, lambda 5",
           "ca0.1_l1": "Ca 0.1, lambda 1", "ca0.2_l1": "Ca 0.2, lambda 1",
+          "ca0.25_l1": "Ca 0.25, lambda 1",
           "ca0.3_l1": "Ca 0.3, lambda 1", "ca0.5_l1": "Ca 0.5, lambda 1",
           "ca0.7_l1": "Ca 0.7, lambda 1", "ca1_l1": "Ca 1, lambda 1"}
 
