@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""The x period's tail (benchmarks/study/x_period.runs): per epsilon the
+steady D_xy and theta/pi with the x period L = 10R, 20R and 40R (walls at
++-10R, z period 10R, h = 10R/64), the observed decay D(L) = D_inf + c L^-p
+through the three values, and D_inf against the 10R and 20R boxes. The 10R
+and 20R runs of eps 0.15, 0.3 and 0.6 are stokes_grid.runs' sg_e*_64 and
+sg_e*_64_x20 (the same settings), read from GRID_STORE.
+Usage: x_period_fit.py STORE GRID_STORE
+"""
+import math
+import os
+import sys
+
+from capsule_csv import summary_value
+
+
+def runs(store, grid, eps):
+    """The summaries of L = 10, 20, 40 for @p eps, or None if one is missing."""
+    own = [os.path.join(store, f"xp_e{eps}_x{L}.summary") for L in (10, 20, 40)]
+    from_grid = [os.path.join(grid, f"sg_e{eps}_64.summary"),
+                 os.path.join(grid, f"sg_e{eps}_64_x20.summary")]
+    files = [own[i] if os.path.exists(own[i]) else from_grid[i]
+             for i in range(2)] + [own[2]]
+    return files if all(os.path.exists(f) for f in files) else None
+
+
+def main(store, grid):
+    print("| eps | D_xy, x period 10R / 20R / 40R | theta/pi 10R / 40R | 10R -> 20R "
+          "| 20R -> 40R | observed p | D at L -> inf | 10R box / 20R box "
+          "against it |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for eps in ("0.075", "0.15", "0.3", "0.6"):
+        files = runs(store, grid, eps)
+        if files is None:
+            continue
+        d = [summary_value(f, "steady D_xy") for f in files]
+        th = [summary_value(f, "steady theta/pi") for f in files]
+        first, second = d[1] - d[0], d[2] - d[1]
+        if first * second > 0 and abs(second) < abs(first):
+            p = math.log2(first / second)
+            limit = d[2] + second / (2 ** p - 1)
+            fit = f"{p:.2f} | {limit:.5f}"
+        else:
+            # Not monotone or not decaying: no power law through them.
+            p, limit, fit = None, d[2], "- | (40R) " + f"{d[2]:.5f}"
+        print(f"| {eps} | " + " / ".join(f"{x:.5f}" for x in d) +
+              f" | {th[0]:.4f} / {th[2]:.4f} | {100 * first / d[0]:+.2f}% "
+              f"| {100 * second / d[1]:+.2f}% | {fit} | "
+              f"{100 * (d[0] / limit - 1):+.2f}% / "
+              f"{100 * (d[1] / limit - 1):+.2f}% |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
