@@ -5,11 +5,13 @@ epsilon the steady D_xy and theta/pi at h = 10R/64, 10R/96, 10R/128 in the
 (Richardson with the observed order, and with order 1; the error bar of
 the finest grid is the larger distance), then the box's effects at 96 and
 64 cells (the paper's box; the x period doubled to 20R). A 96-cell run missing from STORE is taken from SWEEP_STORE
-(stokes_sweep.runs, the same settings sampled every 20 steps).
-Usage: stokes_fit.py STORE [SWEEP_STORE]
+(stokes_sweep.runs, the same settings sampled every 20 steps). --prefix
+names another series of the same form (runs PREFIX_eEPS_CELLS, e.g. skg1 and
+skg10 of skalak_grid.runs).
+Usage: stokes_fit.py STORE [SWEEP_STORE] [--prefix sg]
 """
+import argparse
 import os
-import sys
 
 from capsule_csv import summary_value
 
@@ -34,10 +36,11 @@ def extrapolate(d, h, p):
     return d[2] + (d[2] - d[1]) / ((h[1] / h[2])**p - 1.)
 
 
-def main(store, sweep=None):
+def main(store, sweep=None, prefix="sg"):
     h = [10. / n for n in CELLS]
     for eps in ("0.0375", "0.075", "0.15", "0.3", "0.6"):
-        files = [os.path.join(store, f"sg_e{eps}_{n}.summary") for n in CELLS]
+        files = [os.path.join(store, f"{prefix}_e{eps}_{n}.summary")
+                 for n in CELLS]
         if sweep and not os.path.exists(files[1]):
             files[1] = os.path.join(sweep, f"sw_e{eps}_96.summary")
         if not all(os.path.exists(f) for f in files):
@@ -62,7 +65,7 @@ def main(store, sweep=None):
         for tag, what in (("_96_paperbox", "paper box 10 x 10 x 5 at 96"),
                           ("_64_x20", "x period 20R at 64"),
                           ("_96_x20", "x period 20R at 96")):
-            f = os.path.join(store, f"sg_e{eps}{tag}.summary")
+            f = os.path.join(store, f"{prefix}_e{eps}{tag}.summary")
             if os.path.exists(f):
                 ref = d[1] if "96" in tag else d[0]
                 v = summary_value(f, "steady D_xy")
@@ -71,6 +74,9 @@ def main(store, sweep=None):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 3):
-        sys.exit(__doc__)
-    main(*sys.argv[1:])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("store")
+    parser.add_argument("sweep", nargs="?")
+    parser.add_argument("--prefix", default="sg")
+    args = parser.parse_args()
+    main(args.store, args.sweep, args.prefix)
