@@ -696,8 +696,8 @@ namespace Capsule
         w.correction.reinit(n + cells.size());
       }
     // Start from 2 x_n - x_(n-1), which is O(dt^2) from the new solution
-    // where x_n is O(dt): about half the iterations. Both satisfy the walls'
-    // ghost relation, so their extrapolation does too.
+    // where x_n is O(dt): a third fewer iterations or more (doc/fluid.md).
+    // Both satisfy the walls' ghost relation, so their extrapolation does.
     for (unsigned int c = 0; c < 3; ++c)
       extrapolate_start(velocity[c], w.last_velocity[c], w.has_last);
     extrapolate_start(pressure, w.last_pressure, w.has_last);
