@@ -1047,14 +1047,15 @@ namespace Capsule
     if (krylov)
       {
         const auto names = checkpoint.array_names();
-        krylov->has_last = std::find(names.begin(),
-                                     names.end(),
-                                     "fluid.last_pressure") != names.end();
+        krylov->has_last =
+          std::find(names.begin(), names.end(), "fluid.last_pressure") !=
+          names.end();
         if (krylov->has_last)
           {
             for (unsigned int c = 0; c < 3; ++c)
-              krylov->last_velocity[c] = checkpoint.get(
-                "fluid.last_velocity_" + std::to_string(c), velocity[c].size());
+              krylov->last_velocity[c] =
+                checkpoint.get("fluid.last_velocity_" + std::to_string(c),
+                               velocity[c].size());
             krylov->last_pressure =
               checkpoint.get("fluid.last_pressure", pressure.size());
           }
