@@ -1,7 +1,9 @@
-// The Helfrich bending schemes: forces are the exact gradient of their
-// energy, conserve momentum, and converge to the continuum on a sphere and
-// on a spheroid (energy, and the force density of the shape equation).
+// The Helfrich bending schemes: the variational ones' forces are the exact
+// gradient of their energy, conserve momentum, and converge to the continuum
+// on a sphere and on a spheroid (energy, and the force density of the shape
+// equation); the fitted scheme's nodal force converges pointwise.
 #include <capsule/membrane/cotangent_bending.h>
+#include <capsule/membrane/fitted_bending.h>
 #include <capsule/membrane/juelicher_bending.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
@@ -13,6 +15,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "test_helpers.h"
@@ -435,4 +438,167 @@ TEST(BendingForce, BiconcaveCurvatureConverges)
             << shape.volume /
                  (4 * M_PI / 3 * std::pow(shape.area / (4 * M_PI), 1.5))
             << '\n';
+}
+
+namespace
+{
+  /** Relative L2 (area-weighted) and largest errors of the fitted force
+   * density against the shape equation on the spheroid @p shape, and the
+   * largest relative error of H. */
+  std::array<double, 3>
+  fitted_force_errors(const ShellMesh        &mesh,
+                      const Eigen::Matrix3Xd &x,
+                      const Spheroid         &shape,
+                      double                  c0)
+  {
+    FittedBending       bending(mesh, 1., c0);
+    Eigen::Matrix3Xd    f = Eigen::Matrix3Xd::Zero(3, x.cols());
+    std::vector<double> H, A;
+    bending.add_force(x, f);
+    bending.curvature(x, H, A);
+    double sum = 0, norm = 0, largest = 0, largest_exact = 0, mean = 0;
+    for (int i = 0; i < x.cols(); ++i)
+      {
+        const Eigen::Vector3d exact =
+          shape_equation_force(shape, shape.polar_angle(x.col(i)), 1., c0) *
+          shape.normal(x.col(i));
+        const double e = (f.col(i) / A[i] - exact).norm();
+        sum += A[i] * e * e;
+        norm += A[i] * exact.squaredNorm();
+        largest = std::max(largest, e);
+        mean    = std::max(
+          mean, std::abs(H[i] / shape.mean(shape.polar_angle(x.col(i))) - 1));
+        largest_exact = std::max(largest_exact, exact.norm());
+      }
+    return {{std::sqrt(sum / norm), largest / largest_exact, mean}};
+  }
+} // namespace
+
+TEST(BendingForce, FittedForceConvergesPointwise)
+{
+  // The shape equation from quartic fits (doc/membrane.md): on the
+  // icosphere stretched onto the spheroid 1 : 1 : 1.6 with c0 = 0.5/R the
+  // nodal force density converges in L2 at order ~2 (the lattice is
+  // locally symmetric almost everywhere) and at its largest at order >= 1,
+  // where no variational scheme converges at all; H at order 3.
+  const Spheroid      shape{1., 1.6};
+  std::vector<double> l2, largest, mean, edge;
+  for (unsigned int level = 2; level <= 6; ++level)
+    {
+      const ShellMesh        mesh = ShellMeshFactory::icosphere(level, 1.);
+      const Eigen::Matrix3Xd x    = on_spheroid(mesh, shape);
+      const auto             e    = fitted_force_errors(mesh, x, shape, 0.5);
+      l2.push_back(e[0]);
+      largest.push_back(e[1]);
+      mean.push_back(e[2]);
+      edge.push_back(mean_edge(mesh, x));
+      std::cout << "fitted level " << level << ", mean edge " << edge.back()
+                << ": f_i/A_i against the shape equation, L2 " << l2.back()
+                << ", largest " << largest.back() << "; H, largest "
+                << mean.back() << '\n';
+    }
+  EXPECT_GT(last_order(l2, edge), 1.7);
+  EXPECT_GT(last_order(largest, edge), 1.0);
+  EXPECT_LT(l2.back(), 6e-3);
+  EXPECT_LT(largest.back(), 7e-3);
+  EXPECT_GT(last_order(mean, edge), 2.5);
+}
+
+TEST(BendingForce, FittedForceConvergesOnAnIrregularMesh)
+{
+  // The same spheroid with every node moved along the surface by a random
+  // quarter of an edge, drawn afresh at each level: no symmetry left, so
+  // the fit's order 1 shows in L2. The largest error falls more slowly
+  // (order 0.6-0.9 here, at least 1/2 asserted): the worst-shaped
+  // neighbourhood of a random mesh gets worse as the mesh grows. The total
+  // force, not zero by construction, falls with the error.
+  const Spheroid                   shape{1., 1.6};
+  std::mt19937                     random(7);
+  std::normal_distribution<double> normal(0., 1.);
+  std::vector<double>              l2, largest, total, edge;
+  for (unsigned int level = 3; level <= 6; ++level)
+    {
+      const ShellMesh  mesh = ShellMeshFactory::icosphere(level, 1.);
+      Eigen::Matrix3Xd y    = mesh.reference_positions();
+      const double     h    = mean_edge(mesh, y);
+      for (int i = 0; i < y.cols(); ++i)
+        {
+          Eigen::Vector3d d(normal(random), normal(random), normal(random));
+          d -= d.dot(y.col(i)) * y.col(i);
+          y.col(i) = (y.col(i) + 0.25 * h * d).normalized();
+        }
+      Eigen::Matrix3Xd z = y;
+      z.row(0) *= shape.a;
+      z.row(1) *= shape.a;
+      z.row(2) *= shape.c;
+      const auto       e = fitted_force_errors(mesh, z, shape, 0.5);
+      FittedBending    bending(mesh, 1., 0.5);
+      Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, z.cols());
+      bending.add_force(z, f);
+      double magnitude = 0;
+      for (int i = 0; i < f.cols(); ++i)
+        magnitude += f.col(i).norm();
+      l2.push_back(e[0]);
+      largest.push_back(e[1]);
+      total.push_back(f.rowwise().sum().norm() / magnitude);
+      edge.push_back(mean_edge(mesh, z));
+      std::cout << "fitted, jittered level " << level << ", mean edge "
+                << edge.back() << ": L2 " << l2.back() << ", largest "
+                << largest.back() << ", |sum f| / sum |f| " << total.back()
+                << '\n';
+    }
+  const unsigned int l = edge.size() - 1;
+  EXPECT_GT(std::log(l2[l - 2] / l2[l]) / std::log(edge[l - 2] / edge[l]), 0.9);
+  EXPECT_LT(largest[l] / largest[l - 2], 0.5);
+  EXPECT_LT(total[l], 1e-3);
+}
+
+TEST(BendingForce, FittedSphereIsForceFree)
+{
+  // c0 = 0: the force density vanishes and E -> 8 pi kappa; c0 = 2/R:
+  // E -> 0. Both at order 2, from the fitted H's order-3 error.
+  const double        R = 1.3, kappa = 0.4;
+  std::vector<double> force, energy, zero, edge;
+  for (unsigned int level = 3; level <= 6; ++level)
+    {
+      const ShellMesh     mesh = ShellMeshFactory::icosphere(level, R);
+      const auto         &x    = mesh.reference_positions();
+      FittedBending       flat(mesh, kappa, 0.);
+      Eigen::Matrix3Xd    f = Eigen::Matrix3Xd::Zero(3, x.cols());
+      std::vector<double> H, A;
+      energy.push_back(std::abs(flat.add_force(x, f) / (8 * M_PI * kappa) - 1));
+      flat.curvature(x, H, A);
+      double largest = 0;
+      for (int i = 0; i < x.cols(); ++i)
+        largest = std::max(largest, f.col(i).norm() / A[i]);
+      force.push_back(largest / (8 * kappa / (R * R * R)));
+      zero.push_back(FittedBending(mesh, kappa, 2. / R).energy(x) /
+                     (8 * M_PI * kappa));
+      edge.push_back(mean_edge(mesh, x));
+      std::cout << "fitted sphere level " << level << ": |E/(8 pi kappa) - 1| "
+                << energy.back() << ", E(c0 = 2/R)/(8 pi kappa) " << zero.back()
+                << ", max |f_i|/A_i / (8 kappa/R^3) " << force.back() << '\n';
+    }
+  EXPECT_GT(last_order(force, edge), 1.9);
+  EXPECT_LT(force.back(), 2e-3);
+  EXPECT_GT(last_order(energy, edge), 1.9);
+  EXPECT_LT(energy.back(), 1e-4);
+  EXPECT_LT(zero.back(), 1e-8);
+}
+
+TEST(BendingForce, FittedNeedsTwoRingsOfFourteenNodes)
+{
+  // The icosahedron: 10 nodes within two edges of each node.
+  const ShellMesh mesh = ShellMeshFactory::icosphere(0, 1.);
+  try
+    {
+      FittedBending bending(mesh, 1., 0.);
+      FAIL() << "no error on the icosahedron";
+    }
+  catch (const std::invalid_argument &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("node 0 has 10 nodes"),
+                std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("at least 14"), std::string::npos);
+    }
 }

@@ -1,11 +1,15 @@
+#include <capsule/base/input_error.h>
+#include <capsule/base/parameter_reader.h>
 #include <capsule/membrane/bending_force.h>
 #include <capsule/membrane/cotangent_bending.h>
+#include <capsule/membrane/fitted_bending.h>
 #include <capsule/membrane/juelicher_bending.h>
 #include <capsule/membrane/membrane_parameters.h>
 
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace Capsule
@@ -66,7 +70,7 @@ namespace Capsule
                           Eigen::Matrix3Xd       &forces)
   {
     const double total = evaluate(positions, true);
-    add_adjoint_gradient(positions, forces);
+    add_nodal_force(positions, forces);
     return total;
   }
 
@@ -110,6 +114,19 @@ namespace Capsule
           return std::make_unique<JuelicherBending>(mesh, kappa, c0);
         case BendingModel::cotangent:
           return std::make_unique<CotangentBending>(mesh, kappa, c0);
+        case BendingModel::fitted:
+          try
+            {
+              return std::make_unique<FittedBending>(mesh, kappa, c0);
+            }
+          catch (const std::invalid_argument &e)
+            {
+              throw InputError(
+                ParameterReader::entry_error("Membrane",
+                                             "Bending model",
+                                             "is fitted, but " +
+                                               std::string(e.what())));
+            }
       }
     throw std::logic_error("BendingForce::create: no scheme for <" +
                            parameters.bending_model.name() + ">.");

@@ -113,8 +113,8 @@ namespace Capsule
 
 
   void
-  CotangentBending::add_adjoint_gradient(const Eigen::Matrix3Xd &x,
-                                         Eigen::Matrix3Xd       &forces) const
+  CotangentBending::add_nodal_force(const Eigen::Matrix3Xd &x,
+                                    Eigen::Matrix3Xd       &forces) const
   {
     // Q = K . N / |N|: dQ/dK = N/|N|, dQ/dN = (K - Q N/|N|) / |N|.
     CornerAdjoints adjoints;

@@ -66,8 +66,8 @@ namespace Capsule
 
 
   void
-  JuelicherBending::add_adjoint_gradient(const Eigen::Matrix3Xd &x,
-                                         Eigen::Matrix3Xd       &forces) const
+  JuelicherBending::add_nodal_force(const Eigen::Matrix3Xd &x,
+                                    Eigen::Matrix3Xd       &forces) const
   {
     const auto edge_term = [](const auto &y) { return length_times_angle(y); };
     const auto area_term = [](const auto &y) { return triangle_area(y); };

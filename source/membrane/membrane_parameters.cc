@@ -134,11 +134,13 @@ namespace Capsule
       "Bending model",
       bending_model,
       "Discretization of the bending energy: cotangent (the default: the "
-      "cotangent Laplacian with mixed Voronoi areas, Meyer et al. 2003) or "
-      "juelicher (edge lengths times dihedral angles, Juelicher 1996). Both "
-      "give the exact gradient of their discrete energy; the cotangent "
-      "scheme's force is the more accurate on a sphere and a spheroid "
-      "(doc/membrane.md).");
+      "cotangent Laplacian with mixed Voronoi areas, Meyer et al. 2003), "
+      "juelicher (edge lengths times dihedral angles, Juelicher 1996), or "
+      "fitted (the shape equation from a local quartic fit at each node). "
+      "The first two give the exact gradient of their discrete energy and "
+      "converge as the fluid sees the force, the cotangent scheme the more "
+      "accurately; only fitted's nodal force converges pointwise, but it is "
+      "not a gradient (doc/membrane.md).");
     prm.leave_subsection();
   }
 

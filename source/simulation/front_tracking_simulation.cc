@@ -6,6 +6,7 @@
 #include <capsule/coupling/marker_coupling.h>
 #include <capsule/fluid/discretization.h>
 #include <capsule/fluid/fluid_solver.h>
+#include <capsule/membrane/bending_force.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
@@ -346,6 +347,8 @@ namespace Capsule
           }
       check_bending_time_step(p, mesh);
       check_membrane_time_step(p, membranes);
+      // A scheme that cannot serve this mesh says so now, not at step 1.
+      BendingForce::create(p.membrane, mesh);
       return mesh;
     }
 

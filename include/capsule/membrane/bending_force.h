@@ -19,11 +19,14 @@ namespace Capsule
    * outward normal. The schemes differ in how they define the nodal area A_i
    * and the integrated curvature Q_i = 2 A_i (2H_i) from the positions
    * (JuelicherBending: edge lengths times dihedral angles; CotangentBending:
-   * the cotangent Laplacian of the positions on the normal). The nodal force
-   * is -dE_b/dx, exact for each scheme: this class turns E_b into the
-   * adjoints dE/dQ_i and dE/dA_i, and each scheme's local stencils contract
-   * them with the derivatives of their own Q_i and A_i (forward automatic
-   * differentiation on each stencil, so every force is a gradient).
+   * the cotangent Laplacian of the positions on the normal; FittedBending:
+   * a local quartic fit), and in their nodal force. The two variational
+   * schemes give -dE_b/dx exactly: this class turns E_b into the adjoints
+   * dE/dQ_i and dE/dA_i, and each scheme's local stencils contract them
+   * with the derivatives of their own Q_i and A_i (forward automatic
+   * differentiation on each stencil). FittedBending instead evaluates the
+   * continuum shape equation at the node, which converges pointwise where
+   * no gradient of these energies does (doc/membrane.md).
    *
    * Bending adds to any in-plane law. Nothing is allocated after
    * construction.
@@ -69,22 +72,22 @@ namespace Capsule
     virtual void
     accumulate(const Eigen::Matrix3Xd &positions) = 0;
 
-    /** Subtracts from @p forces the gradient of sum_i q_i Q_i + a_i A_i
-     * with the adjoints q_i = dQ[i], a_i = dA[i]. */
+    /** Adds the scheme's nodal force to @p forces, after accumulate() and
+     * the adjoints of the same positions: for the variational schemes minus
+     * the gradient of sum_i q_i Q_i + a_i A_i with q_i = dQ[i], a_i = dA[i]. */
     virtual void
-    add_adjoint_gradient(const Eigen::Matrix3Xd &positions,
-                         Eigen::Matrix3Xd       &forces) const = 0;
+    add_nodal_force(const Eigen::Matrix3Xd &positions,
+                    Eigen::Matrix3Xd       &forces) const = 0;
 
     const ShellMesh    &mesh;
     std::vector<Edge>   edges;
     std::vector<double> integrated, area;
     std::vector<double> dQ, dA;
+    const double        kappa, c0;
 
   private:
     double
     evaluate(const Eigen::Matrix3Xd &positions, bool with_adjoints);
-
-    const double kappa, c0;
   };
 } // namespace Capsule
 

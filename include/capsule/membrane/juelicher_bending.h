@@ -23,8 +23,8 @@ namespace Capsule
     accumulate(const Eigen::Matrix3Xd &positions) override;
 
     void
-    add_adjoint_gradient(const Eigen::Matrix3Xd &positions,
-                         Eigen::Matrix3Xd       &forces) const override;
+    add_nodal_force(const Eigen::Matrix3Xd &positions,
+                    Eigen::Matrix3Xd       &forces) const override;
   };
 } // namespace Capsule
 

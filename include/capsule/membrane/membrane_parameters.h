@@ -53,7 +53,8 @@ namespace Capsule
   enum class BendingModel
   {
     juelicher,
-    cotangent
+    cotangent,
+    fitted
   };
 
   inline const OptionNames<BendingModel> &
@@ -61,7 +62,8 @@ namespace Capsule
   {
     static const OptionNames<BendingModel> names = {
       {BendingModel::juelicher, "juelicher"},
-      {BendingModel::cotangent, "cotangent"}};
+      {BendingModel::cotangent, "cotangent"},
+      {BendingModel::fitted, "fitted"}};
     return names;
   }
 
