@@ -24,25 +24,35 @@ def runs(store, grid, eps):
     return files if all(os.path.exists(f) for f in files) else None
 
 
+def tail(store, grid, eps):
+    """D_xy and theta/pi at L = 10R, 20R, 40R, the observed p and D at
+    L -> inf (None and the 40R value if there is no decaying power law
+    through them), or None if a run is missing."""
+    files = runs(store, grid, eps)
+    if files is None:
+        return None
+    d = [summary_value(f, "steady D_xy") for f in files]
+    th = [summary_value(f, "steady theta/pi") for f in files]
+    first, second = d[1] - d[0], d[2] - d[1]
+    if first * second > 0 and abs(second) < abs(first):
+        p = math.log2(first / second)
+        return d, th, p, d[2] + second / (2 ** p - 1)
+    return d, th, None, d[2]
+
+
 def main(store, grid):
     print("| eps | D_xy, x period 10R / 20R / 40R | theta/pi 10R / 40R | 10R -> 20R "
           "| 20R -> 40R | observed p | D at L -> inf | 10R box / 20R box "
           "against it |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for eps in ("0.075", "0.15", "0.3", "0.6"):
-        files = runs(store, grid, eps)
-        if files is None:
+        measured = tail(store, grid, eps)
+        if measured is None:
             continue
-        d = [summary_value(f, "steady D_xy") for f in files]
-        th = [summary_value(f, "steady theta/pi") for f in files]
+        d, th, p, limit = measured
         first, second = d[1] - d[0], d[2] - d[1]
-        if first * second > 0 and abs(second) < abs(first):
-            p = math.log2(first / second)
-            limit = d[2] + second / (2 ** p - 1)
-            fit = f"{p:.2f} | {limit:.5f}"
-        else:
-            # Not monotone or not decaying: no power law through them.
-            p, limit, fit = None, d[2], "- | (40R) " + f"{d[2]:.5f}"
+        # Not monotone or not decaying: no power law, the 40R value shown.
+        fit = f"{p:.2f} | {limit:.5f}" if p else f"- | (40R) {limit:.5f}"
         print(f"| {eps} | " + " / ".join(f"{x:.5f}" for x in d) +
               f" | {th[0]:.4f} / {th[2]:.4f} | {100 * first / d[0]:+.2f}% "
               f"| {100 * second / d[1]:+.2f}% | {fit} | "

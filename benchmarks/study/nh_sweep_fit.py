@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""The whole NH sweep of benchmarks/study/nh_sweep.runs, extrapolated (issue
+30's goal: the sweep in under an hour on two cores, an error bar <= 1%).
+
+Per epsilon: steady D_xy and theta/pi at h = 10R/64 and 10R/96 in the
+10R x 20R x 10R box, and D_xy at h -> 0 through both with an order p
+between 1 and 1.5 (the orders the three-grid studies observed at eps
+0.15-0.6 and the five-grid one at 0.0375 lie there: 1.11-1.5), the middle
+of that interval with its half-width as the grid's error bar, but not
+below FLOOR: where the grid errors of opposite sign cancel (eps 0.3) two
+grids see no slope, and the three-grid fits there (order 1, and
+D0 + a h + b h^2) lie up to 0.23% below the two-grid midpoint. Then the
+x period's correction to the unbounded problem where it was measured
+(x_period_fit.py: D at L -> inf over D at L = 10R, h = 10R/64), its error
+bar the distance from the 40R run to the fitted limit, and the walls and
+z period, within YZ of the box study's unbounded estimate (doc/validation.md),
+all added.
+With --check GRID_STORE the three-grid extrapolation of stokes_fit.py
+(64, 96, 128) is printed beside it where the 128-cell run exists. The
+wall time is the sum over the runs of steps times time per step.
+Usage: nh_sweep_fit.py STORE [--x-period X_STORE GRID_STORE]
+                       [--check GRID_STORE]
+"""
+import argparse
+import os
+
+from capsule_csv import summary_value
+from stokes_fit import extrapolate, observed_order
+from x_period_fit import tail
+
+EPSILONS = ("0.0375", "0.075", "0.15", "0.3", "0.6")
+ORDERS = (1., 1.5)
+FLOOR = 3e-3
+YZ = 1e-3
+
+
+def two_grid(d64, d96, p):
+    """D at h -> 0 through h = 10R/64 and 10R/96 with order p."""
+    return d96 + (d96 - d64) / ((96. / 64.)**p - 1.)
+
+
+def linear_quadratic(d, h):
+    """D0 of D = D0 + a h + b h^2 through three grids: errors of two orders
+    and either sign, as where they cancel (eps 0.3)."""
+    (d0, d1, d2), (h0, h1, h2) = d, h
+    b = ((d0 - d1) / (h0 - h1) - (d1 - d2) / (h1 - h2)) / (h0 - h2)
+    a = (d1 - d2) / (h1 - h2) - b * (h1 + h2)
+    return d2 - a * h2 - b * h2 * h2
+
+
+def main(args):
+    print("| eps | D_xy 64 / 96 | theta/pi 64 / 96 | h -> 0 (p 1 to 1.5) "
+          "| grid bar | x period correction | unbounded estimate | bar (grid, "
+          "x, y and z) "
+          "| three grids (64, 96, 128) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    seconds = 0.
+    for eps in EPSILONS:
+        files = [os.path.join(args.store, f"ns_e{eps}_{n}.summary")
+                 for n in (64, 96)]
+        if not all(os.path.exists(f) for f in files):
+            continue
+        d = [summary_value(f, "steady D_xy") for f in files]
+        th = [summary_value(f, "steady theta/pi") for f in files]
+        seconds += sum(summary_value(f, "steps") *
+                       summary_value(f, "time per step") for f in files)
+        ends = [two_grid(d[0], d[1], p) for p in ORDERS]
+        mid = 0.5 * (ends[0] + ends[1])
+        half = max(0.5 * abs(ends[0] - ends[1]), FLOOR * mid)
+        row = (f"| {eps} | {d[0]:.5f} / {d[1]:.5f} | {th[0]:.4f} / "
+               f"{th[1]:.4f} | {min(ends):.4f}-{max(ends):.4f} | "
+               f"+-{100 * half / mid:.2f}% |")
+        measured = tail(*args.x_period, eps) if args.x_period else None
+        if measured:
+            dx, _, _, limit = measured
+            factor = limit / dx[0]
+            bar = (half + abs(limit - dx[2]) * mid / dx[0]) * factor + \
+                YZ * mid * factor
+            row += (f" {100 * (factor - 1):+.2f}% +- "
+                    f"{100 * abs(limit - dx[2]) / limit:.2f}% | "
+                    f"{mid * factor:.4f} | +-{bar:.4f} "
+                    f"(+-{100 * bar / (mid * factor):.2f}%) |")
+        else:
+            row += " not measured | - | - |"
+        check = " |"
+        if args.check:
+            f128 = os.path.join(args.check, f"sg_e{eps}_128.summary")
+            if os.path.exists(f128):
+                d3 = d + [summary_value(f128, "steady D_xy")]
+                h = [10. / n for n in (64, 96, 128)]
+                p = observed_order(d3, h)
+                values = [extrapolate(d3, h, 1.), linear_quadratic(d3, h)]
+                if p is not None and p >= 0.5:
+                    values.append(extrapolate(d3, h, p))
+                check = (f" {min(values):.4f}-{max(values):.4f}" +
+                         (f" (observed order {p:.2f})" if p and p >= 0.5 else
+                          " (no order; order 1)") + " |")
+        print(row + check)
+    print(f"\ncompute: {seconds / 60:.1f} min summed over the runs "
+          "(steps x time per step, each on one rank)")
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("store")
+    parser.add_argument("--x-period", nargs=2, metavar=("X_STORE", "GRID_STORE"))
+    parser.add_argument("--check", metavar="GRID_STORE")
+    main(parser.parse_args())
