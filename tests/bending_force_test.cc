@@ -602,3 +602,63 @@ TEST(BendingForce, FittedNeedsTwoRingsOfFourteenNodes)
       EXPECT_NE(std::string(e.what()).find("at least 14"), std::string::npos);
     }
 }
+
+TEST(BendingForce, FittedForceResolvesTheKinksOfACubicSpline)
+{
+  // Why `Bending model = fitted` is refused with membrane edges below the
+  // fluid spacing: a membrane moved by a cubic B-spline velocity is C^2,
+  // its third derivative jumping on the grid's planes. On a sphere
+  // perturbed radially by such a spline of knot spacing D (0.15R) the
+  // fitted force density's largest value doubles with each refinement
+  // below D (it resolves the delta-like fourth derivative), while on a
+  // smooth perturbation of the same size and scale it converges.
+  const double D = 0.15, amplitude = 3e-3;
+  const auto   b3 = [](double t) {
+    t = std::abs(t);
+    return t < 1 ? 2. / 3 - t * t + 0.5 * t * t * t :
+                     (t < 2 ? (2 - t) * (2 - t) * (2 - t) / 6 : 0.);
+  };
+  std::mt19937                     random(3);
+  std::normal_distribution<double> normal(0., 1.);
+  std::vector<double>              coefficient(40);
+  for (double &c : coefficient)
+    c = normal(random);
+  const std::function<double(double)> spline = [&](double z) {
+    double s = 0;
+    for (int k = 0; k < 40; ++k)
+      s += coefficient[k] * b3((z - (k - 20) * D) / D);
+    return s;
+  };
+  const std::function<double(double)> smooth = [&](double z) {
+    return std::sin(2 * M_PI * z / (4 * D)) +
+           0.5 * std::cos(2 * M_PI * z / (2.7 * D));
+  };
+  for (const auto &[name, shape] :
+       {std::make_pair("spline", spline), std::make_pair("smooth", smooth)})
+    {
+      std::vector<double> largest;
+      for (unsigned int level = 4; level <= 6; ++level)
+        {
+          const ShellMesh  mesh = ShellMeshFactory::icosphere(level, 1.);
+          Eigen::Matrix3Xd x    = mesh.reference_positions();
+          for (int i = 0; i < x.cols(); ++i)
+            x.col(i) *= 1 + amplitude * shape(x(2, i));
+          FittedBending       bending(mesh, 1., 0.);
+          Eigen::Matrix3Xd    f = Eigen::Matrix3Xd::Zero(3, x.cols());
+          std::vector<double> H, A;
+          bending.add_force(x, f);
+          bending.curvature(x, H, A);
+          double m = 0;
+          for (int i = 0; i < x.cols(); ++i)
+            m = std::max(m, f.col(i).norm() / A[i]);
+          largest.push_back(m);
+          std::cout << name << " perturbation, level " << level
+                    << ", mean edge / D " << mean_edge(mesh, x) / D
+                    << ": max |f_i|/A_i " << m << '\n';
+        }
+      if (std::string(name) == "spline")
+        EXPECT_GT(largest[2] / largest[0], 3.);
+      else
+        EXPECT_LT(largest[2] / largest[0], 1.3);
+    }
+}

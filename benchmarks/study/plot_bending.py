@@ -36,6 +36,11 @@ PUBLISHED = [
 RUNS = [
     ("hw_cot_4_48", "cotangent, 2562 nodes, 48^3"),
     ("hw_jue_4_48", "Juelicher, 2562 nodes, 48^3"),
+    ("hw_fit_4_48", "fitted, 2562 nodes, 48^3"),
+    ("hw_fit_5_48", "fitted, 10242 nodes, 48^3"),
+    ("hw_fit_5_48_dt", "fitted, 10242 nodes, 48^3, half the time step"),
+    ("hw_fit_4_64", "fitted, 2562 nodes, 64^3"),
+    ("ub_fit_4_64", "fitted, 10R x 20R x 10R, h = 10R/64"),
     ("hw_cot_4_48_current", "cotangent, current-area NH force, 48^3"),
     ("hw_cot_5_48", "cotangent, 10242 nodes, 48^3"),
     ("hw_cot_4_64", "cotangent, 2562 nodes, 64^3"),
@@ -62,8 +67,10 @@ def main(store, output):
         if not os.path.exists(summary):
             continue
         t, d = read_columns(csv, "t", "D_profile")
+        # The fitted scheme's runs dashed: the colour cycle repeats.
+        style = "--" if label.startswith("fitted") else "-"
         for a in (ax, zoom):
-            a.plot(t, d, label=label)
+            a.plot(t, d, style, label=label)
         print(f"| {label} | {steady(t, d, 4.8):.4f} | "
               f"{summary_value(summary, 'steady D_xy'):.4f} | "
               f"{summary_value(summary, 'steady theta/pi'):.4f} | "

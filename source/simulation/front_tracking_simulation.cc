@@ -114,6 +114,54 @@ namespace Capsule
 
 
 
+    /** The mean edge length of the membrane's current positions. */
+    double
+    mean_edge(const ShellMesh &mesh)
+    {
+      const auto  &x     = mesh.current_positions;
+      double       edges = 0;
+      unsigned int n     = 0;
+      for (const auto &t : mesh.triangles())
+        for (unsigned int c = 0; c < 3; ++c, ++n)
+          edges += (x.col(t[c]) - x.col(t[(c + 1) % 3])).norm();
+      return edges / n;
+    }
+
+
+
+    /**
+     * Refuses `Bending model = fitted` with membrane edges well below the
+     * fluid spacing: the membrane is then only as smooth as the velocity
+     * interpolant (C^2 for the cubic B-splines), the fit resolves the kinks
+     * that puts on it at the grid's scale, and its force grows as 1/h_e
+     * there; measured, D drifts by 2-5% at h_e = Delta/2 and is steady at
+     * 0.9 Delta and 1.2 Delta (doc/bending.md).
+     */
+    void
+    check_fitted_bending_resolution(const RunParameters &p,
+                                    const ShellMesh     &mesh)
+    {
+      const MembraneParameters &m = p.membrane;
+      if (m.bending_modulus == 0. || m.bending_model != BendingModel::fitted)
+        return;
+      const double h_e   = mean_edge(mesh);
+      const auto   h     = p.fluid.spacing();
+      const double delta = std::min({h[0], h[1], h[2]});
+      if (h_e < 0.8 * delta)
+        throw InputError(ParameterReader::entry_error(
+          "Membrane",
+          "Bending model",
+          "is fitted, but the mean membrane edge " + std::to_string(h_e) +
+            " is below 0.8 times the finest fluid spacing " +
+            std::to_string(delta) +
+            ": below the grid's scale the fitted force resolves the kinks "
+            "of the velocity interpolant and the run drifts (doc/bending.md). "
+            "Coarsen the membrane ('Icosphere level'), refine the grid, or "
+            "use cotangent."));
+    }
+
+
+
     /**
      * Refuses a time step above the explicit stability limit of the bending
      * force, dt < C mu h_e Delta^2 / kappa (h_e the mean membrane edge,
@@ -129,12 +177,7 @@ namespace Capsule
       const MembraneParameters &m = p.membrane;
       if (m.bending_modulus == 0.)
         return;
-      const auto  &x     = mesh.current_positions;
-      double       edges = 0;
-      unsigned int n     = 0;
-      for (const auto &t : mesh.triangles())
-        for (unsigned int c = 0; c < 3; ++c, ++n)
-          edges += (x.col(t[c]) - x.col(t[(c + 1) % 3])).norm();
+      const double h_e   = mean_edge(mesh);
       const auto   h     = p.fluid.spacing();
       const double delta = std::min({h[0], h[1], h[2]});
       const double kappa =
@@ -143,7 +186,7 @@ namespace Capsule
         0.5 * p.fluid.viscosity * (1. + p.front_tracking.viscosity_ratio);
       const double c =
         measured_constant(p.front_tracking, {{2.3, 2.5 * 2.3, 0.3 * 2.3}});
-      const double limit = c * mu * (edges / n) * delta * delta / kappa;
+      const double limit = c * mu * h_e * delta * delta / kappa;
       if (p.fluid.time_step > limit)
         {
           std::ostringstream message;
@@ -152,8 +195,8 @@ namespace Capsule
                      "force, "
                   << limit << " = " << c
                   << " mu h_e Delta^2 / kappa (kappa = " << kappa
-                  << " from 'Bending modulus', mean membrane edge h_e = "
-                  << edges / n << ", finest fluid spacing Delta = " << delta
+                  << " from 'Bending modulus', mean membrane edge h_e = " << h_e
+                  << ", finest fluid spacing Delta = " << delta
                   << "; the constant " << c
                   << " is the measured limit of this node advection and "
                      "kernel, doc/bending.md). Reduce 'Time step' below it, "
@@ -346,6 +389,7 @@ namespace Capsule
                 ": it would overlap its periodic image." + advice);
           }
       check_bending_time_step(p, mesh);
+      check_fitted_bending_resolution(p, mesh);
       check_membrane_time_step(p, membranes);
       // A scheme that cannot serve this mesh says so now, not at step 1.
       BendingForce::create(p.membrane, mesh);

@@ -19,7 +19,9 @@ namespace Capsule
    * volume restored along it: the Lagrange multiplier is the inner
    * pressure). Constant nodal loads enter the energy as -loads . x, so the
    * total energy it reports falls at every step for a small enough step;
-   * the forces are exact gradients, so there is no other source of work.
+   * the forces are exact gradients, so there is no other source of work
+   * (except with `Bending model = fitted`, whose force is not a gradient:
+   * there the reported energy need not fall).
    * minimize() reaches the same equilibrium by FIRE (Bitzek et al. 2006,
    * damped inertial descent), in about the square root of the steps:
    * soft shapes such as a red cell at low bending stiffness are out of
