@@ -45,7 +45,7 @@ def main(store, grid):
           "| 20R -> 40R | observed p | D at L -> inf | 10R box / 20R box "
           "against it |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    for eps in ("0.075", "0.15", "0.3", "0.6"):
+    for eps in ("0.0375", "0.075", "0.15", "0.3", "0.6"):
         measured = tail(store, grid, eps)
         if measured is None:
             continue

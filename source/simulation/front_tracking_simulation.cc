@@ -134,8 +134,9 @@ namespace Capsule
      * fluid spacing: the membrane is then only as smooth as the velocity
      * interpolant (C^2 for the cubic B-splines), the fit resolves the kinks
      * that puts on it at the grid's scale, and its force grows as 1/h_e
-     * there; measured, D drifts by 2-5% at h_e = Delta/2 and is steady at
-     * 0.9 Delta and 1.2 Delta (doc/bending.md).
+     * there; measured with the divergence-conforming pair, D drifts by
+     * 2-5% at h_e = Delta/2 and is steady at 0.9 Delta and 1.2 Delta
+     * (doc/bending.md).
      */
     void
     check_fitted_bending_resolution(const RunParameters &p,
