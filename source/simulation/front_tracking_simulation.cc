@@ -114,17 +114,29 @@ namespace Capsule
 
 
 
-    /** The mean edge length of the membrane's current positions. */
-    double
-    mean_edge(const ShellMesh &mesh)
+    /** The membrane's sampling against the grid: the mean and largest
+     * edge of its current positions and the finest fluid spacing. */
+    struct Sampling
     {
-      const auto  &x     = mesh.current_positions;
-      double       edges = 0;
-      unsigned int n     = 0;
+      double mean_edge, largest_edge, spacing;
+    };
+
+    Sampling
+    sampling(const ShellMesh &mesh, const FluidParameters &fluid)
+    {
+      const auto &x     = mesh.current_positions;
+      double      total = 0, largest = 0;
       for (const auto &t : mesh.triangles())
-        for (unsigned int c = 0; c < 3; ++c, ++n)
-          edges += (x.col(t[c]) - x.col(t[(c + 1) % 3])).norm();
-      return edges / n;
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            const double length = (x.col(t[c]) - x.col(t[(c + 1) % 3])).norm();
+            total += length;
+            largest = std::max(largest, length);
+          }
+      const auto h = fluid.spacing();
+      return {total / (3. * mesh.n_triangles()),
+              largest,
+              std::min({h[0], h[1], h[2]})};
     }
 
 
@@ -145,9 +157,8 @@ namespace Capsule
       const MembraneParameters &m = p.membrane;
       if (m.bending_modulus == 0. || m.bending_model != BendingModel::fitted)
         return;
-      const double h_e   = mean_edge(mesh);
-      const auto   h     = p.fluid.spacing();
-      const double delta = std::min({h[0], h[1], h[2]});
+      const Sampling edges = sampling(mesh, p.fluid);
+      const double   h_e = edges.mean_edge, delta = edges.spacing;
       if (h_e < 0.8 * delta)
         throw InputError(ParameterReader::entry_error(
           "Membrane",
@@ -178,10 +189,9 @@ namespace Capsule
       const MembraneParameters &m = p.membrane;
       if (m.bending_modulus == 0.)
         return;
-      const double h_e   = mean_edge(mesh);
-      const auto   h     = p.fluid.spacing();
-      const double delta = std::min({h[0], h[1], h[2]});
-      const double kappa =
+      const Sampling edges = sampling(mesh, p.fluid);
+      const double   h_e = edges.mean_edge, delta = edges.spacing;
+      const double   kappa =
         m.bending_modulus * m.modulus() * m.radius * m.radius;
       const double mu =
         0.5 * p.fluid.viscosity * (1. + p.front_tracking.viscosity_ratio);
@@ -1066,21 +1076,12 @@ namespace Capsule
     const unsigned int segment_steps = n_steps_done - earlier_steps;
     // The membrane's sampling against the grid: kernel coupling usually asks
     // for edges below about h, and stretched tips exceed it first.
-    const std::array<double, 3> h       = parameters.fluid.spacing();
-    const double                h_min   = std::min({h[0], h[1], h[2]});
-    double                      longest = 0, total = 0;
-    for (const auto &tri : mesh.triangles())
-      for (unsigned int e = 0; e < 3; ++e)
-        {
-          const double length = (mesh.current_positions.col(tri[e]) -
-                                 mesh.current_positions.col(tri[(e + 1) % 3]))
-                                  .norm();
-          longest = std::max(longest, length);
-          total += length;
-        }
-    summary << "membrane edges / h     largest " << longest / h_min << ", mean "
-            << total / (3. * mesh.n_triangles()) / h_min
-            << "   (final shape, h the finest spacing " << h_min << ")\n";
+    const Sampling edges = sampling(mesh, parameters.fluid);
+    summary << "membrane edges / h     largest "
+            << edges.largest_edge / edges.spacing << ", mean "
+            << edges.mean_edge / edges.spacing
+            << "   (final shape, h the finest spacing " << edges.spacing
+            << ")\n";
     summary << "volume drift V/V0 - 1  " << series.back().volume_ratio - 1.
             << "\ngrid                   " << parameters.fluid.grid_arrangement
             << ", max |div u| " << fluid_solver->max_divergence()
