@@ -1,13 +1,16 @@
 // Shape measures: second-order convergence of icosphere area and volume, and
-// exact recovery of a known rotated ellipsoid.
+// exact recovery of a known rotated ellipsoid; the largest principal
+// curvature on a sphere and an ellipsoid.
 #include <capsule/membrane/membrane_parameters.h>
 #include <capsule/membrane/shape_diagnostics.h>
 #include <capsule/membrane/shell_mesh_factory.h>
+#include <capsule/membrane/surface_curvature.h>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -123,4 +126,48 @@ TEST(ShapeDiagnostics, SeveralCapsulesMustBeNamed)
   EXPECT_NEAR(ShapeDiagnostics(mesh, mesh.reference_positions(), 1).centroid[0],
               3.,
               1e-12);
+}
+
+// The largest principal curvature from the first-ring quadric fits: on the
+// icosphere's nodes (on the sphere) it converges to 1/R at second order in
+// the edge; on an ellipsoid with semi-axes a > c > b, drawn out like a capsule
+// in planar extension, it is the tips' a / b^2, at second order too (the
+// mapped icosphere's edges are stretched by a / b at the tips, and the
+// nearest node to the tip lies within an edge of it).
+TEST(SurfaceCurvature, SphereConvergesAtSecondOrder)
+{
+  const double        R = 1.3;
+  std::vector<double> error;
+  for (unsigned int level = 2; level <= 5; ++level)
+    {
+      const ShellMesh mesh = ShellMeshFactory::icosphere(level, R);
+      error.push_back(
+        std::abs(SurfaceCurvature(mesh).largest(mesh.reference_positions()) *
+                   R -
+                 1.));
+    }
+  for (unsigned int k = 0; k + 1 < error.size(); ++k)
+    std::printf("sphere level %u: |kappa R - 1| %.3e, order %.2f\n", k + 2,
+                error[k], std::log2(error[k] / error[k + 1]));
+  EXPECT_NEAR(std::log2(error[2] / error[3]), 2., 0.3);
+  EXPECT_LT(error[3], 1e-3);
+}
+
+TEST(SurfaceCurvature, EllipsoidTipsConverge)
+{
+  const double        a = 1.6, b = 0.55, c = 1.15, exact = a / (b * b);
+  std::vector<double> error;
+  for (unsigned int level = 3; level <= 6; ++level)
+    {
+      const ShellMesh        mesh = ShellMeshFactory::icosphere(level, 1.);
+      const Eigen::Matrix3Xd x =
+        Eigen::Vector3d(a, b, c).asDiagonal() * mesh.reference_positions();
+      error.push_back(
+        std::abs(SurfaceCurvature(mesh).largest(x) / exact - 1.));
+    }
+  for (unsigned int k = 0; k < error.size(); ++k)
+    std::printf("ellipsoid level %u: |kappa / (a/b^2) - 1| %.3e\n", k + 3,
+                error[k]);
+  EXPECT_NEAR(std::log2(error[2] / error[3]), 2., 0.3);
+  EXPECT_LT(error[3], 5e-4);
 }

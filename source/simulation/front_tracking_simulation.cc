@@ -9,6 +9,7 @@
 #include <capsule/membrane/bending_force.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
+#include <capsule/membrane/surface_curvature.h>
 #include <capsule/membrane/shell_mesh_factory.h>
 #include <capsule/simulation/capsule_layout.h>
 #include <capsule/simulation/front_tracking_simulation.h>
@@ -1082,6 +1083,11 @@ namespace Capsule
             << edges.mean_edge / edges.spacing
             << "   (final shape, h the finest spacing " << edges.spacing
             << ")\n";
+    summary << "smallest radius / h    "
+            << 1. / (SurfaceCurvature(mesh).largest(mesh.current_positions) *
+                     edges.spacing)
+            << "   (final shape, 1 / the largest principal curvature; the "
+               "kernels spread over about 2h on each side)\n";
     summary << "volume drift V/V0 - 1  " << series.back().volume_ratio - 1.
             << "\ngrid                   " << parameters.fluid.grid_arrangement
             << ", max |div u| " << fluid_solver->max_divergence()
