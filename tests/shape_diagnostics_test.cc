@@ -141,14 +141,14 @@ TEST(SurfaceCurvature, SphereConvergesAtSecondOrder)
   for (unsigned int level = 2; level <= 5; ++level)
     {
       const ShellMesh mesh = ShellMeshFactory::icosphere(level, R);
-      error.push_back(
-        std::abs(SurfaceCurvature(mesh).largest(mesh.reference_positions()) *
-                   R -
-                 1.));
+      error.push_back(std::abs(
+        SurfaceCurvature(mesh).largest(mesh.reference_positions()) * R - 1.));
     }
   for (unsigned int k = 0; k + 1 < error.size(); ++k)
-    std::printf("sphere level %u: |kappa R - 1| %.3e, order %.2f\n", k + 2,
-                error[k], std::log2(error[k] / error[k + 1]));
+    std::printf("sphere level %u: |kappa R - 1| %.3e, order %.2f\n",
+                k + 2,
+                error[k],
+                std::log2(error[k] / error[k + 1]));
   EXPECT_NEAR(std::log2(error[2] / error[3]), 2., 0.3);
   EXPECT_LT(error[3], 1e-3);
 }
@@ -162,11 +162,11 @@ TEST(SurfaceCurvature, EllipsoidTipsConverge)
       const ShellMesh        mesh = ShellMeshFactory::icosphere(level, 1.);
       const Eigen::Matrix3Xd x =
         Eigen::Vector3d(a, b, c).asDiagonal() * mesh.reference_positions();
-      error.push_back(
-        std::abs(SurfaceCurvature(mesh).largest(x) / exact - 1.));
+      error.push_back(std::abs(SurfaceCurvature(mesh).largest(x) / exact - 1.));
     }
   for (unsigned int k = 0; k < error.size(); ++k)
-    std::printf("ellipsoid level %u: |kappa / (a/b^2) - 1| %.3e\n", k + 3,
+    std::printf("ellipsoid level %u: |kappa / (a/b^2) - 1| %.3e\n",
+                k + 3,
                 error[k]);
   EXPECT_NEAR(std::log2(error[2] / error[3]), 2., 0.3);
   EXPECT_LT(error[3], 5e-4);

@@ -24,20 +24,26 @@ def runs(store, grid, eps):
     return files if all(os.path.exists(f) for f in files) else None
 
 
+def power_tail(d):
+    """The observed p and D at L -> inf of D = D_inf + c L^-p through
+    values at L, 2L, 4L; None and the last value if no decaying power law
+    passes through them."""
+    first, second = d[1] - d[0], d[2] - d[1]
+    if first * second > 0 and abs(second) < abs(first):
+        p = math.log2(first / second)
+        return p, d[2] + second / (2 ** p - 1)
+    return None, d[2]
+
+
 def tail(store, grid, eps):
     """D_xy and theta/pi at L = 10R, 20R, 40R, the observed p and D at
-    L -> inf (None and the 40R value if there is no decaying power law
-    through them), or None if a run is missing."""
+    L -> inf (power_tail), or None if a run is missing."""
     files = runs(store, grid, eps)
     if files is None:
         return None
     d = [summary_value(f, "steady D_xy") for f in files]
     th = [summary_value(f, "steady theta/pi") for f in files]
-    first, second = d[1] - d[0], d[2] - d[1]
-    if first * second > 0 and abs(second) < abs(first):
-        p = math.log2(first / second)
-        return d, th, p, d[2] + second / (2 ** p - 1)
-    return d, th, None, d[2]
+    return (d, th) + power_tail(d)
 
 
 def main(store, grid):

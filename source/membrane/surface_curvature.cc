@@ -44,9 +44,8 @@ namespace Capsule
     double largest = 0;
     for (unsigned int i = 0; i + 1 < ring_start.size(); ++i)
       {
-        const Eigen::Vector3d n = normal.col(i).normalized();
-        const Eigen::Vector3d t1 =
-          n.unitOrthogonal(), t2 = n.cross(t1);
+        const Eigen::Vector3d n  = normal.col(i).normalized();
+        const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
         // Five coefficients where the ring has five nodes or more (every
         // node of the built-in meshes), else the Hessian alone about the
         // area-weighted normal.
@@ -64,19 +63,17 @@ namespace Capsule
               A.row(k) << u * u, u * v, v * v;
             w(k) = d.dot(n);
           }
-        const Eigen::VectorXd c     = A.colPivHouseholderQr().solve(w);
-        const double          slope_u = p == 5 ? c(3) : 0.,
-                     slope_v          = p == 5 ? c(4) : 0.;
+        const Eigen::VectorXd c = A.colPivHouseholderQr().solve(w);
+        const double slope_u = p == 5 ? c(3) : 0., slope_v = p == 5 ? c(4) : 0.;
         // The graph w(u, v) at the node: first and second fundamental forms
         // from its slope and Hessian; the principal curvatures are the
         // eigenvalues of I^-1 II.
-        const double g =
-          std::sqrt(1. + slope_u * slope_u + slope_v * slope_v);
+        const double g = std::sqrt(1. + slope_u * slope_u + slope_v * slope_v);
         Eigen::Matrix2d first, second;
         first << 1. + slope_u * slope_u, slope_u * slope_v, slope_u * slope_v,
           1. + slope_v * slope_v;
         second << 2. * c(0), c(1), c(1), 2. * c(2);
-        const Eigen::Matrix2d shape = first.inverse() * second / g;
+        const Eigen::Matrix2d  shape = first.inverse() * second / g;
         const Eigen::Vector2cd kappa = shape.eigenvalues();
         largest = std::max({largest, std::abs(kappa(0)), std::abs(kappa(1))});
       }

@@ -9,8 +9,8 @@
 #include <capsule/membrane/bending_force.h>
 #include <capsule/membrane/constitutive_law.h>
 #include <capsule/membrane/shape_diagnostics.h>
-#include <capsule/membrane/surface_curvature.h>
 #include <capsule/membrane/shell_mesh_factory.h>
+#include <capsule/membrane/surface_curvature.h>
 #include <capsule/simulation/capsule_layout.h>
 #include <capsule/simulation/front_tracking_simulation.h>
 
