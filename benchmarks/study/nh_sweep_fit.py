@@ -15,8 +15,11 @@ x period's correction to the unbounded problem where it was measured
 bar the distance from the 40R run to the fitted limit, and the walls and
 z period, within YZ of the box study's unbounded estimate (doc/validation.md),
 all added.
-With --check GRID_STORE the three-grid extrapolation of stokes_fit.py
-(64, 96, 128) is printed beside it where the 128-cell run exists. The
+The three-grid extrapolation of stokes_fit.py (64, 96, 128) is printed
+beside it where a 128-cell run exists: the store's own ns_e*_128 (the two
+smallest eps) or, with --check GRID_STORE, stokes_grid.runs' sg_e*_128.
+At eps 0.0375 the 128-cell run's membrane buckles after gamma_dot t = 2.5,
+so there the three grids are compared over the plateau [1.5, 2.5]. The
 wall time is the sum over the runs of steps times time per step.
 Usage: nh_sweep_fit.py STORE [--x-period X_STORE GRID_STORE]
                        [--check GRID_STORE]
@@ -24,7 +27,7 @@ Usage: nh_sweep_fit.py STORE [--x-period X_STORE GRID_STORE]
 import argparse
 import os
 
-from capsule_csv import summary_value
+from capsule_csv import read_columns, summary_value
 from stokes_fit import extrapolate, observed_order
 from x_period_fit import tail
 
@@ -32,6 +35,17 @@ EPSILONS = ("0.0375", "0.075", "0.15", "0.3", "0.6")
 ORDERS = (1., 1.5)
 FLOOR = 3e-3
 YZ = 1e-3
+# Where the 128-cell run's membrane buckles after the plateau (its 2562
+# nodes then coarser than the grid; theta falls, D rises): the three grids
+# are compared over the plateau before it.
+PLATEAU = {"0.0375": (1.5, 2.5)}
+
+
+def window_mean(path, window):
+    """Mean D_xy of a run's capsule.csv over @p window."""
+    t, d = read_columns(path, "t", "D_xy")
+    late = [v for s, v in zip(t, d) if window[0] - 1e-9 <= s <= window[1] + 1e-9]
+    return sum(late) / len(late)
 
 
 def two_grid(d64, d96, p):
@@ -83,18 +97,26 @@ def main(args):
         else:
             row += " not measured | - | - |"
         check = " |"
-        if args.check:
-            f128 = os.path.join(args.check, f"sg_e{eps}_128.summary")
-            if os.path.exists(f128):
-                d3 = d + [summary_value(f128, "steady D_xy")]
-                h = [10. / n for n in (64, 96, 128)]
-                p = observed_order(d3, h)
-                values = [extrapolate(d3, h, 1.), linear_quadratic(d3, h)]
-                if p is not None and p >= 0.5:
-                    values.append(extrapolate(d3, h, p))
-                check = (f" {min(values):.4f}-{max(values):.4f}" +
-                         (f" (observed order {p:.2f})" if p and p >= 0.5 else
-                          " (no order; order 1)") + " |")
+        own = os.path.join(args.store, f"ns_e{eps}_128.summary")
+        f128 = own if os.path.exists(own) else (
+            os.path.join(args.check, f"sg_e{eps}_128.summary")
+            if args.check else None)
+        if f128 and os.path.exists(f128):
+            d3 = d + [summary_value(f128, "steady D_xy")]
+            if eps in PLATEAU:
+                d3 = [window_mean(f[:-len(".summary")] + ".csv", PLATEAU[eps])
+                      for f in files + [f128]]
+            h = [10. / n for n in (64, 96, 128)]
+            p = observed_order(d3, h)
+            values = [extrapolate(d3, h, 1.), linear_quadratic(d3, h)]
+            if p is not None and p >= 0.5:
+                values.append(extrapolate(d3, h, p))
+            check = (f" {min(values):.4f}-{max(values):.4f}" +
+                     (f" (observed order {p:.2f})" if p and p >= 0.5 else
+                      " (no order; order 1)") +
+                     (f" over [{PLATEAU[eps][0]:g}, {PLATEAU[eps][1]:g}]: "
+                      + " / ".join(f"{x:.5f}" for x in d3)
+                      if eps in PLATEAU else "") + " |")
         print(row + check)
     print(f"\ncompute: {seconds / 60:.1f} min summed over the runs "
           "(steps x time per step, each on one rank)")
