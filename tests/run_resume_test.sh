@@ -5,7 +5,8 @@
 # (fluid fields, node positions, Adams-Bashforth history, tank-treading
 # tracker, every sample of D_xy and theta) agree to 1e-10 relative (or
 # TOLERANCE),
-# capsule.csv has the same rows, and every output file is complete.
+# capsule.csv has the same rows, and every output file is complete. A
+# folder whose lock another run holds is refused with exit code 2.
 # On the adaptive mesh (data/resume_adaptive.prm) the mesh and fluid fields
 # are p4est's files beside the checkpoint: the membrane state and every
 # sample that depend on them are compared, and only the last checkpoint's
@@ -30,6 +31,17 @@ for name in reference killed terminated; do
 done
 run "$work/reference.prm" > "$work/reference.log"
 
+# A folder that another run writes into (its lock held here by flock(1))
+# is refused before anything in it is touched.
+status=0
+flock "$work/reference/.capsule-ft.lock" bash -c "$(declare -f run); \
+  exe='$exe' mpiexec='$mpiexec' np=$np; run --resume '$work/reference.prm'" \
+  > "$work/locked.log" 2>&1 || status=$?
+if [ "$status" -ne 2 ] || ! grep -q "another run is writing" "$work/locked.log"; then
+  echo "a locked folder was not refused (exit status $status)"
+  cat "$work/locked.log"; exit 1
+fi
+
 # The killed run, in its own process group so that SIGKILL reaches mpirun
 # and every rank at once. It dies at a random logged step between the
 # first checkpoint (step 20) and step 255, before the last checkpoint of
@@ -44,8 +56,13 @@ for _ in $(seq 1 1200); do
   if grep -qE "^step +$target " "$work/killed.log"; then break; fi
   sleep 0.05
 done
+# mpirun starts each rank in a process group of its own, and ranks outlive
+# a killed mpirun for seconds: the whole session goes, and is gone before
+# the resume.
 kill -KILL -- -"$pid" 2> /dev/null || true
+pkill -KILL -s "$pid" 2> /dev/null || true
 status=0; wait "$pid" || status=$?
+while pgrep -s "$pid" > /dev/null; do sleep 0.05; done
 last=$(grep -E "^step" "$work/killed.log" | tail -1 | awk '{print $2}')
 echo "killed at logged step $last (target $target), exit status $status"
 if grep -q "^Results are in" "$work/killed.log"; then

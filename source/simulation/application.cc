@@ -12,6 +12,10 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -112,6 +116,24 @@ namespace Capsule
           << "# Written by 'capsule-ft --print-parameters'.\n";
       prm.print_parameters(out, dealii::ParameterHandler::PRM);
     }
+
+
+    /** The root's exclusive lock on an output folder (flock(2) on its
+     * .capsule-ft.lock), held while the run lasts: two runs writing into
+     * one folder would overwrite each other's checkpoint, and the ranks of
+     * an mpirun killed by SIGKILL outlive it for seconds. The kernel
+     * releases the lock however the process ends. */
+    struct FolderLock
+    {
+      int descriptor = -1;
+
+      ~FolderLock()
+      {
+        if (descriptor >= 0)
+          ::close(descriptor);
+      }
+    };
+
 
 
     /** What the command line asks for a run. */
@@ -238,13 +260,15 @@ namespace Capsule
 
     /** The output folder, refused if it holds an earlier run that
      * @p command neither resumes nor overwrites, created if missing (then
-     * named in @p created_folder), cleared of killed writes on a resume and
-     * of the earlier checkpoint on --overwrite. */
+     * named in @p created_folder), refused while another run holds its
+     * @p lock, cleared of killed writes on a resume and of the earlier
+     * checkpoint on --overwrite. */
     void
     prepare_output_folder(const Command         &command,
                           const RunParameters   &parameters,
                           const bool             root,
-                          std::filesystem::path &created_folder)
+                          std::filesystem::path &created_folder,
+                          FolderLock            &lock)
     {
       const std::filesystem::path folder(parameters.output_folder);
       if (!command.resume && !command.overwrite)
@@ -274,6 +298,30 @@ namespace Capsule
                                        "cannot create the folder <" +
                                          parameters.output_folder +
                                          ">: " + ec.message() + "."));
+      if (root)
+        {
+          lock.descriptor = ::open((folder / ".capsule-ft.lock").c_str(),
+                                   O_RDWR | O_CREAT | O_CLOEXEC,
+                                   0644);
+          if (lock.descriptor >= 0 &&
+              ::flock(lock.descriptor, LOCK_EX | LOCK_NB) != 0)
+            {
+              ::close(lock.descriptor);
+              lock.descriptor = -2;
+            }
+        }
+      // Collective, so that every rank stops; a folder that cannot hold a
+      // lock file (-1) fails at its first write with its own message.
+      if (dealii::Utilities::MPI::min(root ? lock.descriptor : 0,
+                                      MPI_COMM_WORLD) == -2)
+        throw InputError(ParameterReader::entry_error(
+          "(top level)",
+          "Output folder",
+          "another run is writing into the folder <" +
+            parameters.output_folder +
+            "> (it holds the lock .capsule-ft.lock there; after a killed "
+            "mpirun its ranks may run on for a few seconds). Wait for it to "
+            "end, or choose another folder."));
       // Left by a write that was killed: never a complete file.
       if (command.resume && root)
         for (const auto &file : std::filesystem::directory_iterator(folder))
@@ -404,7 +452,8 @@ namespace Capsule
         dealii::ParameterHandler prm;
         RunParameters            parameters;
         read_parameters(command, prm, parameters, out, root);
-        prepare_output_folder(command, parameters, root, created_folder);
+        FolderLock lock;
+        prepare_output_folder(command, parameters, root, created_folder, lock);
 
         std::unique_ptr<FrontTrackingSimulation> simulation;
         if (parameters.problem == ProblemType::capsule_in_flow)
