@@ -92,7 +92,7 @@ TEST(MembraneRelaxation, SpheroidAtFixedVolumeBecomesTheInflatedSphere)
   Eigen::Matrix3Xd    x          = mesh.reference_positions();
   x.row(2) *= 1.3;
   Eigen::Matrix3Xd gradient;
-  const double     v0     = relaxation.volume(x, gradient);
+  const double     v0     = mesh.volume_gradient(x, gradient);
   const auto       result = relaxation.relax(
     x, Eigen::Matrix3Xd::Zero(3, x.cols()), 5e-3, true, 1e-8, 60000);
   const double l = std::cbrt(1.3);
@@ -100,7 +100,7 @@ TEST(MembraneRelaxation, SpheroidAtFixedVolumeBecomesTheInflatedSphere)
             << result.pressure / (2 * (1 - std::pow(l, -6)) / l) - 1 << '\n';
   EXPECT_TRUE(monotone(result.energy));
   EXPECT_LT(result.residual, 1e-8) << result.steps << " steps";
-  EXPECT_NEAR(relaxation.volume(x, gradient) / v0, 1., 1e-10);
+  EXPECT_NEAR(mesh.volume_gradient(x, gradient) / v0, 1., 1e-10);
   EXPECT_LT(asphericity(x), 2e-3);
   EXPECT_NEAR(result.pressure / (2 * (1 - std::pow(l, -6)) / l), 1., 2e-2);
 }

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -96,6 +98,44 @@ TEST(ShellMesh, IcosphereCountsAndGeometry)
       ++e;
     }
   EXPECT_GT(ShapeDiagnostics(mesh, mesh.reference_positions()).volume, 0.);
+}
+
+TEST(ShellMesh, VolumeGradientIsTheVolumesDerivative)
+{
+  // A perturbed spheroid far from the origin: the volume is the divergence
+  // theorem's (ShapeDiagnostics) and the same at the origin, the gradient
+  // the volume's central differences, its sum zero (translation) and its
+  // moment x . grad V three times the volume (V is cubic in x).
+  const ShellMesh  mesh = ShellMeshFactory::icosphere(2, 1.);
+  Eigen::Matrix3Xd x    = mesh.reference_positions();
+  x.row(2) *= 1.3;
+  for (unsigned int i = 0; i < x.cols(); ++i)
+    x.col(i) *= 1. + 0.05 * std::sin(3. * i);
+  const Eigen::Vector3d shift(100., -50., 30.);
+  Eigen::Matrix3Xd      far = x.colwise() + shift, gradient, at_origin;
+  const double          v   = mesh.volume_gradient(far, gradient);
+  EXPECT_NEAR(v / ShapeDiagnostics(mesh, x).volume, 1., 1e-12);
+  EXPECT_NEAR(mesh.volume_gradient(x, at_origin) / v, 1., 1e-12);
+  EXPECT_LT((gradient - at_origin).norm(), 1e-12 * gradient.norm());
+  EXPECT_LT(gradient.rowwise().sum().norm(), 1e-12 * gradient.norm());
+  EXPECT_NEAR((x.array() * at_origin.array()).sum() / (3. * v), 1., 1e-12);
+  // V is linear in each node's position: central differences are exact
+  // but for round-off.
+  const double     step = 1e-3;
+  Eigen::Matrix3Xd ignored;
+  double           worst = 0;
+  for (unsigned int i = 0; i < x.cols(); i += 7)
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        Eigen::Matrix3Xd plus = x, minus = x;
+        plus(c, i) += step;
+        minus(c, i) -= step;
+        const double difference = (mesh.volume_gradient(plus, ignored) -
+                                   mesh.volume_gradient(minus, ignored)) /
+                                  (2. * step);
+        worst = std::max(worst, std::abs(difference - at_origin(c, i)));
+      }
+  EXPECT_LT(worst, 1e-8 * gradient.colwise().norm().maxCoeff());
 }
 
 TEST(ShellMesh, CreateTranslatesToCentre)

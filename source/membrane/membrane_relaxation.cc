@@ -21,26 +21,6 @@ namespace Capsule
 
 
   double
-  MembraneRelaxation::volume(const Eigen::Matrix3Xd &x,
-                             Eigen::Matrix3Xd       &gradient) const
-  {
-    // V = (1/6) sum_t x_a . (x_b x x_c) for the outward triangles (a, b, c).
-    gradient.setZero(3, x.cols());
-    double v = 0;
-    for (const auto &t : mesh.triangles())
-      {
-        const Eigen::Vector3d a = x.col(t[0]), b = x.col(t[1]), c = x.col(t[2]);
-        v += a.dot(b.cross(c)) / 6.;
-        gradient.col(t[0]) += b.cross(c) / 6.;
-        gradient.col(t[1]) += c.cross(a) / 6.;
-        gradient.col(t[2]) += a.cross(b) / 6.;
-      }
-    return v;
-  }
-
-
-
-  double
   MembraneRelaxation::energy(const Eigen::Matrix3Xd &x,
                              const Eigen::Matrix3Xd &loads)
   {
@@ -107,7 +87,7 @@ namespace Capsule
     result.energy.push_back(e - (loads.array() * x.array()).sum());
     if (keep_volume)
       {
-        volume(x, volume_gradient);
+        mesh.volume_gradient(x, volume_gradient);
         average_over_groups(volume_gradient);
         result.pressure = -(force.array() * volume_gradient.array()).sum() /
                           volume_gradient.squaredNorm();
@@ -124,7 +104,7 @@ namespace Capsule
     // One Newton step along the gradient restores V to second order; the
     // averaged gradient moves the rigid groups rigidly and is still a
     // descent direction for (V - target)^2.
-    const double v = volume(x, volume_gradient);
+    const double v = mesh.volume_gradient(x, volume_gradient);
     average_over_groups(volume_gradient);
     x += (target - v) / volume_gradient.squaredNorm() * volume_gradient;
   }
@@ -140,7 +120,7 @@ namespace Capsule
                             const unsigned int      max_steps)
   {
     Result       result{0, 0., {}, 0.};
-    const double target = volume(x, volume_gradient);
+    const double target = mesh.volume_gradient(x, volume_gradient);
     for (; result.steps < max_steps; ++result.steps)
       {
         total_force(x, loads, keep_volume, result);
@@ -166,7 +146,7 @@ namespace Capsule
     // Bitzek et al. (2006), Phys. Rev. Lett. 97, 170201, with their
     // constants: N_min 5, f_inc 1.1, f_dec 0.5, alpha 0.1, f_alpha 0.99.
     Result       result{0, 0., {}, 0.};
-    const double target = volume(x, volume_gradient);
+    const double target = mesh.volume_gradient(x, volume_gradient);
     velocity.setZero(3, x.cols());
     double       dt = 0.1 * max_step, alpha = 0.1;
     unsigned int downhill = 0;

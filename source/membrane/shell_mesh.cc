@@ -2,6 +2,8 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 
 namespace Capsule
@@ -116,6 +118,28 @@ namespace Capsule
   ShellMesh::triangles() const
   {
     return cells;
+  }
+
+
+
+  double
+  ShellMesh::volume_gradient(const Eigen::Matrix3Xd &x,
+                             Eigen::Matrix3Xd       &gradient) const
+  {
+    // V = (1/6) sum_t x_0 . ((x_1 - x_0) x (x_2 - x_0)): the area vector of
+    // the edges, not the positions, so that it does not lose digits far
+    // from the origin.
+    gradient.setZero(3, x.cols());
+    double volume = 0;
+    for (const auto &t : cells)
+      {
+        const Eigen::Vector3d a =
+          (x.col(t[1]) - x.col(t[0])).cross(x.col(t[2]) - x.col(t[0])) / 6.;
+        volume += x.col(t[0]).dot(a);
+        for (const unsigned int v : t)
+          gradient.col(v) += a;
+      }
+    return volume;
   }
 
 

@@ -33,14 +33,8 @@ namespace Capsule
   double
   SurfaceCurvature::largest(const Eigen::Matrix3Xd &x) const
   {
-    Eigen::Matrix3Xd normal = Eigen::Matrix3Xd::Zero(3, x.cols());
-    for (const auto &t : mesh.triangles())
-      {
-        const Eigen::Vector3d twice_area_normal =
-          (x.col(t[1]) - x.col(t[0])).cross(x.col(t[2]) - x.col(t[0]));
-        for (unsigned int c = 0; c < 3; ++c)
-          normal.col(t[c]) += twice_area_normal;
-      }
+    Eigen::Matrix3Xd normal;
+    mesh.volume_gradient(x, normal);
     double largest = 0;
     for (unsigned int i = 0; i + 1 < ring_start.size(); ++i)
       {

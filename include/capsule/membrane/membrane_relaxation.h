@@ -102,9 +102,6 @@ namespace Capsule
     double
     energy(const Eigen::Matrix3Xd &positions, const Eigen::Matrix3Xd &loads);
 
-    /** The enclosed volume and its gradient with respect to the nodes. */
-    double
-    volume(const Eigen::Matrix3Xd &positions, Eigen::Matrix3Xd &gradient) const;
 
   private:
     /** Fills force with the total nodal force at @p positions (projected

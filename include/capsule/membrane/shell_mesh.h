@@ -75,6 +75,17 @@ namespace Capsule
     const std::vector<Triangle> &
     triangles() const;
 
+    /**
+     * The volume that the surface encloses at @p positions (all components
+     * together) and, in @p gradient, its gradient on a closed surface: a
+     * third of the adjacent triangles' area vectors at each node, the
+     * area-weighted outward normals. One place for what the indicators spread,
+     * the membrane relaxation projects on and the curvature fit orients by.
+     */
+    double
+    volume_gradient(const Eigen::Matrix3Xd &positions,
+                    Eigen::Matrix3Xd       &gradient) const;
+
     /** The reference configuration as a deal.II triangulation. */
     const dealii::Triangulation<2, 3> &
     reference_triangulation() const;

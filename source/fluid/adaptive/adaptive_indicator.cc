@@ -1,6 +1,6 @@
 #include <capsule/fluid/adaptive/adaptive_indicator.h>
-#include <capsule/fluid/lattice/indicator_function.h>
 #include <capsule/fluid/finite_element_pressure.h>
+#include <capsule/fluid/lattice/indicator_function.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
@@ -55,7 +55,7 @@ namespace Capsule
   {
     if (mesh_seen != fluid.mesh_changes())
       setup();
-    IndicatorFunction::volume_gradient(mesh, node_normals);
+    mesh.volume_gradient(mesh.current_positions, node_normals);
     for (auto &n : normals)
       n = 0;
     coupling.spread(node_normals, normals);

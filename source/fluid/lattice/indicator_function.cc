@@ -27,28 +27,11 @@ namespace Capsule
 
 
   void
-  IndicatorFunction::volume_gradient(const ShellMesh  &mesh,
-                                     Eigen::Matrix3Xd &normals)
-  {
-    const Eigen::Matrix3Xd &x = mesh.current_positions;
-    normals.setZero(3, x.cols());
-    for (const auto &t : mesh.triangles())
-      {
-        const Eigen::Vector3d a =
-          (x.col(t[1]) - x.col(t[0])).cross(x.col(t[2]) - x.col(t[0])) / 6.;
-        for (const unsigned int v : t)
-          normals.col(v) += a;
-      }
-  }
-
-
-
-  void
   IndicatorFunction::compute(const ShellMesh      &mesh,
                              const MarkerCoupling &coupling,
                              std::vector<double>  &indicator)
   {
-    volume_gradient(mesh, node_normals);
+    mesh.volume_gradient(mesh.current_positions, node_normals);
     for (auto &n : normals)
       std::fill(n.begin(), n.end(), 0.);
     coupling.spread(node_normals, normals);

@@ -36,12 +36,6 @@ namespace Capsule
             const MarkerCoupling &coupling,
             std::vector<double>  &indicator);
 
-    /** The area-weighted outward node normals of @p mesh at its current
-     * positions: a third of the adjacent triangles' area vectors (the
-     * gradient of the enclosed volume), which both indicators spread. */
-    static void
-    volume_gradient(const ShellMesh &mesh, Eigen::Matrix3Xd &normals);
-
   private:
     const LatticeLayout                      &layout;
     std::unique_ptr<FftPressure>              fft;
