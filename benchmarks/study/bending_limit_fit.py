@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""NH at small eps, h -> 0 through a small bending modulus (issue 30).
+
+Without bending the finest grids of nh_sweep.runs leave their plateau (at
+eps 0.0375 the 128-cell run after gamma_dot t = 2.5, at 0.075 after t ~ 4:
+the compressive instability, which finer grids resolve first), so three
+grids cannot be compared at steady state. With E_b = 0.002 all stay
+steady. Per eps this script measures E_b's own effect where E_b = 0 is
+steady (64 and 96 cells, the same window; E_b = 0.001 too where it was
+run), extrapolates the E_b = 0.002 series in h (the finest three grids:
+order 1 and their observed order, the interval's middle and half its
+width), and divides the bending out: D(h -> 0, E_b = 0) = D(h -> 0,
+E_b = 0.002) times the ratio D(E_b = 0) / D(E_b = 0.002) at 64 and 96
+cells extrapolated linearly in h, its change from 96 cells as its error
+bar. Then the x period (x_period.runs, the table of nh_sweep_fit.py) and
+the walls and z period (+-0.1%) as nh_sweep_fit.py does.
+Windows: gamma_dot t in [2, 3] and [3, 4], before the zero-bending runs
+leave their plateau; each eps is fitted over one of them (FIT_WINDOW).
+Usage: bending_limit_fit.py STORE [--eps 0.0375 0.075]
+"""
+import argparse
+import os
+
+from capsule_csv import read_columns
+from stokes_fit import extrapolate, observed_order
+
+WINDOWS = ((2., 3.), (3., 4.))
+# The window each eps is fitted over: eps 0.0375 is steady from t = 2 (its
+# 160-cell run ends at 3); at 0.075 D still rises by 0.1% from [2, 3] to
+# [3, 4], before its zero-bending 128-cell run leaves the plateau (t ~ 4).
+FIT_WINDOW = {"0.0375": 0, "0.075": 1}
+# The x period's correction (10R -> a long period, measured at h = 10R/64
+# without bending; nh_sweep_fit.py's table in doc/validation.md) and its bar.
+X_PERIOD = {"0.0375": (1.0112, 5e-4), "0.075": (1.0104, 5e-4)}
+YZ = 1e-3
+CELLS = (64, 96, 128, 160)
+
+
+def window(store, name, span, column="D_xy"):
+    """Mean of @p column over @p span in run @p name's capsule.csv."""
+    t, d = read_columns(os.path.join(store, name + ".csv"), "t", column)
+    late = [v for s, v in zip(t, d) if span[0] - 1e-9 <= s <= span[1] + 1e-9]
+    return sum(late) / len(late) if late else float("nan")
+
+
+def summary_step(store, name):
+    """The run's time step, from its overrides in NAME.summary."""
+    with open(os.path.join(store, name + ".summary")) as f:
+        for line in f:
+            if line.startswith("override Fluid/Time step"):
+                return float(line.split("=")[1])
+    return float("nan")
+
+
+def fit(store, eps):
+    """Prints the table and the limits of one eps."""
+    names = []
+    for n in CELLS:
+        for suffix, eb in (("", 0.), ("_dt2.5", 0.), ("_eb0.001", 1e-3),
+                           ("_eb0.002_dt1.25", 2e-3), ("_eb0.002", 2e-3)):
+            name = f"ns_e{eps}_{n}{suffix}"
+            if os.path.exists(os.path.join(store, name + ".csv")):
+                names.append((name, n, eb))
+    print(f"## eps {eps}\n")
+    print("| run | cells | E_b | gamma_dot dt | D_xy [2, 3] | D_xy [3, 4] "
+          "| theta/pi [2, 3] | theta/pi [3, 4] |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    d = {}
+    for name, n, eb in names:
+        dw = [window(store, name, w) for w in WINDOWS]
+        tw = [window(store, name, w, "theta/pi") for w in WINDOWS]
+        d[name] = dw
+        print(f"| {name} | {n} | {eb:g} | {summary_step(store, name):g} | "
+              f"{dw[0]:.5f} | {dw[1]:.5f} | {tw[0]:.4f} | {tw[1]:.4f} |")
+
+    k = FIT_WINDOW[eps]
+    span = f"[{WINDOWS[k][0]:g}, {WINDOWS[k][1]:g}]"
+    print(f"\nE_b's effect, D(E_b) / D(0) - 1 over {span}:")
+    ratio = {}
+    for n in (64, 96):
+        zero = d[f"ns_e{eps}_{n}"][k]
+        two = d[f"ns_e{eps}_{n}_eb0.002"][k]
+        ratio[n] = zero / two
+        line = f"  {n} cells: E_b 0.002 {100 * (two / zero - 1):+.3f}%"
+        one = d.get(f"ns_e{eps}_{n}_eb0.001")
+        if one:
+            # D = D0 + a E + b E^2 through the three moduli.
+            b = (two - 2 * one[k] + zero) / (2 * 1e-3**2)
+            line += (f", E_b 0.001 {100 * (one[k] / zero - 1):+.3f}% "
+                     f"(quadratic part {100 * b * 4e-6 / zero:+.3f}% of "
+                     "0.002's)")
+        print(line)
+    print(f"  D(0) / D(0.002): {ratio[64]:.5f} (64), {ratio[96]:.5f} (96)")
+
+    cells = [n for n in CELLS if f"ns_e{eps}_{n}_eb0.002" in d]
+    series = [d[f"ns_e{eps}_{n}_eb0.002"][k] for n in cells]
+    h = [10. / n for n in cells]
+    print(f"\nE_b 0.002 over {span}: " + ", ".join(
+        f"{x:.5f} ({n})" for x, n in zip(series, cells)))
+    d3, h3 = series[-3:], h[-3:]
+    p = observed_order(d3, h3)
+    ends = [extrapolate(d3, h3, 1.)]
+    if p is not None and p >= 0.5:
+        ends.append(extrapolate(d3, h3, p))
+    if len(series) == 4:
+        p0 = observed_order(series[:3], h[:3])
+        print(f"  observed order {p0:.2f} on {cells[0]}-{cells[2]}")
+    lo, hi = min(ends), max(ends)
+    mid = 0.5 * (lo + hi)
+    print(f"  finest three ({cells[-3]}-{cells[-1]}): observed order "
+          f"{p:.2f}; h -> 0 {lo:.5f} (order 1) to {hi:.5f}")
+    r = ratio[96] + (ratio[96] - ratio[64]) * 2.
+    r_bar = abs(r - ratio[96])
+    bare = mid * r
+    grid_bar = 0.5 * (hi - lo) * r
+    bend_bar = mid * r_bar
+    print(f"E_b -> 0 (x {r:.5f} +- {r_bar:.5f}): h -> 0 {bare:.5f} "
+          f"+- {grid_bar + bend_bar:.5f} (grid {grid_bar:.5f}, "
+          f"bending ratio {bend_bar:.5f})")
+    x, x_bar = X_PERIOD[eps]
+    unbounded = bare * x
+    bar = (grid_bar + bend_bar) * x + (x_bar + YZ) * unbounded
+    small = 25 * float(eps) / 12
+    print(f"unbounded (x period x{x} +- {x_bar:g}, walls and z +-{YZ:g}): "
+          f"{unbounded:.5f} +- {bar:.5f} ({100 * bar / unbounded:.2f}%), "
+          f"D / (25 eps / 12) = {unbounded / small:.4f}\n")
+
+
+def main(args):
+    for eps in args.eps:
+        if os.path.exists(os.path.join(args.store,
+                                       f"ns_e{eps}_64_eb0.002.csv")):
+            fit(args.store, eps)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("store")
+    parser.add_argument("--eps", nargs="+", default=["0.0375", "0.075"])
+    main(parser.parse_args())
