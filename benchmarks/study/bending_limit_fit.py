@@ -57,7 +57,8 @@ def fit(store, eps):
     names = []
     for n in CELLS:
         for suffix, eb in (("", 0.), ("_dt2.5", 0.), ("_eb0.001", 1e-3),
-                           ("_eb0.002_dt1.25", 2e-3), ("_eb0.002", 2e-3)):
+                           ("_eb0.002_dt1.25", 2e-3), ("_eb0.002", 2e-3),
+                           ("_eb0.002_n10242", 2e-3)):
             name = f"ns_e{eps}_{n}{suffix}"
             if os.path.exists(os.path.join(store, name + ".csv")):
                 names.append((name, n, eb))
@@ -105,6 +106,12 @@ def fit(store, eps):
     if len(series) == 4:
         p0 = observed_order(series[:3], h[:3])
         print(f"  observed order {p0:.2f} on {cells[0]}-{cells[2]}")
+    for n in cells:
+        fine = d.get(f"ns_e{eps}_{n}_eb0.002_n10242")
+        if fine:
+            print(f"  the membrane at {n} cells: 10242 nodes "
+                  f"{fine[k]:.5f}, {100 * (fine[k] / d[f'ns_e{eps}_{n}_eb0.002'][k] - 1):+.3f}% "
+                  "against 2562 (not in the limit below)")
     lo, hi = min(ends), max(ends)
     mid = 0.5 * (lo + hi)
     print(f"  finest three ({cells[-3]}-{cells[-1]}): observed order "
