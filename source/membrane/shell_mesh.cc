@@ -126,9 +126,9 @@ namespace Capsule
   ShellMesh::volume_gradient(const Eigen::Matrix3Xd &x,
                              Eigen::Matrix3Xd       &gradient) const
   {
-    // V = (1/6) sum_t x_0 . ((x_1 - x_0) x (x_2 - x_0)): the area vector of
-    // the edges, not the positions, so that it does not lose digits far
-    // from the origin.
+    // V = (1/6) sum_t x_0 . ((x_1 - x_0) x (x_2 - x_0)); the gradient from
+    // the edges' area vectors, not the positions' cross products, so that
+    // it does not lose digits far from the origin.
     gradient.setZero(3, x.cols());
     double volume = 0;
     for (const auto &t : cells)

@@ -102,7 +102,6 @@ namespace Capsule
     double
     energy(const Eigen::Matrix3Xd &positions, const Eigen::Matrix3Xd &loads);
 
-
   private:
     /** Fills force with the total nodal force at @p positions (projected
      * off the volume gradient with @p keep_volume, the multiplier into

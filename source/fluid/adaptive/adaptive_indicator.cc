@@ -1,6 +1,5 @@
 #include <capsule/fluid/adaptive/adaptive_indicator.h>
 #include <capsule/fluid/finite_element_pressure.h>
-#include <capsule/fluid/lattice/indicator_function.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
