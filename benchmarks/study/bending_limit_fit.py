@@ -21,7 +21,7 @@ Usage: bending_limit_fit.py STORE [--eps 0.0375 0.075]
 import argparse
 import os
 
-from capsule_csv import read_columns
+from capsule_csv import summary_value, window_mean
 from stokes_fit import extrapolate, observed_order
 
 WINDOWS = ((2., 3.), (3., 4.))
@@ -37,19 +37,9 @@ CELLS = (64, 96, 128, 160)
 
 
 def window(store, name, span, column="D_xy"):
-    """Mean of @p column over @p span in run @p name's capsule.csv."""
-    t, d = read_columns(os.path.join(store, name + ".csv"), "t", column)
-    late = [v for s, v in zip(t, d) if span[0] - 1e-9 <= s <= span[1] + 1e-9]
-    return sum(late) / len(late) if late else float("nan")
-
-
-def summary_step(store, name):
-    """The run's time step, from its overrides in NAME.summary."""
-    with open(os.path.join(store, name + ".summary")) as f:
-        for line in f:
-            if line.startswith("override Fluid/Time step"):
-                return float(line.split("=")[1])
-    return float("nan")
+    """Mean of @p column over @p span in run @p name (NaN if it ends before)."""
+    v = window_mean(os.path.join(store, name + ".csv"), span, column)
+    return float("nan") if v is None else v
 
 
 def fit(store, eps):
@@ -71,7 +61,9 @@ def fit(store, eps):
         dw = [window(store, name, w) for w in WINDOWS]
         tw = [window(store, name, w, "theta/pi") for w in WINDOWS]
         d[name] = dw
-        print(f"| {name} | {n} | {eb:g} | {summary_step(store, name):g} | "
+        dt = summary_value(os.path.join(store, name + ".summary"),
+                           "override Fluid/Time step =")
+        print(f"| {name} | {n} | {eb:g} | {dt:g} | "
               f"{dw[0]:.5f} | {dw[1]:.5f} | {tw[0]:.4f} | {tw[1]:.4f} |")
 
     k = FIT_WINDOW[eps]

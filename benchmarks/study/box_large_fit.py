@@ -16,7 +16,7 @@ Usage: box_large_fit.py STORE
 import os
 import sys
 
-from capsule_csv import read_columns
+from capsule_csv import window_mean
 from x_period_fit import power_tail
 
 WINDOWS = ((10., 15.), (15., 20.))
@@ -29,18 +29,13 @@ BOXES = {"x20": ("20, 20, 10", "x period 20R"),
          "z20": ("10, 20, 20", "z period 20R")}
 
 
-def window_mean(path, window):
+def window_means(path, window):
     """Mean D_xy and theta/pi over @p window, or None if the run is missing
     or shorter."""
     if not os.path.exists(path):
         return None
-    t, d, th = read_columns(path, "t", "D_xy", "theta/pi")
-    late = [k for k, s in enumerate(t)
-            if window[0] - 1e-9 <= s <= window[1] + 1e-9]
-    if not late or t[-1] < window[1] - 1e-9:
-        return None
-    return (sum(d[k] for k in late) / len(late),
-            sum(th[k] for k in late) / len(late))
+    d = window_mean(path, window)
+    return None if d is None else (d, window_mean(path, window, "theta/pi"))
 
 
 def cubic_tail(near, far, s_near, s_far):
@@ -71,10 +66,10 @@ def main(store):
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for eps in LIMITS:
         path = lambda k: os.path.join(store, f"bl_e{eps}_{k}.csv")
-        base = [window_mean(path("base"), w) for w in WINDOWS]
+        base = [window_means(path("base"), w) for w in WINDOWS]
         if None in base:
             continue
-        runs = {k: [window_mean(path(k), w) for w in WINDOWS] for k in BOXES}
+        runs = {k: [window_means(path(k), w) for w in WINDOWS] for k in BOXES}
         print(f"| {eps} | 10, 20, 10 | - | {base[0][0]:.5f} | {base[1][0]:.5f} "
               f"| {base[1][1]:.4f} | - |")
         for k, (box, what) in BOXES.items():

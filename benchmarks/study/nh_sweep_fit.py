@@ -27,7 +27,7 @@ Usage: nh_sweep_fit.py STORE [--x-period X_STORE GRID_STORE]
 import argparse
 import os
 
-from capsule_csv import read_columns, summary_value
+from capsule_csv import summary_value, window_mean
 from stokes_fit import extrapolate, observed_order
 from x_period_fit import tail
 
@@ -39,13 +39,6 @@ YZ = 1e-3
 # nodes then coarser than the grid; theta falls, D rises): the three grids
 # are compared over the plateau before it.
 PLATEAU = {"0.0375": (1.5, 2.5)}
-
-
-def window_mean(path, window):
-    """Mean D_xy of a run's capsule.csv over @p window."""
-    t, d = read_columns(path, "t", "D_xy")
-    late = [v for s, v in zip(t, d) if window[0] - 1e-9 <= s <= window[1] + 1e-9]
-    return sum(late) / len(late)
 
 
 def two_grid(d64, d96, p):
