@@ -12,26 +12,30 @@ order 1 and their observed order, the interval's middle and half its
 width), and divides the bending out: D(h -> 0, E_b = 0) = D(h -> 0,
 E_b = 0.002) times the ratio D(E_b = 0) / D(E_b = 0.002) at 64 and 96
 cells extrapolated linearly in h, its change from 96 cells as its error
-bar. Then the x period (x_period.runs, the table of nh_sweep_fit.py) and
+bar. Then the x period, measured with the same bending at 10R/64 (the
+runs ns_e*_64_eb0.002, _x20, _x40 of X_STORE: D at L -> inf of a decaying
+power law through 10R, 20R, 40R over D at 10R, the distance from the 40R
+run to that limit as its bar; the 20R period at 10R/96 as a check), and
 the walls and z period (+-0.1%) as nh_sweep_fit.py does.
 Windows: gamma_dot t in [2, 3] and [3, 4], before the zero-bending runs
 leave their plateau; each eps is fitted over one of them (FIT_WINDOW).
-Usage: bending_limit_fit.py STORE [--eps 0.0375 0.075]
+Usage: bending_limit_fit.py STORE [--eps 0.0375 0.075] [--cells 64 96 128]
+                            [--x-period X_STORE]
+(--cells: the grids of the E_b = 0.002 series, default all four; the
+x-period runs are read from STORE unless X_STORE is given.)
 """
 import argparse
 import os
 
 from capsule_csv import summary_value, window_mean
 from stokes_fit import extrapolate, observed_order
+from x_period_fit import power_tail, scaled_to_grid
 
 WINDOWS = ((2., 3.), (3., 4.))
 # The window each eps is fitted over: eps 0.0375 is steady from t = 2 (its
 # 160-cell run ends at 3); at 0.075 D still rises by 0.1% from [2, 3] to
 # [3, 4], before its zero-bending 128-cell run leaves the plateau (t ~ 4).
 FIT_WINDOW = {"0.0375": 0, "0.075": 1}
-# The x period's correction (10R -> a long period, measured at h = 10R/64
-# without bending; nh_sweep_fit.py's table in doc/validation.md) and its bar.
-X_PERIOD = {"0.0375": (1.0112, 5e-4), "0.075": (1.0104, 5e-4)}
 YZ = 1e-3
 CELLS = (64, 96, 128, 160)
 
@@ -42,8 +46,38 @@ def window(store, name, span, column="D_xy"):
     return float("nan") if v is None else v
 
 
-def fit(store, eps):
-    """Prints the table and the limits of one eps."""
+def x_period(store, eps, k):
+    """The x period's factor D(L -> inf) / D(10R) with E_b = 0.002 over
+    window @p k and its bar, or None if a run is missing; prints the series.
+    Measured at 10R/64 through 10R, 20R and 40R (bar: the 40R run against
+    the fitted limit); where the 20R period also ran at 10R/96, carried to
+    h -> 0 by x_period_fit.scaled_to_grid, as E_b's ratio is."""
+    names = [f"ns_e{eps}_64_eb0.002{s}" for s in ("", "_x20", "_x40")]
+    if not all(os.path.exists(os.path.join(store, n + ".csv")) for n in names):
+        return None
+    d = [window(store, n, WINDOWS[k]) for n in names]
+    p, limit = power_tail(d)
+    factor, bar = limit / d[0], abs(limit - d[2]) / limit
+    print(f"x period with E_b 0.002 (64 cells): 10R / 20R / 40R "
+          + " / ".join(f"{x:.5f}" for x in d) +
+          (f", observed p {p:.2f}" if p else ", no decaying power law") +
+          f", L -> inf {limit:.5f} ({100 * (factor - 1):+.2f}% +- "
+          f"{100 * bar:.2f}%)")
+    check = [window(store, f"ns_e{eps}_96_eb0.002{s}", WINDOWS[k])
+             for s in ("", "_x20")]
+    if all(x == x for x in check):  # not NaN: both runs reach the window
+        step64, step96 = d[1] / d[0] - 1, check[1] / check[0] - 1
+        factor, bar, at96 = scaled_to_grid(factor, bar, step64, step96)
+        print(f"  10R -> 20R {100 * step64:+.2f}% at 64 cells, "
+              f"{100 * step96:+.2f}% at 96: the correction {100 * (at96 - 1):+.2f}% "
+              f"at 96, {100 * (factor - 1):+.2f}% at h -> 0")
+    return factor, bar
+
+
+def fit(store, eps, cells_used, x_store):
+    """Prints the table and the limits of one eps; returns the limit in this
+    box and unbounded, each with its bar (bare, bare_bar, unbounded, bar),
+    the unbounded pair None if the x-period runs are missing."""
     names = []
     for n in CELLS:
         for suffix, eb in (("", 0.), ("_dt2.5", 0.), ("_eb0.001", 1e-3),
@@ -85,11 +119,16 @@ def fit(store, eps):
         print(line)
     print(f"  D(0) / D(0.002): {ratio[64]:.5f} (64), {ratio[96]:.5f} (96)")
 
-    cells = [n for n in CELLS if f"ns_e{eps}_{n}_eb0.002" in d]
+    cells = [n for n in cells_used if f"ns_e{eps}_{n}_eb0.002" in d]
     series = [d[f"ns_e{eps}_{n}_eb0.002"][k] for n in cells]
     h = [10. / n for n in cells]
+    summaries = [os.path.join(store, f"ns_e{eps}_{n}_eb0.002.summary")
+                 for n in cells]
+    minutes = sum(summary_value(f, "steps") * summary_value(f, "time per step")
+                  for f in summaries) / 60.
     print(f"\nE_b 0.002 over {span}: " + ", ".join(
-        f"{x:.5f} ({n})" for x, n in zip(series, cells)))
+        f"{x:.5f} ({n})" for x, n in zip(series, cells)) +
+        f"; compute {minutes:.1f} min (steps x time per step, one rank each)")
     d3, h3 = series[-3:], h[-3:]
     p = observed_order(d3, h3)
     ends = [extrapolate(d3, h3, 1.)]
@@ -116,24 +155,34 @@ def fit(store, eps):
     print(f"E_b -> 0 (x {r:.5f} +- {r_bar:.5f}): h -> 0 {bare:.5f} "
           f"+- {grid_bar + bend_bar:.5f} (grid {grid_bar:.5f}, "
           f"bending ratio {bend_bar:.5f})")
-    x, x_bar = X_PERIOD[eps]
+    measured = x_period(x_store, eps, k)
+    if measured is None:
+        print(f"unbounded: the x-period runs ns_e{eps}_64_eb0.002_x20/_x40 "
+              f"are not in {x_store}\n")
+        return {"bare": bare, "bare_bar": grid_bar + bend_bar,
+                "unbounded": None, "bar": None}
+    x, x_bar = measured
     unbounded = bare * x
     bar = (grid_bar + bend_bar) * x + (x_bar + YZ) * unbounded
     small = 25 * float(eps) / 12
-    print(f"unbounded (x period x{x} +- {x_bar:g}, walls and z +-{YZ:g}): "
+    print(f"unbounded (x period x{x:.4f} +- {x_bar:.4f}, walls and z +-{YZ:g}): "
           f"{unbounded:.5f} +- {bar:.5f} ({100 * bar / unbounded:.2f}%), "
           f"D / (25 eps / 12) = {unbounded / small:.4f}\n")
+    return {"bare": bare, "bare_bar": grid_bar + bend_bar,
+            "unbounded": unbounded, "bar": bar}
 
 
 def main(args):
     for eps in args.eps:
         if os.path.exists(os.path.join(args.store,
                                        f"ns_e{eps}_64_eb0.002.csv")):
-            fit(args.store, eps)
+            fit(args.store, eps, args.cells, args.x_period or args.store)
 
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("store")
     parser.add_argument("--eps", nargs="+", default=["0.0375", "0.075"])
+    parser.add_argument("--cells", nargs="+", type=int, default=list(CELLS))
+    parser.add_argument("--x-period", metavar="X_STORE")
     main(parser.parse_args())

@@ -12,7 +12,9 @@ grids see no slope, and the three-grid fits there (order 1, and
 D0 + a h + b h^2) lie up to 0.23% below the two-grid midpoint. Then the
 x period's correction to the unbounded problem where it was measured
 (x_period_fit.py: D at L -> inf over D at L = 10R, h = 10R/64), its error
-bar the distance from the 40R run to the fitted limit, and the walls and
+bar the distance from the 40R run to the fitted limit, carried to h -> 0
+where the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid),
+and the walls and
 z period, within YZ of the box study's unbounded estimate (doc/validation.md),
 all added.
 The three-grid extrapolation of stokes_fit.py (64, 96, 128) is printed
@@ -29,7 +31,7 @@ import os
 
 from capsule_csv import summary_value, window_mean
 from stokes_fit import extrapolate, observed_order
-from x_period_fit import tail
+from x_period_fit import scaled_to_grid, tail
 
 EPSILONS = ("0.0375", "0.075", "0.15", "0.3", "0.6")
 ORDERS = (1., 1.5)
@@ -55,6 +57,42 @@ def linear_quadratic(d, h):
     return d2 - a * h2 - b * h2 * h2
 
 
+def estimate(store, eps, x_period=None):
+    """The two-grid estimate of one eps, or None if a run is missing: a dict
+    with the 64/96-cell D_xy and theta/pi (d, th), the h -> 0 interval
+    (ends), its middle and half-width (mid, half), the runs' one-rank
+    compute in seconds, and, where x_period = (X_STORE, GRID_STORE) has the
+    runs, the x-period factor and its bar (factor, x_bar) and the unbounded
+    value with its whole bar (unbounded, bar)."""
+    files = [os.path.join(store, f"ns_e{eps}_{n}.summary") for n in (64, 96)]
+    if not all(os.path.exists(f) for f in files):
+        return None
+    d = [summary_value(f, "steady D_xy") for f in files]
+    e = {"files": files, "d": d,
+         "th": [summary_value(f, "steady theta/pi") for f in files],
+         "seconds": sum(summary_value(f, "steps") *
+                        summary_value(f, "time per step") for f in files),
+         "ends": [two_grid(d[0], d[1], p) for p in ORDERS]}
+    e["mid"] = 0.5 * (e["ends"][0] + e["ends"][1])
+    e["half"] = max(0.5 * abs(e["ends"][0] - e["ends"][1]), FLOOR * e["mid"])
+    measured = tail(*x_period, eps) if x_period else None
+    if measured:
+        dx, _, _, limit = measured
+        e["factor"] = limit / dx[0]
+        e["x_bar"] = abs(limit - dx[2]) / limit
+        # The 20R period at 10R/96 (stokes_grid.runs' sg_e*_96_x20), where
+        # it ran: the correction carried to h -> 0.
+        check = [os.path.join(x_period[1], f"sg_e{eps}_96{s}.summary")
+                 for s in ("", "_x20")]
+        if all(os.path.exists(f) for f in check):
+            d96 = [summary_value(f, "steady D_xy") for f in check]
+            e["factor"], e["x_bar"], _ = scaled_to_grid(
+                e["factor"], e["x_bar"], dx[1] / dx[0] - 1, d96[1] / d96[0] - 1)
+        e["unbounded"] = e["mid"] * e["factor"]
+        e["bar"] = e["half"] * e["factor"] + (e["x_bar"] + YZ) * e["unbounded"]
+    return e
+
+
 def main(args):
     print("| eps | D_xy 64 / 96 | theta/pi 64 / 96 | h -> 0 (p 1 to 1.5) "
           "| grid bar | x period correction | unbounded estimate | bar (grid, "
@@ -63,30 +101,20 @@ def main(args):
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     seconds = 0.
     for eps in EPSILONS:
-        files = [os.path.join(args.store, f"ns_e{eps}_{n}.summary")
-                 for n in (64, 96)]
-        if not all(os.path.exists(f) for f in files):
+        e = estimate(args.store, eps, args.x_period)
+        if e is None:
             continue
-        d = [summary_value(f, "steady D_xy") for f in files]
-        th = [summary_value(f, "steady theta/pi") for f in files]
-        seconds += sum(summary_value(f, "steps") *
-                       summary_value(f, "time per step") for f in files)
-        ends = [two_grid(d[0], d[1], p) for p in ORDERS]
-        mid = 0.5 * (ends[0] + ends[1])
-        half = max(0.5 * abs(ends[0] - ends[1]), FLOOR * mid)
+        d, th, ends, mid, half = e["d"], e["th"], e["ends"], e["mid"], e["half"]
+        files = e["files"]
+        seconds += e["seconds"]
         row = (f"| {eps} | {d[0]:.5f} / {d[1]:.5f} | {th[0]:.4f} / "
                f"{th[1]:.4f} | {min(ends):.4f}-{max(ends):.4f} | "
                f"+-{100 * half / mid:.2f}% |")
-        measured = tail(*args.x_period, eps) if args.x_period else None
-        if measured:
-            dx, _, _, limit = measured
-            factor = limit / dx[0]
-            bar = (half + abs(limit - dx[2]) * mid / dx[0]) * factor + \
-                YZ * mid * factor
-            row += (f" {100 * (factor - 1):+.2f}% +- "
-                    f"{100 * abs(limit - dx[2]) / limit:.2f}% | "
-                    f"{mid * factor:.4f} | +-{bar:.4f} "
-                    f"(+-{100 * bar / (mid * factor):.2f}%) |")
+        if "unbounded" in e:
+            row += (f" {100 * (e['factor'] - 1):+.2f}% +- "
+                    f"{100 * e['x_bar']:.2f}% | "
+                    f"{e['unbounded']:.4f} | +-{e['bar']:.4f} "
+                    f"(+-{100 * e['bar'] / e['unbounded']:.2f}%) |")
         else:
             row += " not measured | - | - |"
         check = " |"

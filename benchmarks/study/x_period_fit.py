@@ -35,6 +35,18 @@ def power_tail(d):
     return None, d[2]
 
 
+def scaled_to_grid(factor, bar, step64, step96):
+    """The x period's factor D(L -> inf) / D(10R), measured at h = 10R/64, at
+    h -> 0 where the 20R period also ran at 10R/96: the whole correction
+    scaled by the 10R -> 20R step's change from 64 to 96 cells (@p step64,
+    @p step96: D(20R) / D(10R) - 1) and extrapolated linearly in h; its
+    change from 96 cells added to @p bar. Returns (factor, bar, the factor
+    at 96 cells)."""
+    at96 = 1 + (factor - 1) * step96 / step64
+    at0 = at96 + 2. * (at96 - factor)
+    return at0, bar + abs(at0 - at96), at96
+
+
 def tail(store, grid, eps):
     """D_xy and theta/pi at L = 10R, 20R, 40R, the observed p and D at
     L -> inf (power_tail), or None if a run is missing."""

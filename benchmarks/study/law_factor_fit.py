@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""The law's factor in the sweep's own set-up (issue 30): NH with our force
+(Membrane/Force area = reference) against the current-area convention of
+the boundary-integral and front-tracking references (= current), the runs
+*_current of benchmarks/study/nh_sweep.runs beside the runs they pair with
+(Stokes path, the 10R x 20R x 10R box, h = 10R/64 and 10R/96). At eps 0.0375
+and 0.075 both carry E_b = 0.002 (their zero-bending finest grids buckle;
+bending_limit_fit.py) and are compared over bending_limit_fit's window, at
+the larger eps over the summaries' steady window [4.8, 6].
+Per eps: the factor D(reference) / D(current) and the change of theta/pi
+on both grids, and the factor at h -> 0 extrapolated linearly in h with its
+change from 10R/96 as the bar (as bending_limit_fit.py treats E_b's ratio).
+Usage: law_factor_fit.py STORE
+"""
+import os
+import sys
+
+from bending_limit_fit import FIT_WINDOW, WINDOWS, window
+from capsule_csv import summary_value
+
+EPSILONS = ("0.0375", "0.075", "0.15", "0.3", "0.6")
+
+
+def steady(store, name, column):
+    """@p column of run @p name over its eps's window: bending_limit_fit's
+    for the bending runs, else the summary's steady value; None if the run
+    is missing or does not reach the window."""
+    if not os.path.exists(os.path.join(store, name + ".summary")):
+        return None
+    eps = name.split("_")[1][1:]
+    if eps in FIT_WINDOW:
+        value = window(store, name, WINDOWS[FIT_WINDOW[eps]], column)
+        return None if value != value else value
+    return summary_value(os.path.join(store, name + ".summary"),
+                         f"steady {column}")
+
+
+def factors(store):
+    """Per eps with both pairs: (D and theta/pi of ours and current per grid,
+    the factor per grid, its h -> 0 limit and bar)."""
+    found = {}
+    for eps in EPSILONS:
+        base = f"ns_e{eps}_{{}}" + ("_eb0.002" if eps in FIT_WINDOW else "")
+        d, th = {}, {}
+        for n in (64, 96):
+            pair = [base.format(n), base.format(n) + "_current"]
+            d[n] = [steady(store, name, "D_xy") for name in pair]
+            th[n] = [steady(store, name, "theta/pi") for name in pair]
+        if any(v is None for n in d for v in d[n] + th[n]):
+            continue
+        factor = {n: d[n][0] / d[n][1] for n in d}
+        # Linear in h through h = 10R/64 and 10R/96: the limit is 2 steps
+        # of the 64 -> 96 change beyond 96 cells.
+        limit = factor[96] + 2. * (factor[96] - factor[64])
+        found[eps] = (d, th, factor, limit, abs(limit - factor[96]))
+    return found
+
+
+def main(store):
+    print("| eps | window | D_xy ours / current, 64 cells | 96 cells "
+          "| factor 64 / 96 | factor at h -> 0 | theta/pi ours - current, 64 / 96 |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for eps, (d, th, factor, limit, bar) in factors(store).items():
+        span = (f"[{WINDOWS[FIT_WINDOW[eps]][0]:g}, "
+                f"{WINDOWS[FIT_WINDOW[eps]][1]:g}], E_b 0.002"
+                if eps in FIT_WINDOW else "[4.8, 6]")
+        print(f"| {eps} | {span} | {d[64][0]:.5f} / {d[64][1]:.5f} | "
+              f"{d[96][0]:.5f} / {d[96][1]:.5f} | {factor[64]:.4f} / "
+              f"{factor[96]:.4f} | {limit:.4f} +- "
+              f"{bar:.4f} | "
+              f"{th[64][0] - th[64][1]:+.4f} / {th[96][0] - th[96][1]:+.4f} |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
