@@ -15,8 +15,9 @@ cells extrapolated linearly in h, its change from 96 cells as its error
 bar. Then the x period, measured with the same bending at 10R/64 (the
 runs ns_e*_64_eb0.002, _x20, _x40 of X_STORE: D at L -> inf of a decaying
 power law through 10R, 20R, 40R over D at 10R, the distance from the 40R
-run to that limit as its bar; the 20R period at 10R/96 as a check), and
-the walls and z period (+-0.1%) as nh_sweep_fit.py does.
+run to that limit as its bar; carried to h -> 0 with the 20R period at
+10R/96, x_period_fit.scaled_to_grid), and the walls and z period
+(+-0.1%) as nh_sweep_fit.py does.
 Windows: gamma_dot t in [2, 3] and [3, 4], before the zero-bending runs
 leave their plateau; each eps is fitted over one of them (FIT_WINDOW).
 Usage: bending_limit_fit.py STORE [--eps 0.0375 0.075] [--cells 64 96 128]
