@@ -29,7 +29,7 @@ import argparse
 import os
 
 from capsule_csv import summary_value, window_mean
-from stokes_fit import extrapolate, observed_order
+from stokes_fit import extrapolate, observed_order, two_grid
 from x_period_fit import power_tail, scaled_to_grid
 
 WINDOWS = ((2., 3.), (3., 4.))
@@ -148,7 +148,7 @@ def fit(store, eps, cells_used, x_store):
     mid = 0.5 * (lo + hi)
     print(f"  finest three ({cells[-3]}-{cells[-1]}): observed order "
           f"{p:.2f}; h -> 0 {lo:.5f} (order 1) to {hi:.5f}")
-    r = ratio[96] + (ratio[96] - ratio[64]) * 2.
+    r = two_grid(ratio[64], ratio[96], 1.)
     r_bar = abs(r - ratio[96])
     bare = mid * r
     grid_bar = 0.5 * (hi - lo) * r

@@ -17,6 +17,7 @@ import sys
 
 from bending_limit_fit import FIT_WINDOW, WINDOWS, window
 from capsule_csv import summary_value
+from stokes_fit import two_grid
 
 EPSILONS = ("0.0375", "0.075", "0.15", "0.3", "0.6")
 
@@ -49,9 +50,7 @@ def factors(store):
         if any(v is None for n in d for v in d[n] + th[n]):
             continue
         factor = {n: d[n][0] / d[n][1] for n in d}
-        # Linear in h through h = 10R/64 and 10R/96: the limit is 2 steps
-        # of the 64 -> 96 change beyond 96 cells.
-        limit = factor[96] + 2. * (factor[96] - factor[64])
+        limit = two_grid(factor[64], factor[96], 1.)
         found[eps] = (d, th, factor, limit, abs(limit - factor[96]))
     return found
 

@@ -30,7 +30,7 @@ import argparse
 import os
 
 from capsule_csv import summary_value, window_mean
-from stokes_fit import extrapolate, observed_order
+from stokes_fit import extrapolate, observed_order, two_grid
 from x_period_fit import scaled_to_grid, tail
 
 EPSILONS = ("0.0375", "0.075", "0.15", "0.3", "0.6")
@@ -41,11 +41,6 @@ YZ = 1e-3
 # nodes then coarser than the grid; theta falls, D rises): the three grids
 # are compared over the plateau before it.
 PLATEAU = {"0.0375": (1.5, 2.5)}
-
-
-def two_grid(d64, d96, p):
-    """D at h -> 0 through h = 10R/64 and 10R/96 with order p."""
-    return d96 + (d96 - d64) / ((96. / 64.)**p - 1.)
 
 
 def linear_quadratic(d, h):

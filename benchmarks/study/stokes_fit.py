@@ -32,6 +32,12 @@ def observed_order(d, h):
     return 0.5 * (lo + hi)
 
 
+def two_grid(d64, d96, p):
+    """D at h -> 0 through h = 10R/64 and 10R/96 with order p (p = 1: the
+    linear extrapolation the fits use for ratios measured on both grids)."""
+    return d96 + (d96 - d64) / ((96. / 64.)**p - 1.)
+
+
 def extrapolate(d, h, p):
     return d[2] + (d[2] - d[1]) / ((h[1] / h[2])**p - 1.)
 

@@ -12,6 +12,7 @@ import os
 import sys
 
 from capsule_csv import summary_value
+from stokes_fit import two_grid
 
 
 def runs(store, grid, eps):
@@ -43,7 +44,7 @@ def scaled_to_grid(factor, bar, step64, step96):
     change from 96 cells added to @p bar. Returns (factor, bar, the factor
     at 96 cells)."""
     at96 = 1 + (factor - 1) * step96 / step64
-    at0 = at96 + 2. * (at96 - factor)
+    at0 = two_grid(factor, at96, 1.)
     return at0, bar + abs(at0 - at96), at96
 
 
