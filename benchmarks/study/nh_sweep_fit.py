@@ -57,8 +57,9 @@ def estimate(store, eps, x_period=None):
     with the 64/96-cell D_xy and theta/pi (d, th), the h -> 0 interval
     (ends), its middle and half-width (mid, half), the runs' one-rank
     compute in seconds, and, where x_period = (X_STORE, GRID_STORE) has the
-    runs, the x-period factor and its bar (factor, x_bar) and the unbounded
-    value with its whole bar (unbounded, bar)."""
+    runs, the x-period factor and its bar (factor, x_bar), the relative
+    change its carrying to h -> 0 made (x_carry, where it was carried) and
+    the unbounded value with its whole bar (unbounded, bar)."""
     files = [os.path.join(store, f"ns_e{eps}_{n}.summary") for n in (64, 96)]
     if not all(os.path.exists(f) for f in files):
         return None
@@ -75,14 +76,17 @@ def estimate(store, eps, x_period=None):
         dx, _, _, limit = measured
         e["factor"] = limit / dx[0]
         e["x_bar"] = abs(limit - dx[2]) / limit
-        # The 20R period at 10R/96 (stokes_grid.runs' sg_e*_96_x20), where
-        # it ran: the correction carried to h -> 0.
-        check = [os.path.join(x_period[1], f"sg_e{eps}_96{s}.summary")
-                 for s in ("", "_x20")]
+        # The 20R period at 10R/96 (stokes_grid.runs' sg_e*_96_x20, the
+        # sweep's own 96-cell run but for x), where it ran: the correction
+        # carried to h -> 0.
+        check = [files[1],
+                 os.path.join(x_period[1], f"sg_e{eps}_96_x20.summary")]
         if all(os.path.exists(f) for f in check):
             d96 = [summary_value(f, "steady D_xy") for f in check]
+            at64 = e["factor"]
             e["factor"], e["x_bar"], _ = scaled_to_grid(
                 e["factor"], e["x_bar"], dx[1] / dx[0] - 1, d96[1] / d96[0] - 1)
+            e["x_carry"] = abs(e["factor"] - at64) / abs(at64 - 1)
         e["unbounded"] = e["mid"] * e["factor"]
         e["bar"] = e["half"] * e["factor"] + (e["x_bar"] + YZ) * e["unbounded"]
     return e
