@@ -1,0 +1,203 @@
+#!/usr/bin/env python3
+"""Skalak (C = 1 and 10) and NH at lambda = 0.2 and 5 carried to the
+unbounded Stokes problem (issue 30), as nh_sweep_fit.py carries NH at
+lambda = 1: D_xy at h -> 0 in the 10R x 20R x 10R box, then the box's
+corrections measured for the same case at h = 10R/64.
+
+The grid: Skalak's three grids (skalak_grid.runs; order 1 and the observed
+order where it is >= 0.5, else D0 + a h + b h^2: the errors may cancel),
+lambda's two (viscosity_ratio.runs; order 1 to 1.5); the middle of the
+extrapolations with their half-spread as the bar, not below nh_sweep_fit's
+FLOOR. The x period: skalak_box.runs' 20R and 40R runs (the observed power,
+x_period_fit.power_tail); where only 20R ran (lambda, Skalak C = 10), the
+NH lambda = 1 ratio of the whole correction to the 10R -> 20R step at the
+same eps (x_period.runs), the tail beyond 20R as its bar. Carried to h -> 0 where
+the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid); elsewhere
+the largest change that carrying made where measured (NH and Skalak) is
+added to the bar. The walls (+-15R) and the z period (20R), where they ran
+(eps 0.6): the s^-3 tails of box_large_fit.correction, each tail beyond the
+larger box taken as large as itself; elsewhere nh_sweep_fit's YZ as the bar.
+theta/pi: the finest grid's value extrapolated at order 1 (the change as
+its bar), plus the larger boxes' measured shift.
+Usage: laws_unbounded_fit.py SKALAK_GRID SKALAK_BOX VR_STORE NH_STORE X_STORE
+                             GRID_STORE
+"""
+import os
+import sys
+
+from box_large_fit import cubic_tail
+from capsule_csv import summary_value, window_mean
+import nh_sweep_fit
+from nh_sweep_fit import FLOOR, YZ, linear_quadratic
+from stokes_fit import extrapolate, observed_order, two_grid
+from x_period_fit import power_tail, scaled_to_grid, tail
+
+SKALAK = (("1", "0.15"), ("1", "0.3"), ("1", "0.6"), ("10", "0.3"),
+          ("10", "0.6"))
+# lambda, eps, the run names at 10R/64, 10R/96 and the 20R period, and the
+# window: lambda = 5 swings slowly and is compared late.
+LAMBDAS = (("0.2", "0.6", ("vr_l0.2_e0.6_64", "vr_l0.2_e0.6_96",
+                           "vr_l0.2_e0.6_64_x20"), (4.8, 6.)),
+           ("5", "0.6", ("vr_l5_e0.6_64_dt2e-2", "vr_l5_e0.6_96_dt2e-2",
+                         "vr_l5_e0.6_64_dt2e-2_x20"), (15., 20.)))
+
+
+def means(csv, window):
+    """Mean D_xy and theta/pi over @p window, or None if the run is missing."""
+    if not os.path.exists(csv):
+        return None
+    d = window_mean(csv, window)
+    return None if d is None else (d, window_mean(csv, window, "theta/pi"))
+
+
+def steady(summary):
+    """The summary's steady D_xy and theta/pi, or None if missing."""
+    if not os.path.exists(summary):
+        return None
+    return (summary_value(summary, "steady D_xy"),
+            summary_value(summary, "steady theta/pi"))
+
+
+def grid_limit(d, h):
+    """The middle and half-width of the h -> 0 extrapolations through
+    (d, h): two grids at order 1 to 1.5, three at order 1, the observed
+    order and the linear-quadratic fit; the order used (or None)."""
+    if len(d) == 2:
+        values, p = [two_grid(d[0], d[1], q) for q in (1., 1.5)], None
+    else:
+        p = observed_order(d, h)
+        values = [extrapolate(d, h, 1.)]
+        if p is not None and p >= 0.5:
+            values.append(extrapolate(d, h, p))
+        else:
+            # No order: the errors of either sign may cancel (nh_sweep_fit).
+            values.append(linear_quadratic(d, h))
+            p = None
+    mid = 0.5 * (min(values) + max(values))
+    return mid, max(0.5 * (max(values) - min(values)), FLOOR * mid), p
+
+
+def x_correction(d10, d20, d40, nh):
+    """The x period's factor D(L -> inf) / D(10R) and its relative bar; with
+    only 20R (d40 None) the NH ratio @p nh = (whole correction, 10R -> 20R
+    step) at the same eps scales the step."""
+    if d40 is not None:
+        p, limit = power_tail([d10, d20, d40])
+        bar = abs(limit - d40) if p else abs(d40 - d20)
+        return limit / d10, bar / limit
+    step = d20 / d10 - 1.
+    whole = step * nh[0] / nh[1]
+    return 1. + whole, abs(whole - step)
+
+
+def nh_ratio(x_store, grid_store, eps):
+    """NH lambda = 1's whole x correction and its 10R -> 20R step at @p eps."""
+    d, _, _, limit = tail(x_store, grid_store, eps)
+    return limit / d[0] - 1., d[1] / d[0] - 1.
+
+
+def carried(fx, x_bar, base, x20, base96, x20_96):
+    """scaled_to_grid where the 96-cell 20R run exists: (factor, bar, the
+    relative change the carrying made), else (fx, x_bar, None)."""
+    if base96 is None or x20_96 is None:
+        return fx, x_bar, None
+    at0, bar0, _ = scaled_to_grid(fx, x_bar, x20 / base - 1.,
+                                  x20_96 / base96 - 1.)
+    return at0, bar0, abs(at0 - fx) / abs(fx - 1.)
+
+
+def cases(sk_grid, sk_box, vr):
+    """(label, eps, the grids' (D_xy, theta/pi), their h, the 64-cell box
+    runs' (D_xy, theta/pi) or None, the 96-cell 20R run's or None)."""
+    h = [10. / n for n in (64, 96, 128)]
+    for c, eps in SKALAK:
+        name = f"skg{c}_e{eps}"
+        grids = [steady(os.path.join(sk_grid, f"{name}_{n}.summary"))
+                 for n in (64, 96, 128)]
+        box = {k: steady(os.path.join(sk_box, f"{name}_64_{k}.summary"))
+               for k in ("x20", "x40", "y30", "z20")}
+        if None in grids or box["x20"] is None:
+            print(f"Skalak C = {c}, eps {eps}: runs missing")
+            continue
+        yield (f"Skalak C = {c}", eps, grids, h, box,
+               steady(os.path.join(sk_box, f"{name}_96_x20.summary")))
+    for lam, eps, names, window in LAMBDAS:
+        runs = [means(os.path.join(vr, n + ".csv"), window) for n in names]
+        if None in runs:
+            print(f"NH lambda = {lam}, eps {eps}: runs missing")
+            continue
+        yield (f"NH lambda = {lam} ([{window[0]:g}, {window[1]:g}])", eps,
+               runs[:2], h[:2], {"x20": runs[2]}, None)
+
+
+def estimate(label, eps, grids, h, box, x96, nh):
+    """One case's h -> 0 value, box corrections and unbounded value (a
+    dict); @p nh: NH lambda = 1's (whole x correction, 10R -> 20R step) at
+    @p eps. The x bar still lacks the carrying's share where x96 is None."""
+    d = [g[0] for g in grids]
+    e = {"label": label, "eps": eps, "d": d}
+    e["mid"], e["half"], e["p"] = grid_limit(d, h)
+    base = grids[0]
+    x40 = box.get("x40")
+    fx, x_bar = x_correction(base[0], box["x20"][0], x40[0] if x40 else None,
+                             nh)
+    e["fx"], e["x_bar"], e["x_carry"] = carried(
+        fx, x_bar, base[0], box["x20"][0], grids[1][0], x96[0] if x96 else None)
+    y30, z20 = box.get("y30"), box.get("z20")
+    if y30 and z20:
+        y_inf = cubic_tail(base[0], y30[0], 10., 15.)
+        z_inf = cubic_tail(base[0], z20[0], 10., 20.)
+        e["cy"], e["cz"] = y_inf / base[0] - 1., z_inf / base[0] - 1.
+        e["yz_bar"] = (abs(y_inf - y30[0]) + abs(z_inf - z20[0])) / base[0]
+    else:
+        e["cy"] = e["cz"] = None
+        e["yz_bar"] = YZ
+    # theta/pi: the finest grid at order 1, plus the largest boxes' shifts.
+    th = [g[1] for g in grids]
+    e["th"] = th[-1]
+    e["th0"] = th[-1] + (th[-1] - th[-2]) / (h[-2] / h[-1] - 1.)
+    e["shift"] = sum(box[k][1] - base[1] for k in ("x40", "y30", "z20")
+                     if box.get(k)) if x40 else box["x20"][1] - base[1]
+    return e
+
+
+def main(sk_grid, sk_box, vr, nh_store, x_store, grid_store):
+    nh = {eps: nh_sweep_fit.estimate(nh_store, eps, (x_store, grid_store))
+          for eps in ("0.15", "0.3", "0.6")}
+    rows = [estimate(*c, nh_ratio(x_store, grid_store, c[1]))
+            for c in cases(sk_grid, sk_box, vr)]
+    changes = [e["x_carry"] for e in list(nh.values()) + rows
+               if e and e.get("x_carry") is not None]
+    worst = max(changes) if changes else 0.
+    print("| case | eps | D_xy on the grids | h -> 0 in the box | x period | "
+          "walls, z period | unbounded D_xy | theta/pi finest -> h -> 0 | "
+          "box shift | theta/pi unbounded |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for e in rows:
+        if e["x_carry"] is None:
+            e["x_bar"] += worst * abs(e["fx"] - 1.)
+        walls = (f"{100 * e['cy']:+.2f}%, {100 * e['cz']:+.2f}%"
+                 if e["cy"] is not None else f"not run (+-{100 * YZ:.1f}%)")
+        factor = e["fx"] + (e["cy"] or 0.) + (e["cz"] or 0.)
+        unbounded = e["mid"] * factor
+        bar = e["half"] * factor + (e["x_bar"] + e["yz_bar"]) * unbounded
+        order = f", order {e['p']:.2f}" if e["p"] else ""
+        print(f"| {e['label']} | {e['eps']} | " +
+              " / ".join(f"{x:.5f}" for x in e["d"]) +
+              f" | {e['mid']:.4f} +- {100 * e['half'] / e['mid']:.2f}%{order} "
+              f"| {100 * (e['fx'] - 1):+.2f}% +- {100 * e['x_bar']:.2f}% | "
+              f"{walls} | **{unbounded:.4f} +- {bar:.4f}** "
+              f"(+-{100 * bar / unbounded:.2f}%) | {e['th']:.4f} -> "
+              f"{e['th0']:.4f} +- {abs(e['th0'] - e['th']):.4f} | "
+              f"{e['shift']:+.4f} | {e['th0'] + e['shift']:.4f} |")
+    print(f"\nthe x period's carrying to h -> 0 changed its correction by at "
+          f"most {100 * worst:.0f}% where it was measured (NH at eps "
+          + ", ".join(k for k, v in nh.items() if v and "x_carry" in v) +
+          "; Skalak where its 20R period ran at 10R/96); that share is added "
+          "to the bar elsewhere")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 7:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
