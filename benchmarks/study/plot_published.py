@@ -64,7 +64,7 @@ def ours(store, x_store, grid_store):
 def main(store, x_store, grid_store, out):
     nh = ours(store, x_store, grid_store)
     law = {float(eps): (f, bar) for eps, (_, _, _, f, bar)
-           in law_factor_fit.factors(store).items()}
+           in law_factor_fit.factors(store, grid_store).items()}
     refs = published()
     converted = {}
     for eps, (d, bar) in nh.items():
