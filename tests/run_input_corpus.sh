@@ -23,7 +23,7 @@ for case in "$corpus"/*.prm; do
     results) mkdir -p "$out" && echo "an earlier run" > "$out/summary.txt" ;;
     garbage-checkpoint) mkdir -p "$out" && echo "not HDF5" > "$out/checkpoint.h5" ;;
   esac
-  before=$( [ -d "$out" ] && (cd "$out" && ls -l --time-style=+%s.%N && md5sum *) )
+  before=$( [ -d "$out" ] && (cd "$out" && ls -lA --time-style=+%s.%N && md5sum *) )
   # shellcheck disable=SC2086
   "$exe" $args "$work/$name.prm" > "$work/$name.out" 2> "$work/$name.err"
   status=$?
@@ -33,7 +33,7 @@ for case in "$corpus"/*.prm; do
   [ -n "$expect" ] || problem="$problem; the case has no '# expect:' line"
   grep -qF -- "$expect" "$work/$name.err" || problem="$problem; the message lacks <$expect>"
   ! grep -qE "^step " "$work/$name.out" || problem="$problem; it took time steps"
-  after=$( [ -d "$out" ] && (cd "$out" && ls -l --time-style=+%s.%N && md5sum *) )
+  after=$( [ -d "$out" ] && (cd "$out" && ls -lA --time-style=+%s.%N && md5sum *) )
   [ "$before" = "$after" ] || problem="$problem; the output folder changed"
   if [ -n "$problem" ]; then
     failed=$((failed + 1))

@@ -126,6 +126,9 @@ namespace Capsule
     struct FolderLock
     {
       int descriptor = -1;
+      /** The lock file if this run made it: a refused run removes it, so
+       * that a folder the user already had is left as it was. */
+      std::filesystem::path created;
 
       ~FolderLock()
       {
@@ -300,15 +303,18 @@ namespace Capsule
                                          ">: " + ec.message() + "."));
       if (root)
         {
-          lock.descriptor = ::open((folder / ".capsule-ft.lock").c_str(),
-                                   O_RDWR | O_CREAT | O_CLOEXEC,
-                                   0644);
+          const std::filesystem::path file    = folder / ".capsule-ft.lock";
+          const bool                  existed = std::filesystem::exists(file);
+          lock.descriptor =
+            ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
           if (lock.descriptor >= 0 &&
               ::flock(lock.descriptor, LOCK_EX | LOCK_NB) != 0)
             {
               ::close(lock.descriptor);
               lock.descriptor = -2;
             }
+          else if (lock.descriptor >= 0 && !existed)
+            lock.created = file;
         }
       // Collective, so that every rank stops; a folder that cannot hold a
       // lock file (-1) fails at its first write with its own message.
@@ -440,9 +446,11 @@ namespace Capsule
   {
     const bool root =
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    // Bad input found after the output folder was made: the folder goes
-    // again, so that a refused run leaves nothing behind.
+    // Bad input found after the output folder was made: the folder (or,
+    // in a folder the user had, the lock file) goes again, so that a
+    // refused run leaves nothing behind.
     std::filesystem::path created_folder;
+    FolderLock            lock;
     try
       {
         if (const auto answered =
@@ -452,7 +460,6 @@ namespace Capsule
         dealii::ParameterHandler prm;
         RunParameters            parameters;
         read_parameters(command, prm, parameters, out, root);
-        FolderLock lock;
         prepare_output_folder(command, parameters, root, created_folder, lock);
 
         std::unique_ptr<FrontTrackingSimulation> simulation;
@@ -491,11 +498,11 @@ namespace Capsule
       {
         if (root)
           err << "capsule-ft: error: " << e.what() << "\n";
+        std::error_code ignored;
         if (root && !created_folder.empty())
-          {
-            std::error_code ignored;
-            std::filesystem::remove_all(created_folder, ignored);
-          }
+          std::filesystem::remove_all(created_folder, ignored);
+        else if (root && !lock.created.empty())
+          std::filesystem::remove(lock.created, ignored);
         return 2;
       }
     catch (const std::exception &e)
