@@ -53,6 +53,9 @@ RUNS = {
     "eb3e-4_l4_c64": (3e-4, 4, 64),
     "eb3e-4_l5_c64": (3e-4, 5, 64),
     "eb1e-3_l4_c64": (1e-3, 4, 64),
+    "eb3e-5_l5_c128": (3e-5, 5, 128),
+    "eb1e-5_l5_c128": (1e-5, 5, 128),
+    "eb1e-4_l5_c128": (1e-4, 5, 128),
 }
 
 
@@ -206,16 +209,16 @@ def main():
     panels = (("no bending", [n for n in RUNS if RUNS[n][0] == 0.]),
               ("E_b = 1e-4", [n for n in RUNS if RUNS[n][0] == 1e-4
                               and len(RUNS[n]) == 3]),
-              ("E_b at 10242 nodes, 96^3",
-               [n for n in RUNS if RUNS[n][1:] == (5, 96)]))
+              ("E_b at 10242 nodes, 96^3 and 128^3",
+               [n for n in RUNS if RUNS[n][1:] in ((5, 96), (5, 128))]))
     even = np.arange(0, LMAX + 1, 2)
     for ax, (title, names) in zip(axes, panels):
         for name in names:
             if name not in results:
                 continue
             e_b, level, cells = RUNS[name][:3]
-            label = (f"E_b {e_b:g}" if title.startswith("E_b at") else
-                     f"{10 * 4 ** level + 2} nodes, {cells}^3")
+            label = (f"E_b {e_b:g}, {cells}^3" if title.startswith("E_b at")
+                     else f"{10 * 4 ** level + 2} nodes, {cells}^3")
             ax.semilogy(even[2:], results[name][0][even][2:], "o-", ms=3,
                         label=label)
         ax.axvline(BAND - 0.5, color="grey", lw=0.8, ls=":")
@@ -230,7 +233,7 @@ def main():
     # buckling degree of a sphere (3/E_b)^(1/4) for the slope.
     ax = axes[3]
     for (level, cells), marker in (((4, 64), "s"), ((5, 64), "^"),
-                                   ((5, 96), "o")):
+                                   ((5, 96), "o"), ((5, 128), "D")):
         points = sorted((RUNS[n][0], band_measures(results[n][0])[1])
                         for n in results if len(RUNS[n]) == 3
                         and RUNS[n][1:] == (level, cells)
@@ -240,8 +243,8 @@ def main():
             ax.loglog(*zip(*points), marker + "-", ms=5,
                       label=f"{10 * 4 ** level + 2} nodes, {cells}^3")
     e_b = np.logspace(-5, -4, 10)
-    ax.loglog(e_b, 0.77 * (3. / e_b) ** 0.25, "k--", lw=0.8,
-              label="0.77 (3/E_b)^(1/4)")
+    ax.loglog(e_b, 0.85 * (3. / e_b) ** 0.25, "k--", lw=0.8,
+              label="0.85 (3/E_b)^(1/4)")
     ax.set_xlabel("E_b")
     ax.set_ylabel(f"mean degree, l >= {BAND}")
     ax.set_title("wrinkle degree against the bending modulus", fontsize=10)
