@@ -9,7 +9,7 @@ order where it is >= 0.5, else D0 + a h + b h^2: the errors may cancel),
 lambda's two (viscosity_ratio.runs; order 1 to 1.5); the middle of the
 extrapolations with their half-spread as the bar, not below nh_sweep_fit's
 FLOOR. The x period: skalak_box.runs' 20R and 40R runs (the observed power,
-x_period_fit.power_tail); where only 20R ran (lambda, Skalak C = 10), the
+x_period_fit.power_tail); where only 20R ran (lambda), the
 NH lambda = 1 ratio of the whole correction to the 10R -> 20R step at the
 same eps (x_period.runs), the tail beyond 20R as its bar. Carried to h -> 0 where
 the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid); elsewhere
