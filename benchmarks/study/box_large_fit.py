@@ -45,8 +45,9 @@ def cubic_tail(near, far, s_near, s_far):
 
 
 def correction(base, runs):
-    """The relative corrections of x, walls and z to the unbounded problem
-    and the bar of their tails, from one window's means."""
+    """The relative corrections of x, walls and z to the unbounded problem,
+    the relative bars of the x tail and of the walls' and z period's tails,
+    and the x tail's observed power, from one window's means."""
     d = [base, runs["x20"], runs["x40"]]
     p, x_inf = power_tail(d)
     # Without a decaying power through the three: the 40R value, its step
@@ -56,8 +57,9 @@ def correction(base, runs):
     z_inf = cubic_tail(base, runs["z20"], 10., 20.)
     # The walls' and z period's tails beyond the larger box each taken as
     # large as itself (the s^-3 law was fitted at eps 0.15 and 0.6 only).
-    bar = (x_bar + abs(y_inf - runs["y30"]) + abs(z_inf - runs["z20"])) / base
-    return [v / base - 1. for v in (x_inf, y_inf, z_inf)], bar, p
+    yz_bar = abs(y_inf - runs["y30"]) + abs(z_inf - runs["z20"])
+    return ([v / base - 1. for v in (x_inf, y_inf, z_inf)],
+            (x_bar / base, yz_bar / base), p)
 
 
 def main(store):
@@ -87,7 +89,8 @@ def main(store):
         parts = [0.5 * (a + b) for a, b in zip(per_window[0][0], per_window[1][0])]
         totals = [sum(c[0]) for c in per_window]
         factor = 1. + sum(parts)
-        bar = max(c[1] for c in per_window) + 0.5 * abs(totals[0] - totals[1])
+        bar = max(sum(c[1]) for c in per_window) + 0.5 * abs(totals[0] -
+                                                             totals[1])
         lo, hi = (factor * v for v in LIMITS[eps])
         print(f"eps {eps}: x period {100 * parts[0]:+.2f}%, walls "
               f"{100 * parts[1]:+.2f}%, z period {100 * parts[2]:+.2f}% (the "

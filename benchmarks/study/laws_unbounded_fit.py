@@ -8,15 +8,15 @@ The grid: Skalak's three grids (skalak_grid.runs; order 1 and the observed
 order where it is >= 0.5, else D0 + a h + b h^2: the errors may cancel),
 lambda's two (viscosity_ratio.runs; order 1 to 1.5); the middle of the
 extrapolations with their half-spread as the bar, not below nh_sweep_fit's
-FLOOR. The x period: skalak_box.runs' 20R and 40R runs (the observed power,
-x_period_fit.power_tail); where only 20R ran (lambda), the
+FLOOR. The box where 20R, 40R, the walls and the z period ran (Skalak):
+box_large_fit.correction (the x tail's observed power, the s^-3 tails of
+the walls and the z period, each tail beyond the larger box taken as large
+as itself); where only 20R ran (lambda), the
 NH lambda = 1 ratio of the whole correction to the 10R -> 20R step at the
 same eps (x_period.runs), the tail beyond 20R as its bar. Carried to h -> 0 where
 the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid); elsewhere
 the largest change that carrying made where measured (NH and Skalak) is
-added to the bar. The walls (+-15R) and the z period (20R), where they ran
-(eps 0.6): the s^-3 tails of box_large_fit.correction, each tail beyond the
-larger box taken as large as itself; elsewhere nh_sweep_fit's YZ as the bar.
+added to the bar; lambda's walls and z period nh_sweep_fit's YZ as the bar.
 theta/pi: the finest grid's value extrapolated at order 1 (the change as
 its bar), plus the larger boxes' measured shift.
 Usage: laws_unbounded_fit.py SKALAK_GRID SKALAK_BOX VR_STORE NH_STORE X_STORE
@@ -25,12 +25,12 @@ Usage: laws_unbounded_fit.py SKALAK_GRID SKALAK_BOX VR_STORE NH_STORE X_STORE
 import os
 import sys
 
-from box_large_fit import cubic_tail
-from capsule_csv import summary_value, window_mean
+from box_large_fit import BOXES, correction, window_means
+from capsule_csv import summary_value
 import nh_sweep_fit
 from nh_sweep_fit import FLOOR, YZ, linear_quadratic
 from stokes_fit import extrapolate, observed_order, two_grid
-from x_period_fit import power_tail, scaled_to_grid, tail
+from x_period_fit import scaled_to_grid, tail
 
 SKALAK = (("1", "0.15"), ("1", "0.3"), ("1", "0.6"), ("10", "0.3"),
           ("10", "0.6"))
@@ -40,14 +40,6 @@ LAMBDAS = (("0.2", "0.6", ("vr_l0.2_e0.6_64", "vr_l0.2_e0.6_96",
                            "vr_l0.2_e0.6_64_x20"), (4.8, 6.)),
            ("5", "0.6", ("vr_l5_e0.6_64_dt2e-2", "vr_l5_e0.6_96_dt2e-2",
                          "vr_l5_e0.6_64_dt2e-2_x20"), (15., 20.)))
-
-
-def means(csv, window):
-    """Mean D_xy and theta/pi over @p window, or None if the run is missing."""
-    if not os.path.exists(csv):
-        return None
-    d = window_mean(csv, window)
-    return None if d is None else (d, window_mean(csv, window, "theta/pi"))
 
 
 def steady(summary):
@@ -60,31 +52,27 @@ def steady(summary):
 
 def grid_limit(d, h):
     """The middle and half-width of the h -> 0 extrapolations through
-    (d, h): two grids at order 1 to 1.5, three at order 1, the observed
-    order and the linear-quadratic fit; the order used (or None)."""
+    (d, h): two grids as nh_sweep_fit.two_grid_interval, three at order 1
+    and the observed order, or the linear-quadratic fit where there is no
+    order; the order used (or None)."""
     if len(d) == 2:
-        values, p = [two_grid(d[0], d[1], q) for q in (1., 1.5)], None
+        return nh_sweep_fit.two_grid_interval(*d)[1:] + (None,)
+    p = observed_order(d, h)
+    values = [extrapolate(d, h, 1.)]
+    if p is not None and p >= 0.5:
+        values.append(extrapolate(d, h, p))
     else:
-        p = observed_order(d, h)
-        values = [extrapolate(d, h, 1.)]
-        if p is not None and p >= 0.5:
-            values.append(extrapolate(d, h, p))
-        else:
-            # No order: the errors of either sign may cancel (nh_sweep_fit).
-            values.append(linear_quadratic(d, h))
-            p = None
+        # No order: the errors of either sign may cancel (nh_sweep_fit).
+        values.append(linear_quadratic(d, h))
+        p = None
     mid = 0.5 * (min(values) + max(values))
     return mid, max(0.5 * (max(values) - min(values)), FLOOR * mid), p
 
 
-def x_correction(d10, d20, d40, nh):
-    """The x period's factor D(L -> inf) / D(10R) and its relative bar; with
-    only 20R (d40 None) the NH ratio @p nh = (whole correction, 10R -> 20R
-    step) at the same eps scales the step."""
-    if d40 is not None:
-        p, limit = power_tail([d10, d20, d40])
-        bar = abs(limit - d40) if p else abs(d40 - d20)
-        return limit / d10, bar / limit
+def x_from_20r(d10, d20, nh):
+    """The x period's factor D(L -> inf) / D(10R) and its relative bar where
+    only 20R ran: the NH ratio @p nh = (whole correction, 10R -> 20R step)
+    at the same eps scales the step, the part beyond 20R as the bar."""
     step = d20 / d10 - 1.
     whole = step * nh[0] / nh[1]
     return 1. + whole, abs(whole - step)
@@ -115,14 +103,15 @@ def cases(sk_grid, sk_box, vr):
         grids = [steady(os.path.join(sk_grid, f"{name}_{n}.summary"))
                  for n in (64, 96, 128)]
         box = {k: steady(os.path.join(sk_box, f"{name}_64_{k}.summary"))
-               for k in ("x20", "x40", "y30", "z20")}
+               for k in BOXES}
         if None in grids or box["x20"] is None:
             print(f"Skalak C = {c}, eps {eps}: runs missing")
             continue
         yield (f"Skalak C = {c}", eps, grids, h, box,
                steady(os.path.join(sk_box, f"{name}_96_x20.summary")))
     for lam, eps, names, window in LAMBDAS:
-        runs = [means(os.path.join(vr, n + ".csv"), window) for n in names]
+        runs = [window_means(os.path.join(vr, n + ".csv"), window)
+                for n in names]
         if None in runs:
             print(f"NH lambda = {lam}, eps {eps}: runs missing")
             continue
@@ -138,26 +127,22 @@ def estimate(label, eps, grids, h, box, x96, nh):
     e = {"label": label, "eps": eps, "d": d}
     e["mid"], e["half"], e["p"] = grid_limit(d, h)
     base = grids[0]
-    x40 = box.get("x40")
-    fx, x_bar = x_correction(base[0], box["x20"][0], x40[0] if x40 else None,
-                             nh)
-    e["fx"], e["x_bar"], e["x_carry"] = carried(
-        fx, x_bar, base[0], box["x20"][0], grids[1][0], x96[0] if x96 else None)
-    y30, z20 = box.get("y30"), box.get("z20")
-    if y30 and z20:
-        y_inf = cubic_tail(base[0], y30[0], 10., 15.)
-        z_inf = cubic_tail(base[0], z20[0], 10., 20.)
-        e["cy"], e["cz"] = y_inf / base[0] - 1., z_inf / base[0] - 1.
-        e["yz_bar"] = (abs(y_inf - y30[0]) + abs(z_inf - z20[0])) / base[0]
+    if all(box.get(k) for k in BOXES):
+        (cx, e["cy"], e["cz"]), (x_bar, e["yz_bar"]), _ = correction(
+            base[0], {k: box[k][0] for k in BOXES})
+        fx = 1. + cx
+        shift = sum(box[k][1] - base[1] for k in ("x40", "y30", "z20"))
     else:
+        fx, x_bar = x_from_20r(base[0], box["x20"][0], nh)
         e["cy"] = e["cz"] = None
         e["yz_bar"] = YZ
+        shift = box["x20"][1] - base[1]
+    e["fx"], e["x_bar"], e["x_carry"] = carried(
+        fx, x_bar, base[0], box["x20"][0], grids[1][0], x96[0] if x96 else None)
     # theta/pi: the finest grid at order 1, plus the largest boxes' shifts.
     th = [g[1] for g in grids]
-    e["th"] = th[-1]
-    e["th0"] = th[-1] + (th[-1] - th[-2]) / (h[-2] / h[-1] - 1.)
-    e["shift"] = sum(box[k][1] - base[1] for k in ("x40", "y30", "z20")
-                     if box.get(k)) if x40 else box["x20"][1] - base[1]
+    e["th"], e["shift"] = th[-1], shift
+    e["th0"] = extrapolate(th, h, 1.) if len(th) == 3 else two_grid(*th, 1.)
     return e
 
 

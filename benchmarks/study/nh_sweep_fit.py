@@ -52,6 +52,14 @@ def linear_quadratic(d, h):
     return d2 - a * h2 - b * h2 * h2
 
 
+def two_grid_interval(d64, d96):
+    """The h -> 0 values through 10R/64 and 10R/96 at the ORDERS' ends, their
+    middle and half-width, the half-width at least FLOOR of the middle."""
+    ends = [two_grid(d64, d96, p) for p in ORDERS]
+    mid = 0.5 * (ends[0] + ends[1])
+    return ends, mid, max(0.5 * abs(ends[0] - ends[1]), FLOOR * mid)
+
+
 def estimate(store, eps, x_period=None):
     """The two-grid estimate of one eps, or None if a run is missing: a dict
     with the 64/96-cell D_xy and theta/pi (d, th), the h -> 0 interval
@@ -67,10 +75,8 @@ def estimate(store, eps, x_period=None):
     e = {"files": files, "d": d,
          "th": [summary_value(f, "steady theta/pi") for f in files],
          "seconds": sum(summary_value(f, "steps") *
-                        summary_value(f, "time per step") for f in files),
-         "ends": [two_grid(d[0], d[1], p) for p in ORDERS]}
-    e["mid"] = 0.5 * (e["ends"][0] + e["ends"][1])
-    e["half"] = max(0.5 * abs(e["ends"][0] - e["ends"][1]), FLOOR * e["mid"])
+                        summary_value(f, "time per step") for f in files)}
+    e["ends"], e["mid"], e["half"] = two_grid_interval(d[0], d[1])
     measured = tail(*x_period, eps) if x_period else None
     if measured:
         dx, _, _, limit = measured
