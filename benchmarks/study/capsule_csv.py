@@ -30,3 +30,15 @@ def summary_value(path, key):
             if line.startswith(key):
                 return float(line[len(key):].split()[0])
     raise KeyError(f"{key} not in {path}")
+
+
+def summary_overrides(path):
+    """The run file's overrides a NAME.summary records ("override KEY =
+    VALUE" lines), as a dict KEY: VALUE."""
+    entries = {}
+    with open(path) as f:
+        for line in f:
+            if line.startswith("override "):
+                key, _, value = line[len("override "):].partition(" = ")
+                entries[key.strip()] = value.strip()
+    return entries

@@ -12,14 +12,7 @@ import glob
 import os
 import sys
 
-
-def overrides(summary):
-    entries = {}
-    for line in open(summary):
-        if line.startswith("override "):
-            key, _, value = line[len("override "):].partition(" = ")
-            entries[key.strip()] = value.strip()
-    return entries
+from capsule_csv import summary_overrides
 
 
 def theory(entries):
@@ -50,7 +43,7 @@ def main():
     for store in sys.argv[1:]:
         for summary in sorted(glob.glob(os.path.join(store, "*.summary"))):
             name = os.path.basename(summary)[:-len(".summary")]
-            e = overrides(summary)
+            e = summary_overrides(summary)
             eps = float(e.get("Membrane/Capillary number", "nan"))
             if not eps <= 0.05:
                 continue

@@ -17,7 +17,8 @@ import matplotlib.pyplot as plt
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_grids import series  # noqa: E402
-from drift_fit import fit, overrides, theory  # noqa: E402
+from capsule_csv import summary_overrides  # noqa: E402
+from drift_fit import fit, theory  # noqa: E402
 
 
 def find(stores, name):
@@ -91,7 +92,7 @@ def convergence(ax, stores):
             for store in stores:
                 base = os.path.join(store, pattern.format(suffix))
                 if os.path.exists(base + ".summary"):
-                    e = overrides(base + ".summary")
+                    e = summary_overrides(base + ".summary")
                     eps = float(e["Membrane/Capillary number"])
                     h.append(10 / cells)
                     r.append(fit(base + ".csv", eps)[0] / theory(e))

@@ -20,6 +20,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from capsule_csv import summary_overrides
 from drift_fit import fit
 
 
@@ -27,11 +28,7 @@ def load(store):
     runs = {}
     for summary in glob.glob(os.path.join(store, "nh*.summary")):
         name = os.path.basename(summary)[:-len(".summary")]
-        overrides = {}
-        for line in open(summary):
-            if line.startswith("override "):
-                key, _, value = line[len("override "):].partition(" = ")
-                overrides[key.strip()] = value.strip()
+        overrides = summary_overrides(summary)
         rows = list(csv.reader(open(os.path.join(store, name + ".csv"))))[1:]
         t = [float(r[0]) for r in rows]
         d = [float(r[1]) for r in rows]

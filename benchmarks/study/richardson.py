@@ -11,7 +11,8 @@ import math
 import os
 import sys
 
-from drift_fit import fit, overrides, theory
+from capsule_csv import summary_overrides
+from drift_fit import fit, theory
 
 
 def main():
@@ -23,7 +24,7 @@ def main():
         names = triple.split(",")
         values, spacings = [], []
         for name in names:
-            e = overrides(os.path.join(store, name + ".summary"))
+            e = summary_overrides(os.path.join(store, name + ".summary"))
             eps = float(e["Membrane/Capillary number"])
             values.append(fit(os.path.join(store, name + ".csv"), eps)[0])
             spacings.append(1. / float(e["Fluid/Cells"].split(",")[0]))

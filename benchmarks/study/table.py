@@ -7,16 +7,16 @@ import glob
 import os
 import sys
 
+from capsule_csv import summary_overrides
+
 
 def read_summary(path):
-    run = {"name": os.path.basename(path)[:-len(".summary")], "overrides": {}}
+    run = {"name": os.path.basename(path)[:-len(".summary")],
+           "overrides": summary_overrides(path)}
     with open(path) as f:
         for line in f:
             words = line.split()
-            if line.startswith("override "):
-                key, _, value = line[len("override "):].partition(" = ")
-                run["overrides"][key.strip()] = value.strip()
-            elif line.startswith("steady D_xy"):
+            if line.startswith("steady D_xy"):
                 run["D"] = float(words[2])
             elif line.startswith("steady theta/pi"):
                 run["theta"] = float(words[2])
