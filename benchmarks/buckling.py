@@ -56,6 +56,7 @@ RUNS = {
     "eb3e-5_l5_c128": (3e-5, 5, 128),
     "eb1e-5_l5_c128": (1e-5, 5, 128),
     "eb1e-4_l5_c128": (1e-4, 5, 128),
+    "eb3e-5_l5_c160": (3e-5, 5, 160),
 }
 
 
@@ -205,12 +206,13 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 4, figsize=(19, 4.8))
+    fig, axes = plt.subplots(1, 5, figsize=(23, 4.8))
     panels = (("no bending", [n for n in RUNS if RUNS[n][0] == 0.]),
               ("E_b = 1e-4", [n for n in RUNS if RUNS[n][0] == 1e-4
                               and len(RUNS[n]) == 3]),
-              ("E_b at 10242 nodes, 96^3 and 128^3",
-               [n for n in RUNS if RUNS[n][1:] in ((5, 96), (5, 128))]))
+              ("E_b at 10242 nodes, 96^3 to 160^3",
+               [n for n in RUNS
+                if RUNS[n][1:] in ((5, 96), (5, 128), (5, 160))]))
     even = np.arange(0, LMAX + 1, 2)
     for ax, (title, names) in zip(axes, panels):
         for name in names:
@@ -233,7 +235,8 @@ def main():
     # buckling degree of a sphere (3/E_b)^(1/4) for the slope.
     ax = axes[3]
     for (level, cells), marker in (((4, 64), "s"), ((5, 64), "^"),
-                                   ((5, 96), "o"), ((5, 128), "D")):
+                                   ((5, 96), "o"), ((5, 128), "D"),
+                                   ((5, 160), "v")):
         points = sorted((RUNS[n][0], band_measures(results[n][0])[1])
                         for n in results if len(RUNS[n]) == 3
                         and RUNS[n][1:] == (level, cells)
@@ -249,6 +252,23 @@ def main():
     ax.set_ylabel(f"mean degree, l >= {BAND}")
     ax.set_title("wrinkle degree against the bending modulus", fontsize=10)
     ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    # The mean degree against the grid at 10242 nodes, one line per E_b:
+    # whether the wavelength settles as the fluid's spacing falls.
+    ax = axes[4]
+    for e_b in sorted({RUNS[n][0] for n in results if RUNS[n][0] > 0}):
+        points = sorted((4. / RUNS[n][2], band_measures(results[n][0])[1])
+                        for n in results if len(RUNS[n]) == 3
+                        and RUNS[n][0] == e_b and RUNS[n][1] == 5
+                        and band_measures(results[n][0])[0] > 3e-3)
+        if len(points) > 1:
+            ax.plot(*zip(*points), "o-", ms=5, label=f"E_b {e_b:g}")
+    ax.set_xlim(left=0.)
+    ax.set_xlabel("fluid spacing h / R (the 4R box)")
+    ax.set_ylabel(f"mean degree, l >= {BAND}")
+    ax.set_title("wrinkle degree against the grid, 10242 nodes",
+                 fontsize=10)
+    ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.suptitle("Wrinkles of a NH capsule in shear, eps = 0.075 (odd "
                  "degrees vanish: the shape is centrally symmetric)",
