@@ -44,15 +44,19 @@ def cubic_tail(near, far, s_near, s_far):
     return far + (far - near) / (r - 1.)
 
 
+def x_tail(d):
+    """D at an infinite x period through the periods 10R, 20R, 40R (@p d),
+    its bar and the observed power (None if it does not decay as a power:
+    then the 40R value, its step from 20R as the bar)."""
+    p, x_inf = power_tail(d)
+    return x_inf, abs(x_inf - d[2]) if p else abs(d[2] - d[1]), p
+
+
 def correction(base, runs):
     """The relative corrections of x, walls and z to the unbounded problem,
     the relative bars of the x tail and of the walls' and z period's tails,
     and the x tail's observed power, from one window's means."""
-    d = [base, runs["x20"], runs["x40"]]
-    p, x_inf = power_tail(d)
-    # Without a decaying power through the three: the 40R value, its step
-    # from 20R as the bar.
-    x_bar = abs(x_inf - d[2]) if p else abs(d[2] - d[1])
+    x_inf, x_bar, p = x_tail([base, runs["x20"], runs["x40"]])
     y_inf = cubic_tail(base, runs["y30"], 10., 15.)
     z_inf = cubic_tail(base, runs["z20"], 10., 20.)
     # The walls' and z period's tails beyond the larger box each taken as

@@ -11,7 +11,8 @@ extrapolations with their half-spread as the bar, not below nh_sweep_fit's
 FLOOR. The box where 20R, 40R, the walls and the z period ran (Skalak):
 box_large_fit.correction (the x tail's observed power, the s^-3 tails of
 the walls and the z period, each tail beyond the larger box taken as large
-as itself); where only 20R ran (lambda), the
+as itself); for lambda the x tail through its own 20R and 40R runs
+(box_large_fit.x_tail) where 40R ran, and where only 20R ran the
 NH lambda = 1 ratio of the whole correction to the 10R -> 20R step at the
 same eps (x_period.runs), the tail beyond 20R as its bar. Carried to h -> 0 where
 the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid); elsewhere
@@ -25,7 +26,7 @@ Usage: laws_unbounded_fit.py SKALAK_GRID SKALAK_BOX VR_STORE NH_STORE X_STORE
 import os
 import sys
 
-from box_large_fit import BOXES, correction, window_means
+from box_large_fit import BOXES, correction, window_means, x_tail
 from capsule_csv import summary_value
 import nh_sweep_fit
 from nh_sweep_fit import FLOOR, YZ, linear_quadratic
@@ -34,12 +35,14 @@ from x_period_fit import scaled_to_grid, tail
 
 SKALAK = (("1", "0.15"), ("1", "0.3"), ("1", "0.6"), ("10", "0.3"),
           ("10", "0.6"))
-# lambda, eps, the run names at 10R/64, 10R/96 and the 20R period, and the
-# window: lambda = 5 swings slowly and is compared late.
+# lambda, eps, the run names at 10R/64, 10R/96, the 20R and the 40R period
+# (None where not run), and the window: lambda = 5 swings slowly and is
+# compared late.
 LAMBDAS = (("0.2", "0.6", ("vr_l0.2_e0.6_64", "vr_l0.2_e0.6_96",
-                           "vr_l0.2_e0.6_64_x20"), (4.8, 6.)),
+                           "vr_l0.2_e0.6_64_x20", None), (4.8, 6.)),
            ("5", "0.6", ("vr_l5_e0.6_64_dt2e-2", "vr_l5_e0.6_96_dt2e-2",
-                         "vr_l5_e0.6_64_dt2e-2_x20"), (15., 20.)))
+                         "vr_l5_e0.6_64_dt2e-2_x20",
+                         "vr_l5_e0.6_64_dt2e-2_x40"), (15., 20.)))
 
 
 def steady(summary):
@@ -111,12 +114,12 @@ def cases(sk_grid, sk_box, vr):
                steady(os.path.join(sk_box, f"{name}_96_x20.summary")))
     for lam, eps, names, window in LAMBDAS:
         runs = [window_means(os.path.join(vr, n + ".csv"), window)
-                for n in names]
-        if None in runs:
+                if n else None for n in names]
+        if None in runs[:3]:
             print(f"NH lambda = {lam}, eps {eps}: runs missing")
             continue
         yield (f"NH lambda = {lam} ([{window[0]:g}, {window[1]:g}])", eps,
-               runs[:2], h[:2], {"x20": runs[2]}, None)
+               runs[:2], h[:2], {"x20": runs[2], "x40": runs[3]}, None)
 
 
 def estimate(label, eps, grids, h, box, x96, nh):
@@ -133,10 +136,14 @@ def estimate(label, eps, grids, h, box, x96, nh):
         fx = 1. + cx
         shift = sum(box[k][1] - base[1] for k in ("x40", "y30", "z20"))
     else:
-        fx, x_bar = x_from_20r(base[0], box["x20"][0], nh)
+        if box.get("x40"):
+            x_inf, x_bar, _ = x_tail([base[0], box["x20"][0], box["x40"][0]])
+            fx, x_bar = x_inf / base[0], x_bar / base[0]
+        else:
+            fx, x_bar = x_from_20r(base[0], box["x20"][0], nh)
         e["cy"] = e["cz"] = None
         e["yz_bar"] = YZ
-        shift = box["x20"][1] - base[1]
+        shift = box["x40" if box.get("x40") else "x20"][1] - base[1]
     e["fx"], e["x_bar"], e["x_carry"] = carried(
         fx, x_bar, base[0], box["x20"][0], grids[1][0], x96[0] if x96 else None)
     # theta/pi: the finest grid at order 1, plus the largest boxes' shifts.
