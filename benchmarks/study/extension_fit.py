@@ -7,7 +7,8 @@ end; then D at t = 1.2 and 2 through h = 10R/64, 96, 128 (observed order
 and the limit with it and with order 1), and the box's and the time step's
 share: the walls' half-gap H = 5R, 7.5R, 10R fitted to D = D_inf + c H^-p
 (p observed), the z period's change from 5R to 10R. With OUT.png, D_xy and
-the most compressive tension against time.
+the most compressive tension against time. Runs continued to gamma_dot
+t = 16 (NAME_t16) print D_xy late in the run and its drift.
 Usage: extension_fit.py STORE [OUT.png]
 """
 import os
@@ -51,7 +52,8 @@ def plot(data, out):
               "ex_e0.18_64_n10242": ("C3", "-", "10R/64, 10242 nodes"),
               "ex_e0.18_96_eb0.002": ("C1", "-.", "10R/96, E_b 0.002")}
     for name, (colour, line, label) in styles.items():
-        s = data.get(name)
+        # A run continued to gamma_dot t = 16 replaces its shorter twin.
+        s = data.get(name + "_t16") or data.get(name)
         if s is None:
             continue
         left.plot(s["t"], s["D_xy"], color=colour, linestyle=line, label=label)
@@ -133,6 +135,13 @@ def main(store, out=None):
                   f"+-5R); z period 10R {100 * z:+.2f}%; the paper's box to "
                   f"unbounded x {d_inf / d[0] + z:.4f} (the z period's "
                   "tail beyond 10R not measured)")
+    for name in (n for n in names if n.endswith("_t16")):
+        s = data[name]
+        d = [at(s, "D_xy", t) for t in (8, 12, 14, 16)]
+        print(f"{name}: D_xy " + ", ".join(f"{v:.4f}" for v in d) +
+              f" at gamma_dot t = 8, 12, 14, 16; over [12, 16] "
+              f"{100 * (d[3] / d[1] - 1) / 4:+.2f}% per strain unit; "
+              f"tau_min at 16 {at(s, 'tau_min', 16):.2f}")
     if out:
         plot(data, out)
 
