@@ -7,8 +7,8 @@ shear plane; where that section turns round (D_xy near 0) theta jumps by
 pi whether or not the cell turns over, so it cannot tell tumbling from a
 deep breathing. Two axes can:
 - the shape's: the direction of least extent of the nodes' second moment
-  (the normal of a disc; sign free, so its angle in the shear plane is
-  kept modulo pi and unwrapped);
+  (the normal of a disc; its sign is free, so each output's is chosen to
+  continue the last one's);
 - the material's: the centroid of the nodes that were on one face of the
   reference disc minus that of the other face (a signed direction, fixed
   in the membrane; its angle is unwrapped modulo 2 pi).
@@ -62,8 +62,8 @@ def main(folder, out):
             s = -s  # keep the shape's normal continuous in time
         psi = (math.atan2(s[1], s[0]), math.atan2(m[1], m[0]))
         if previous is not None:
-            # unwrap: the shape's angle modulo pi, the material's modulo
-            # 2 pi, each to the branch nearest the last output's
+            # unwrap both (signed, continuous) directions' angles to the
+            # branch nearest the last output's
             psi = tuple(p + round((q - p) / (2 * math.pi)) * 2 * math.pi
                         for p, q in zip(psi, previous[1]))
         previous = (s, psi)
