@@ -31,6 +31,10 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CASE = os.path.join(ROOT, "prm", "bending", "nh_shear_eps0.075_buckling.prm")
+sys.path.insert(0, os.path.join(HERE, "study"))
+from capsule_csv import read_table  # noqa: E402
+from parameter_text import with_overrides  # noqa: E402
+
 LMAX = 30
 BAND = 8
 WINDOW = (10., 20.)
@@ -63,16 +67,11 @@ RUNS = {
 def parameter_file(folder, e_b, level, cells, time_step=5e-3):
     with open(CASE) as f:
         text = f.read()
-    for entry, value in (("Output folder", folder),
-                         ("Bending modulus", f"{e_b:g}"),
-                         ("Icosphere level", str(level)),
-                         ("Cells", f"{cells}, {cells}, {cells}"),
-                         ("Time step", f"{time_step:g}")):
-        text, n = re.subn(rf"^(\s*set {entry}\s*=).*$",
-                          lambda m: f"{m.group(1)} {value}", text, flags=re.M)
-        if n != 1:
-            sys.exit(f"{CASE}: no single entry '{entry}'")
-    return text
+    return with_overrides(text, (("/Output folder", folder),
+                                 ("Membrane/Bending modulus", f"{e_b:g}"),
+                                 ("Membrane/Icosphere level", str(level)),
+                                 ("Fluid/Cells", f"{cells}, {cells}, {cells}"),
+                                 ("Fluid/Time step", f"{time_step:g}")), CASE)
 
 
 def read_points(path):
@@ -133,11 +132,9 @@ def window_spectrum(folder):
 
 def tau_min(folder):
     """The most compressive tension over G_s, averaged over the window."""
-    with open(os.path.join(folder, "capsule.csv")) as f:
-        rows = list(csv.DictReader(line for line in f
-                                   if not line.startswith("#")))
-    values = [float(r["tau_min [mu gamma_dot R]"]) for r in rows
-              if WINDOW[0] <= float(r["t [1/gamma_dot]"]) <= WINDOW[1]]
+    c = read_table(os.path.join(folder, "capsule.csv"))
+    values = [v for s, v in zip(c["t"], c["tau_min"])
+              if WINDOW[0] <= s <= WINDOW[1]]
     return float(np.mean(values))
 
 

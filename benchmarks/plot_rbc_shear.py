@@ -14,11 +14,14 @@ Usage: benchmarks/plot_rbc_shear.py [--store DIR] [--figure PNG]
                                     [--transition PNG]
 """
 import argparse
-import csv
 import math
 import os
+import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(HERE, "study"))
+from capsule_csv import read_table  # noqa: E402
 LABELS = {"ca0.1": "Ca 0.1, lambda 5", "ca1": "Ca 1, lambda 5",
           "ca0.1_l1": "Ca 0.1, lambda 1", "ca0.2_l1": "Ca 0.2, lambda 1",
           "ca0.225_l1": "Ca 0.225, lambda 1", "ca0.25_l1": "Ca 0.25, lambda 1",
@@ -26,13 +29,6 @@ LABELS = {"ca0.1": "Ca 0.1, lambda 5", "ca1": "Ca 1, lambda 5",
           "ca0.7_l1": "Ca 0.7, lambda 1", "ca1_l1": "Ca 1, lambda 1"}
 # The runs around the transition at lambda = 1, also run at R/Delta 12.
 TRANSITION = ("ca0.2_l1", "ca0.225_l1", "ca0.25_l1")
-
-
-def read(path):
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    head = [h.split(" [")[0] for h in rows[0]]
-    return {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(head)}
 
 
 def main():
@@ -55,7 +51,7 @@ def main():
         path = os.path.join(args.store, name + ".csv")
         if not os.path.exists(path):
             continue
-        c = read(path)
+        c = read_table(path)
         t, theta = c["t"], c["theta/pi"]
         flips = [t[i] for i in range(1, len(t))
                  if theta[i] - theta[i - 1] > 0.5]
@@ -98,7 +94,7 @@ def transition(store, figure, plt):
             path = os.path.join(store, name + suffix + "_axes.csv")
             if not os.path.exists(path):
                 continue
-            c = read(path)
+            c = read_table(path)
             label = LABELS[name] + (", R/Delta 12" if suffix else "")
             for ax, key in zip(axes, ("shape axis angle/pi",
                                       "material axis angle/pi",

@@ -14,10 +14,8 @@ in the store is not repeated unless --force. Usage:
                          [--figure PNG] [--only NAME ...] [--force]
 """
 import argparse
-import csv
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -27,6 +25,10 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CASE = os.path.join(ROOT, "prm", "rbc", "tweezers.prm")
+sys.path.insert(0, os.path.join(HERE, "study"))
+from capsule_csv import read_rows  # noqa: E402
+from parameter_text import with_overrides  # noqa: E402
+
 CASE_G_S = 5.3          # uN/m
 LENGTH_UNIT_UM = 3.91   # R
 KAPPA = 2e-19           # J, the case file's
@@ -101,22 +103,8 @@ def overrides(name):
 def parameter_file(overrides, folder):
     with open(CASE) as f:
         text = f.read()
-    text = re.sub(r"^set Output folder\s*=.*$", f"set Output folder = {folder}",
-                  text, flags=re.M)
-    for key, value in overrides.items():
-        section, entry = key.split("/")
-        block = re.search(rf"subsection {section}\n(.*?)\nend", text, re.S)
-        line = re.compile(rf"^(\s*set {re.escape(entry)}\s*=).*$", re.M)
-        if block is None:
-            sys.exit(f"{CASE} has no subsection {section}")
-        body = block.group(1)
-        if line.search(body):
-            body = line.sub(lambda m: f"{m.group(1)} {value}", body)
-        else:
-            body += f"\n  set {entry} = {value}"
-
-        text = text.replace(block.group(1), body)
-    return text
+    return with_overrides(text, [("/Output folder", folder)] +
+                          list(overrides.items()), CASE)
 
 
 def run(name, overrides, exe, store):
@@ -134,16 +122,10 @@ def run(name, overrides, exe, store):
         shutil.copy(os.path.join(folder, "stretch.csv"),
                     os.path.join(store, name + ".csv"))
         shutil.copy(prm, os.path.join(store, name + ".prm"))
-    rows = read(os.path.join(store, name + ".csv"))
+    rows = read_rows(os.path.join(store, name + ".csv"))
     iterations = sum(int(r["iterations"]) for r in rows)
     print(f"{name}: {seconds:.1f} s for {len(rows)} forces, {iterations} "
           f"iterations, {1e3 * seconds / iterations:.2f} ms per iteration")
-
-
-def read(path):
-    with open(path) as f:
-        return list(csv.DictReader(line for line in f
-                                   if not line.startswith("#")))
 
 
 def main():
@@ -163,8 +145,8 @@ def main():
                 os.path.join(args.store, name + ".csv")):
             run(name, overrides(name), args.exe, args.store)
 
-    experiment = read(os.path.join(HERE, "data", "mills2004_tweezers.csv"))
-    results = {name: read(os.path.join(args.store, name + ".csv"))
+    experiment = read_rows(os.path.join(HERE, "data", "mills2004_tweezers.csv"))
+    results = {name: read_rows(os.path.join(args.store, name + ".csv"))
                for name in RUNS
                if os.path.exists(os.path.join(args.store, name + ".csv"))}
     for name in LAWS:

@@ -1,16 +1,32 @@
-"""The columns of a run's capsule.csv (as the study store keeps it) by
-their header names, without the units: read_columns(path, "t", "D_xy");
-a column's mean over a window of time: window_mean(path, (2, 3)); and a
-value of its summary: summary_value(path, "steady D_xy")."""
+"""The benchmark scripts' readers of what a run writes. A CSV file's rows
+as dicts by their full headers: read_rows(path); every column of a
+capsule.csv (as the study store keeps it) by its header name without the
+units: read_table(path)["D_xy"], or some of them: read_columns(path, "t",
+"D_xy"); a column's mean over a window of time: window_mean(path, (2, 3));
+and a value of its summary: summary_value(path, "steady D_xy")."""
 import csv
 
 
-def read_columns(path, *names):
+def read_rows(path):
+    """The rows of a CSV file as dicts keyed by the full header (strings),
+    the lines starting with '#' (a file's notes) left out."""
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f
+                                   if not line.startswith("#")))
+
+
+def read_table(path):
+    """Every column of a capsule.csv as floats, keyed by its header name
+    without the unit ('t', 'D_xy', 'theta/pi', ...)."""
     with open(path) as f:
         rows = list(csv.reader(f))
     bare = [h.split(" [")[0] for h in rows[0]]
-    index = [bare.index(n) for n in names]
-    return [[float(r[i]) for r in rows[1:]] for i in index]
+    return {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(bare)}
+
+
+def read_columns(path, *names):
+    table = read_table(path)
+    return [table[n] for n in names]
 
 
 def window_mean(path, window, column="D_xy"):

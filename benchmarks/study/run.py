@@ -12,11 +12,12 @@ unless --force. Usage:
 """
 import argparse
 import os
-import re
 import shutil
 import subprocess
 import sys
 import tempfile
+
+from parameter_text import with_overrides
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -45,26 +46,7 @@ def parameter_file(overrides, folder):
     with open(os.path.join(HERE, "base.prm")) as f:
         text = f.read()
     text = text.replace("set Problem", f"set Output folder = {folder}\nset Problem", 1)
-    for key, value in overrides:
-        section, entry = key.rsplit("/", 1)
-        if not section:
-            line = re.compile(rf"^(set {re.escape(entry)}\s*=).*$", re.M)
-            if not line.search(text):
-                sys.exit(f"base.prm has no top-level entry '{entry}'")
-            text = line.sub(lambda m: f"{m.group(1)} {value}", text)
-            continue
-        block = re.search(rf"subsection {re.escape(section)}\n(.*?)\nend",
-                          text, re.S)
-        if block is None:
-            sys.exit(f"base.prm has no subsection '{section}'")
-        body = block.group(1)
-        line = re.compile(rf"^(\s*set {re.escape(entry)}\s*=).*$", re.M)
-        if line.search(body):
-            body = line.sub(lambda m: f"{m.group(1)} {value}", body)
-        else:
-            body += f"\n  set {entry} = {value}"
-        text = text[:block.start(1)] + body + text[block.end(1):]
-    return text
+    return with_overrides(text, overrides, "base.prm")
 
 
 def main():
