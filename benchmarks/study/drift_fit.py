@@ -7,12 +7,11 @@ drift-free D_xy/epsilon), the slope (D_xy/epsilon per unit time) and the
 drift dD_xy/dt, against the first-order theory of the run's law.
 Usage: benchmarks/study/drift_fit.py STORE [STORE ...]
 """
-import csv
 import glob
 import os
 import sys
 
-from capsule_csv import summary_overrides
+from capsule_csv import read_columns, summary_overrides
 
 
 def theory(entries):
@@ -24,8 +23,7 @@ def theory(entries):
 
 
 def fit(csv_path, eps):
-    rows = [(float(r[0]), float(r[1])) for r in
-            list(csv.reader(open(csv_path)))[1:]]
+    rows = list(zip(*read_columns(csv_path, "t", "D_xy")))
     start = 1.0 if eps > 0.03 else 0.75
     points = [(t, d / eps) for t, d in rows if t >= start - 1e-9]
     n = len(points)

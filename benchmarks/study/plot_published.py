@@ -13,7 +13,6 @@ Usage: plot_published.py NH_STORE X_STORE GRID_STORE OUT.png
 stokes_grid, as nh_sweep_fit.py --x-period takes them.)
 """
 import contextlib
-import csv
 import io
 import os
 import sys
@@ -25,6 +24,7 @@ import matplotlib.pyplot as plt
 import bending_limit_fit
 import law_factor_fit
 import nh_sweep_fit
+from capsule_csv import read_rows
 
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
                     "published_nh_shear.csv")
@@ -34,12 +34,10 @@ MARKERS = {"Huet & Wachs 2023": "s", "Ramanujan & Pozrikidis 1998": "D",
 
 def published():
     """{source: [(eps, D)]} from the data file."""
-    with open(DATA) as f:
-        rows = csv.DictReader(line for line in f if not line.startswith("#"))
-        found = {}
-        for r in rows:
-            found.setdefault(r["source"], []).append((float(r["eps"]),
-                                                      float(r["D"])))
+    found = {}
+    for r in read_rows(DATA):
+        found.setdefault(r["source"], []).append((float(r["eps"]),
+                                                  float(r["D"])))
     return found
 
 

@@ -11,7 +11,6 @@ value against h / a for each series of one epsilon and one edge / h, with
 the first-order extrapolation from 64 and 128 cells to h = 0.
 Usage: plot_small_deformation.py STORE OUT.png
 """
-import csv
 import glob
 import os
 import sys
@@ -20,7 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from capsule_csv import summary_overrides
+from capsule_csv import read_columns, summary_overrides
 from drift_fit import fit
 
 
@@ -29,9 +28,7 @@ def load(store):
     for summary in glob.glob(os.path.join(store, "nh*.summary")):
         name = os.path.basename(summary)[:-len(".summary")]
         overrides = summary_overrides(summary)
-        rows = list(csv.reader(open(os.path.join(store, name + ".csv"))))[1:]
-        t = [float(r[0]) for r in rows]
-        d = [float(r[1]) for r in rows]
+        t, d = read_columns(os.path.join(store, name + ".csv"), "t", "D_xy")
         runs[name] = (overrides, t, d)
     return runs
 
