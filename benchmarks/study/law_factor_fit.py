@@ -41,7 +41,8 @@ def factors(store, grid=None):
     """Per eps with both pairs: (D and theta/pi of ours and current per grid,
     the factor per grid, its h -> 0 limit and bar). Where a 10R/128 pair
     exists (ns_e*_128_current beside GRID_STORE's sg_e*_128, the same
-    settings): where the three factors change monotonically, the limit is
+    settings; at the bending eps ns_e*_128_eb0.002 and its _current, both
+    in STORE, read when GRID_STORE is given): where the three factors change monotonically, the limit is
     linear through 96 and 128 and the bar the larger of its change from
     10R/128 and from the 64/96 limit; where they do not, the middle of the
     three with their range as the bar."""
@@ -55,9 +56,13 @@ def factors(store, grid=None):
             th[n] = [steady(*run, "theta/pi") for run in pair]
         if any(v is None for n in d for v in d[n] + th[n]):
             continue
-        fine = [(grid, f"sg_e{eps}_128"), (store, f"ns_e{eps}_128_current")]
-        if grid and eps not in FIT_WINDOW and all(
-                steady(*run, "D_xy") is not None for run in fine):
+        if eps in FIT_WINDOW:
+            fine = [(store, base.format(128)),
+                    (store, base.format(128) + "_current")]
+        else:
+            fine = [(grid, f"sg_e{eps}_128"),
+                    (store, f"ns_e{eps}_128_current")]
+        if grid and all(steady(*run, "D_xy") is not None for run in fine):
             d[128] = [steady(*run, "D_xy") for run in fine]
             th[128] = [steady(*run, "theta/pi") for run in fine]
         factor = {n: d[n][0] / d[n][1] for n in d}
