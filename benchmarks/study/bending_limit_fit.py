@@ -13,9 +13,9 @@ width), and divides the bending out: D(h -> 0, E_b = 0) = D(h -> 0,
 E_b = 0.002) times the ratio D(E_b = 0) / D(E_b = 0.002) at 64 and 96
 cells extrapolated linearly in h, its change from 96 cells as its error
 bar. Then the x period, measured with the same bending at 10R/64 (the
-runs ns_e*_64_eb0.002, _x20, _x40 of X_STORE: D at L -> inf of a decaying
-power law through 10R, 20R, 40R over D at 10R, the distance from the 40R
-run to that limit as its bar; carried to h -> 0 with the 20R period at
+runs ns_e*_64_eb0.002, _x20, _x40 of X_STORE: D at L -> inf over D at
+10R, L -> inf the 40R run, where the walls screen what lies beyond, with
+x_period_fit.x_limit's bar; carried to h -> 0 with the 20R period at
 10R/96, x_period_fit.scaled_to_grid), and the walls and z period
 (+-0.1%) as nh_sweep_fit.py does.
 Windows: gamma_dot t in [2, 3] and [3, 4], before the zero-bending runs
@@ -30,7 +30,7 @@ import os
 
 from capsule_csv import summary_value, window_mean
 from stokes_fit import extrapolate, observed_order, two_grid
-from x_period_fit import power_tail, scaled_to_grid
+from x_period_fit import scaled_to_grid, x_limit
 
 WINDOWS = ((2., 3.), (3., 4.))
 # The window each eps is fitted over: eps 0.0375 is steady from t = 2 (its
@@ -50,18 +50,17 @@ def window(store, name, span, column="D_xy"):
 def x_period(store, eps, k):
     """The x period's factor D(L -> inf) / D(10R) with E_b = 0.002 over
     window @p k and its bar, or None if a run is missing; prints the series.
-    Measured at 10R/64 through 10R, 20R and 40R (bar: the 40R run against
-    the fitted limit); where the 20R period also ran at 10R/96, carried to
+    Measured at 10R/64 through 10R, 20R and 40R (x_period_fit.x_limit);
+    where the 20R period also ran at 10R/96, carried to
     h -> 0 by x_period_fit.scaled_to_grid, as E_b's ratio is."""
     names = [f"ns_e{eps}_64_eb0.002{s}" for s in ("", "_x20", "_x40")]
     if not all(os.path.exists(os.path.join(store, n + ".csv")) for n in names):
         return None
     d = [window(store, n, WINDOWS[k]) for n in names]
-    p, limit = power_tail(d)
-    factor, bar = limit / d[0], abs(limit - d[2]) / limit
+    limit, bar = x_limit(d)
+    factor, bar = limit / d[0], bar / limit
     print(f"x period with E_b 0.002 (64 cells): 10R / 20R / 40R "
           + " / ".join(f"{x:.5f}" for x in d) +
-          (f", observed p {p:.2f}" if p else ", no decaying power law") +
           f", L -> inf {limit:.5f} ({100 * (factor - 1):+.2f}% +- "
           f"{100 * bar:.2f}%)")
     check = [window(store, f"ns_e{eps}_96_eb0.002{s}", WINDOWS[k])

@@ -5,8 +5,8 @@ the 10R x 20R x 10R box (bl_e*_base, large_eps.runs' le_e*_64 sampled every
 0.1) and with one size changed at a time; then, per window, each size's
 correction to the unbounded problem with the decay laws measured at smaller
 eps (box_fit.py: D - D_inf ~ s^-3 for the walls' half-gap and the vorticity
-period; the x period's observed power through 10R, 20R, 40R,
-x_period_fit.power_tail) and their sum. The factor is the two windows'
+period; the x period through 10R, 20R, 40R, whose 40R value the walls
+leave as the limit, x_period_fit.x_limit) and their sum. The factor is the two windows'
 mean: the shape still swings slowly (by about +-0.5%), and a box that
 shifts the swing's phase moves one window's mean against the other's, so
 half their difference is part of the bar. The three-grid limits of
@@ -17,7 +17,7 @@ import os
 import sys
 
 from capsule_csv import window_mean
-from x_period_fit import power_tail
+from x_period_fit import x_limit
 
 WINDOWS = ((10., 15.), (15., 20.))
 # h -> 0 in the 10R x 20R x 10R box (doc/validation.md, "To steady state on
@@ -44,26 +44,18 @@ def cubic_tail(near, far, s_near, s_far):
     return far + (far - near) / (r - 1.)
 
 
-def x_tail(d):
-    """D at an infinite x period through the periods 10R, 20R, 40R (@p d),
-    its bar and the observed power (None if it does not decay as a power:
-    then the 40R value, its step from 20R as the bar)."""
-    p, x_inf = power_tail(d)
-    return x_inf, abs(x_inf - d[2]) if p else abs(d[2] - d[1]), p
-
-
 def correction(base, runs):
-    """The relative corrections of x, walls and z to the unbounded problem,
-    the relative bars of the x tail and of the walls' and z period's tails,
-    and the x tail's observed power, from one window's means."""
-    x_inf, x_bar, p = x_tail([base, runs["x20"], runs["x40"]])
+    """The relative corrections of x, walls and z to the unbounded problem
+    and the relative bars of the x period's limit and of the walls' and z
+    period's tails, from one window's means."""
+    x_inf, x_bar = x_limit([base, runs["x20"], runs["x40"]])
     y_inf = cubic_tail(base, runs["y30"], 10., 15.)
     z_inf = cubic_tail(base, runs["z20"], 10., 20.)
     # The walls' and z period's tails beyond the larger box each taken as
     # large as itself (the s^-3 law was fitted at eps 0.15 and 0.6 only).
     yz_bar = abs(y_inf - runs["y30"]) + abs(z_inf - runs["z20"])
     return ([v / base - 1. for v in (x_inf, y_inf, z_inf)],
-            (x_bar / base, yz_bar / base), p)
+            (x_bar / base, yz_bar / base))
 
 
 def main(store):

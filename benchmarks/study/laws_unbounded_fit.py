@@ -9,12 +9,12 @@ order where it is >= 0.5, else D0 + a h + b h^2: the errors may cancel),
 lambda's two (viscosity_ratio.runs; order 1 to 1.5); the middle of the
 extrapolations with their half-spread as the bar, not below nh_sweep_fit's
 FLOOR. The box where 20R, 40R, the walls and the z period ran (Skalak):
-box_large_fit.correction (the x tail's observed power, the s^-3 tails of
-the walls and the z period, each tail beyond the larger box taken as large
-as itself); for lambda the x tail through its own 20R and 40R runs
-(box_large_fit.x_tail) where 40R ran, and where only 20R ran the
+box_large_fit.correction (the x period's 40R value, x_period_fit.x_limit,
+the s^-3 tails of the walls and the z period, each tail beyond the larger
+box taken as large as itself); for lambda the x period through its own
+20R and 40R runs (x_limit) where 40R ran, and where only 20R ran the
 NH lambda = 1 ratio of the whole correction to the 10R -> 20R step at the
-same eps (x_period.runs), the tail beyond 20R as its bar. Carried to h -> 0 where
+same eps (x_period.runs), the part beyond 20R as its bar. Carried to h -> 0 where
 the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid); elsewhere
 the largest change that carrying made where measured (NH and Skalak) is
 added to the bar; lambda's walls and z period nh_sweep_fit's YZ as the bar.
@@ -26,20 +26,21 @@ Usage: laws_unbounded_fit.py SKALAK_GRID SKALAK_BOX VR_STORE NH_STORE X_STORE
 import os
 import sys
 
-from box_large_fit import BOXES, correction, window_means, x_tail
+from box_large_fit import BOXES, correction, window_means
 from capsule_csv import summary_value
 import nh_sweep_fit
 from nh_sweep_fit import FLOOR, YZ, linear_quadratic
 from stokes_fit import extrapolate, observed_order, two_grid
-from x_period_fit import scaled_to_grid, tail
+from x_period_fit import scaled_to_grid, tail, x_limit
 
 SKALAK = (("1", "0.15"), ("1", "0.3"), ("1", "0.6"), ("10", "0.3"),
           ("10", "0.6"))
 # lambda, eps, the run names at 10R/64, 10R/96, the 20R and the 40R period
-# (None where not run), and the window: lambda = 5 swings slowly and is
+# (the 40R run read where it exists), and the window: lambda = 5 swings slowly and is
 # compared late.
 LAMBDAS = (("0.2", "0.6", ("vr_l0.2_e0.6_64", "vr_l0.2_e0.6_96",
-                           "vr_l0.2_e0.6_64_x20", None), (4.8, 6.)),
+                           "vr_l0.2_e0.6_64_x20", "vr_l0.2_e0.6_64_x40"),
+            (4.8, 6.)),
            ("5", "0.6", ("vr_l5_e0.6_64_dt2e-2", "vr_l5_e0.6_96_dt2e-2",
                          "vr_l5_e0.6_64_dt2e-2_x20",
                          "vr_l5_e0.6_64_dt2e-2_x40"), (15., 20.)))
@@ -83,7 +84,7 @@ def x_from_20r(d10, d20, nh):
 
 def nh_ratio(x_store, grid_store, eps):
     """NH lambda = 1's whole x correction and its 10R -> 20R step at @p eps."""
-    d, _, _, limit = tail(x_store, grid_store, eps)
+    d, _, limit, _ = tail(x_store, grid_store, eps)
     return limit / d[0] - 1., d[1] / d[0] - 1.
 
 
@@ -131,13 +132,13 @@ def estimate(label, eps, grids, h, box, x96, nh):
     e["mid"], e["half"], e["p"] = grid_limit(d, h)
     base = grids[0]
     if all(box.get(k) for k in BOXES):
-        (cx, e["cy"], e["cz"]), (x_bar, e["yz_bar"]), _ = correction(
+        (cx, e["cy"], e["cz"]), (x_bar, e["yz_bar"]) = correction(
             base[0], {k: box[k][0] for k in BOXES})
         fx = 1. + cx
         shift = sum(box[k][1] - base[1] for k in ("x40", "y30", "z20"))
     else:
         if box.get("x40"):
-            x_inf, x_bar, _ = x_tail([base[0], box["x20"][0], box["x40"][0]])
+            x_inf, x_bar = x_limit([base[0], box["x20"][0], box["x40"][0]])
             fx, x_bar = x_inf / base[0], x_bar / base[0]
         else:
             fx, x_bar = x_from_20r(base[0], box["x20"][0], nh)

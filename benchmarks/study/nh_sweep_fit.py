@@ -11,8 +11,9 @@ below FLOOR: where the grid errors of opposite sign cancel (eps 0.3) two
 grids see no slope, and the three-grid fits there (order 1, and
 D0 + a h + b h^2) lie up to 0.23% below the two-grid midpoint. Then the
 x period's correction to the unbounded problem where it was measured
-(x_period_fit.py: D at L -> inf over D at L = 10R, h = 10R/64), its error
-bar the distance from the 40R run to the fitted limit, carried to h -> 0
+(x_period_fit.py: D at L -> inf over D at L = 10R, h = 10R/64, L -> inf
+the largest period run, 40R or 80R, where the walls screen what lies
+beyond; x_period_fit.x_limit gives its bar), carried to h -> 0
 where the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid),
 and the walls and
 z period, within YZ of the box study's unbounded estimate (doc/validation.md),
@@ -79,9 +80,9 @@ def estimate(store, eps, x_period=None):
     e["ends"], e["mid"], e["half"] = two_grid_interval(d[0], d[1])
     measured = tail(*x_period, eps) if x_period else None
     if measured:
-        dx, _, _, limit = measured
+        dx, _, limit, x_bar = measured
         e["factor"] = limit / dx[0]
-        e["x_bar"] = abs(limit - dx[2]) / limit
+        e["x_bar"] = x_bar / limit
         # The 20R period at 10R/96 (stokes_grid.runs' sg_e*_96_x20, the
         # sweep's own 96-cell run but for x), where it ran: the correction
         # carried to h -> 0.
