@@ -20,7 +20,9 @@ from stokes_fit import two_grid
 # changes D_xy by -0.001% (NH at eps 0.15 and 0.6 over [4.8, 6], NH lambda
 # = 5 at eps 0.6 at every time to gamma_dot t 10) where 20R -> 40R changed
 # it by +0.10% to +0.48%: at most 0.01 of that step. Where 80R did not run,
-# the 40R value is the limit with a tenth of the 20R -> 40R step as its bar.
+# the 40R value is the limit with a tenth of the 20R -> 40R step as its bar,
+# or the whole step where the two steps do not fall as a tail does (a slow
+# wander of the shape that the box shifts, eps 0.9 and 1.2).
 SCREENED = 0.1
 
 
@@ -41,10 +43,13 @@ def runs(store, grid, eps):
 def x_limit(d):
     """D at an infinite x period and its bar from D at 10R, 20R, 40R and
     optionally 80R (@p d): the largest period's value, its bar the 40R ->
-    80R step where 80R ran, else SCREENED times the 20R -> 40R step."""
+    80R step where 80R ran, else SCREENED times the 20R -> 40R step, or that
+    whole step where it is not smaller than the first and of its sign."""
     if len(d) > 3:
         return d[3], abs(d[3] - d[2])
-    return d[2], SCREENED * abs(d[2] - d[1])
+    first, second = d[1] - d[0], d[2] - d[1]
+    tail = first * second > 0 and abs(second) < abs(first)
+    return d[2], (SCREENED if tail else 1.) * abs(second)
 
 
 def scaled_to_grid(factor, bar, step64, step96):
