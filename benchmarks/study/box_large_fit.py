@@ -6,8 +6,8 @@ the 10R x 20R x 10R box (bl_e*_base, large_eps.runs' le_e*_64 sampled every
 correction to the unbounded problem with the decay laws measured at smaller
 eps (box_fit.py: D - D_inf ~ s^-3 for the walls' half-gap and the vorticity
 period; the x period through 10R, 20R, 40R, whose 40R value the walls
-leave as the limit, x_period_fit.x_limit) and their sum. The factor is the two windows'
-mean: the shape still swings slowly (by about +-0.5%), and a box that
+leave as the limit, x_period_fit.x_limit) and their sum. The factor is
+the two windows' mean: the shape still swings slowly (by about +-0.5%), and a box that
 shifts the swing's phase moves one window's mean against the other's, so
 half their difference is part of the bar. The three-grid limits of
 doc/validation.md (h -> 0 in the 10R x 20R x 10R box) are multiplied by it.

@@ -17,8 +17,8 @@ from stokes_fit import two_grid
 
 # Beyond 40R the x period no longer acts: between the walls at +-10R the
 # row of images is screened beyond about two channel widths. 40R -> 80R
-# changes D_xy by -0.001% (NH at eps 0.15 and 0.6 over [4.8, 6], NH lambda
-# = 5 at eps 0.6 at every time to gamma_dot t 10) where 20R -> 40R changed
+# changes D_xy by -0.001% (NH at eps 0.15, 0.3 and 0.6 over [4.8, 6], NH
+# lambda = 5 at eps 0.6 at every time to gamma_dot t 10) where 20R -> 40R changed
 # it by +0.10% to +0.48%: at most 0.01 of that step. Where 80R did not run,
 # the 40R value is the limit with a tenth of the 20R -> 40R step as its bar,
 # or the whole step where the two steps do not fall as a tail does (a slow
