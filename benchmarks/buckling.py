@@ -19,7 +19,6 @@ repeated unless --force. Usage:
 """
 import argparse
 import csv
-import glob
 import math
 import os
 import re

@@ -59,7 +59,7 @@ def x_period(store, eps, k):
     d = [window(store, n, WINDOWS[k]) for n in names]
     limit, bar = x_limit(d)
     factor, bar = limit / d[0], bar / limit
-    print(f"x period with E_b 0.002 (64 cells): 10R / 20R / 40R "
+    print("x period with E_b 0.002 (64 cells): 10R / 20R / 40R "
           + " / ".join(f"{x:.5f}" for x in d) +
           f", L -> inf {limit:.5f} ({100 * (factor - 1):+.2f}% +- "
           f"{100 * bar:.2f}%)")
