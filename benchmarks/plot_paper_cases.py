@@ -7,7 +7,6 @@ STORE/CASE.csv (capsule.csv) for every case run so far.
 import csv
 import datetime
 import glob
-import math
 import os
 import re
 import sys

@@ -188,7 +188,6 @@ def lattice_errors(sizes, amplitude=0.15):
     for n in sizes:
         h = 1.0 / n
         index = lambda i, j: (i % n) * n + (j % n)
-        r = np.array([(i * e1 + j * e2) * h for i in range(n) for j in range(n)])
         z = lambda r: amplitude * (np.cos(2 * np.pi * r @ q1)
                                    + np.cos(2 * np.pi * r @ q2))
         triangles = []

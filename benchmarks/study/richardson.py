@@ -7,7 +7,6 @@ Richardson limit D0, and the first-order limit from the two finer grids,
 against the first-order theory of the runs' law.
 Usage: benchmarks/study/richardson.py STORE COARSE,MEDIUM,FINE [...]
 """
-import math
 import os
 import sys
 

@@ -63,7 +63,7 @@ def main(store, sweep=None, prefix="sg"):
         dp = extrapolate(d, h, p) if p else d1
         bar = max(abs(d1 - d[2]), abs(dp - d[2]))
         print(f"eps {eps}: D_xy " + ", ".join(f"{x:.5f}" for x in d) +
-              f"; theta/pi " + ", ".join(f"{x:.4f}" for x in th))
+              "; theta/pi " + ", ".join(f"{x:.4f}" for x in th))
         print(f"   observed order {p:.2f}" if p else "   no order",
               f"; h -> 0: {dp:.4f} (order {p:.2f})" if p else "",
               f", {d1:.4f} (order 1); finest grid {100 * (d[2] / dp - 1):+.2f}%"
