@@ -6,9 +6,10 @@ override benchmarks/study/base.prm, as 'Subsection/Entry = value' separated
 by ';' ('/Entry = value' for a top-level entry). Blank lines and lines starting with '#' are skipped. Each finished
 run leaves NAME.summary (its overrides and summary.txt) and NAME.csv
 (capsule.csv) in the store folder; a run whose summary exists is skipped
-unless --force. Usage:
+unless --force. --keep FOLDER keeps each run's output folder (fields,
+checkpoint) as FOLDER/NAME instead of deleting it. Usage:
   benchmarks/study/run.py STUDY.runs STORE [--np N] [--exe PATH] [--force]
-                          [--only NAME ...]
+                          [--keep FOLDER] [--only NAME ...]
 """
 import argparse
 import os
@@ -57,6 +58,7 @@ def main():
     parser.add_argument("--exe", default=os.path.join(HERE, "..", "..",
                                                       "build", "capsule-ft"))
     parser.add_argument("--force", action="store_true")
+    parser.add_argument("--keep")
     parser.add_argument("--only", nargs="*")
     args = parser.parse_args()
     os.makedirs(args.store, exist_ok=True)
@@ -97,6 +99,12 @@ def main():
                       for l in f if l.startswith(("steady", "volume"))}
         print(f"   D_xy {values.get('steady D_xy')}  theta/pi "
               f"{values.get('steady theta/pi')}", flush=True)
+        if args.keep:
+            os.makedirs(args.keep, exist_ok=True)
+            kept = os.path.join(args.keep, name)
+            if os.path.exists(kept):
+                shutil.rmtree(kept)
+            shutil.move(folder, kept)
         shutil.rmtree(work)
 
 
