@@ -17,7 +17,8 @@ NH lambda = 1 ratio of the whole correction to the 10R -> 20R step at the
 same eps (x_period.runs), the part beyond 20R as its bar. Carried to h -> 0 where
 the 20R period also ran at 10R/96 (x_period_fit.scaled_to_grid); elsewhere
 the largest change that carrying made where measured (NH and Skalak) is
-added to the bar; lambda's walls and z period nh_sweep_fit's YZ as the bar.
+added to the bar. lambda's walls and z period as Skalak's where their runs
+exist (+-15R, 20R), else nh_sweep_fit's YZ as the bar.
 theta/pi: the finest grid's value extrapolated at order 1 (the change as
 its bar), plus the larger boxes' measured shift.
 Usage: laws_unbounded_fit.py SKALAK_GRID SKALAK_BOX VR_STORE NH_STORE X_STORE
@@ -35,15 +36,18 @@ from x_period_fit import scaled_to_grid, tail, x_limit
 
 SKALAK = (("1", "0.15"), ("1", "0.3"), ("1", "0.6"), ("10", "0.3"),
           ("10", "0.6"))
-# lambda, eps, the run names at 10R/64, 10R/96, the 20R and the 40R period
-# (the 40R run read where it exists), and the window: lambda = 5 swings slowly and is
-# compared late.
+# lambda, eps, the run names at 10R/64, 10R/96, the 20R and the 40R period,
+# the walls at +-15R and the z period 20R (each read where it exists), and
+# the window: lambda = 5 swings slowly and is compared late.
 LAMBDAS = (("0.2", "0.6", ("vr_l0.2_e0.6_64", "vr_l0.2_e0.6_96",
-                           "vr_l0.2_e0.6_64_x20", "vr_l0.2_e0.6_64_x40"),
+                           "vr_l0.2_e0.6_64_x20", "vr_l0.2_e0.6_64_x40",
+                           "vr_l0.2_e0.6_64_y30", "vr_l0.2_e0.6_64_z20"),
             (4.8, 6.)),
            ("5", "0.6", ("vr_l5_e0.6_64_dt2e-2", "vr_l5_e0.6_96_dt2e-2",
                          "vr_l5_e0.6_64_dt2e-2_x20",
-                         "vr_l5_e0.6_64_dt2e-2_x40"), (15., 20.)))
+                         "vr_l5_e0.6_64_dt2e-2_x40",
+                         "vr_l5_e0.6_64_dt2e-2_y30",
+                         "vr_l5_e0.6_64_dt2e-2_z20"), (15., 20.)))
 
 
 def steady(summary):
@@ -120,7 +124,8 @@ def cases(sk_grid, sk_box, vr):
             print(f"NH lambda = {lam}, eps {eps}: runs missing")
             continue
         yield (f"NH lambda = {lam} ([{window[0]:g}, {window[1]:g}])", eps,
-               runs[:2], h[:2], {"x20": runs[2], "x40": runs[3]}, None)
+               runs[:2], h[:2], dict(zip(("x20", "x40", "y30", "z20"), runs[2:])),
+               None)
 
 
 def estimate(label, eps, grids, h, box, x96, nh):
