@@ -1,26 +1,24 @@
 #!/usr/bin/env python3
-"""The images' field along the x axis and what it predicts for the x period
-(issue 30).
+"""The images' field along the x axis (issue 30).
 
 Reads the fluid fields (fluid_NNNN.h5, 'Fluid output interval') of a
 capsule run kept by `run.py --keep`, and along the line through the
 capsule's centroid parallel to the flow (x) takes the disturbance strain
-rate e_xy and vorticity w_z (the imposed shear subtracted, central
-differences of the node values, in units of the shear rate). In a box of x
-period P this is the periodic sum F_P(d) = sum_m E(d + mP) of one capsule's
-field E (E(-d) = E(d) by the capsule's symmetry about the vorticity axis).
-Doubling the period from L to 2L removes the images at odd multiples of L,
-whose field at the capsule is S(L) = sum_odd E(nL) = sum of F_P(nL) over odd
-n with nL < P/2, plus F_P(P/2)/2 where P/2 is an odd multiple of L (exact
-for P = 2^j L). If the capsule's D responded linearly to the images' strain
-rate at its centre alone, the doublings 10R -> 20R -> ... would scale as
-S(10R), S(20R), ...: the script prints them (L from 10R to P/2), each over
-the one before, and a fit of E with the
-first even Papkovich-Fadle mode of the channel between the walls at
-+-H (Re[A exp(-k d)], sin(2kH) + 2kH = 0, 2kH = 4.2124 + 2.2507i; only the
-complex amplitude A is fitted, over d in [FIT_FROM, P/2]).
+rate e_xy, the extension along the flow e_xx and the vorticity w_z (the
+imposed shear subtracted, central differences of the node values, in units
+of the shear rate). In a box of x period P this is the periodic sum
+F_P(d) = sum_m E(d + mP) of one capsule's field E (E(-d) = E(d) by the
+capsule's symmetry about the vorticity axis). Doubling the period from L
+to 2L removes the images at odd multiples of L, whose field at the capsule
+is S(L) = sum_odd E(nL) = the sum of F_P(nL) over odd n with nL < P/2, plus
+F_P(P/2)/2 where P/2 is an odd multiple of L (exact for P = 2^j L). The
+script prints S(L) for L from 10R to P/2, each over the one before
+(image_response.py sets the doublings of D_xy against them), and fits E
+with the first even Papkovich-Fadle mode of the channel between the walls
+at +-H: Re[A exp(-k d)], sin(2kH) + 2kH = 0, 2kH = 4.2124 + 2.2507i, only
+the complex amplitude A fitted, over d in [FIT_FROM, P/2] (default 16R).
 
-Writes FOLDER's profiles to OUT.csv (t, d, e_xy, w_z).
+Writes FOLDER's profiles to OUT.csv (t, d, e_xy, e_xx, w_z).
 Usage: image_field.py FOLDER OUT.csv [FIT_FROM]
 """
 import glob
@@ -51,7 +49,7 @@ def fluid_times(folder):
 
 
 def axis_profile(path, extent, centre, shear_rate):
-    """d >= 0 along x from the centre, e_xy(d), w_z(d) on the node line."""
+    """d >= 0 along x from the centre; e_xy, e_xx, w_z there."""
     velocity = h5py.File(path, "r")["velocity"]
     nz, ny, nx = velocity.shape[:3]
     h = extent[0] / (nx - 1)
@@ -64,9 +62,10 @@ def axis_profile(path, extent, centre, shear_rate):
     dvdx = np.gradient(u[1, :, 1], h)
     exy = 0.5 * (dudy + dvdx) / shear_rate
     wz = 0.5 * (dvdx - dudy) / shear_rate
+    exx = np.gradient(u[1, :, 0], h) / shear_rate
     n = (nx - 1) // 2
     index = [(i0 + m) % (nx - 1) for m in range(n + 1)]
-    return h * np.arange(n + 1), exy[index], wz[index]
+    return h * np.arange(n + 1), exy[index], exx[index], wz[index]
 
 
 def doubling_lengths(period, shortest=10.0):
@@ -109,6 +108,9 @@ def main(folder, out, fit_from="16"):
     shear_rate = float(parameter(text, "Shear rate"))
     period = extent[0]
     files = sorted(glob.glob(os.path.join(folder, "fluid_*.h5")))
+    if not files:
+        sys.exit(f"{folder} has no fluid_*.h5: run with 'Front tracking/"
+                 "Fluid output interval' > 0 and run.py --keep")
     times = fluid_times(folder)
     t, cx, cy, cz = read_columns(os.path.join(folder, "capsule.csv"),
                                  "t", "centroid_x", "centroid_y", "centroid_z")
@@ -118,23 +120,30 @@ def main(folder, out, fit_from="16"):
     for path, time in zip(files, times):
         if time <= 0:
             continue
-        s = min(range(len(t)), key=lambda i: abs(t[i] - time))
-        d, exy, wz = axis_profile(path, extent, (cx[s], cy[s], cz[s]), shear_rate)
-        rows += [(time, a, b, c) for a, b, c in zip(d, exy, wz)]
-        sums = [(L, odd_sum(d, exy, L, period), odd_sum(d, wz, L, period))
+        i = min(range(len(t)), key=lambda i: abs(t[i] - time))
+        d, *fields = axis_profile(path, extent, (cx[i], cy[i], cz[i]),
+                                  shear_rate)
+        rows += [(time,) + r for r in zip(d, *fields)]
+        sums = [(L,) + tuple(odd_sum(d, f, L, period) for f in fields)
                 for L in doubling_lengths(period)]
-        k, misfit = fit_fadle(d, exy, period, extent[1] / 2, float(fit_from))
+        k, misfit = fit_fadle(d, fields[0], period, extent[1] / 2,
+                              float(fit_from))
         print(f"t {time:g}: Papkovich-Fadle (decay {k.real:.4f}/R, "
               f"wavenumber {k.imag:.4f}/R) fits e_xy over [{fit_from}R, "
               f"{period / 2:g}R] to {100 * misfit:.1f}% rms")
-        for n, (L, a, b) in enumerate(sums):
-            ratio = (f"; over S({sums[n - 1][0]:g}R): e_xy {a / sums[n - 1][1]:+.3f}, "
-                     f"w_z {b / sums[n - 1][2]:+.3f}" if n else "")
-            print(f"   S({L:g}R): e_xy {a:+.4e}, w_z {b:+.4e}{ratio}")
-    with open(out, "w") as f:
-        f.write("t [1/gamma_dot],d [R],e_xy [gamma_dot],w_z [gamma_dot]\n")
+        names = ("e_xy", "e_xx", "w_z")
+        for n, (L, *s) in enumerate(sums):
+            ratio = (f"; over S({sums[n - 1][0]:g}R): " + ", ".join(
+                         f"{name} {a / b:+.3f}" for name, a, b in
+                         zip(names, s, sums[n - 1][1:])) if n else "")
+            print(f"   S({L:g}R): " + ", ".join(
+                      f"{name} {a:+.4e}" for name, a in zip(names, s)) + ratio)
+    with open(out + ".partial", "w") as f:
+        f.write("t [1/gamma_dot],d [R],e_xy [gamma_dot],e_xx [gamma_dot],"
+                "w_z [gamma_dot]\n")
         for row in rows:
             f.write(",".join(f"{x:.9g}" for x in row) + "\n")
+    os.replace(out + ".partial", out)
 
 
 if __name__ == "__main__":

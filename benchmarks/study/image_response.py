@@ -3,17 +3,25 @@
 (issue 30)
 
 Reading: the change of a capsule's COLUMN (D_xy) when the x period doubles
-from L to 2L is the response to the images that doubling removes, whose
-strain rate and vorticity at the capsule's centre are S_e(L) and S_w(L)
-(image_field.py): change(L) = -(a S_e(L) + b S_w(L)), a and b the capsule's
-sensitivities at that time. a and b are fitted by least squares on the sets
-named by --fit and the other sets' doublings predicted from them.
+from L to 2L is minus its response to the images that doubling removes,
+whose strain rate, extension along the flow and vorticity at the capsule's
+centre are S_e(L), S_xx(L) and S_w(L) (image_field.py): change(L) =
+-(a S_e + c S_xx + b S_w), the sensitivities a, c, b those of the capsule
+at that time. Without --uniform, c is left out (S_xx, like S_w, is large
+at 10R and nearly nil from 20R on, so the doublings alone cannot tell them
+apart) and a, b are fitted by least squares on the sets named by --fit;
+the other sets' doublings are predicted from them. --uniform BASE.csv
+PERTURBED.csv DELTA adds a run whose shear rate relative to the membrane
+(the capillary number) is 1 + DELTA times the base's: a uniform strain
+rate DELTA/2 and vorticity -DELTA/2 at the same time t give D_pert - D_base
++ DELTA t dD_base/dt (the time scale's share), one more equation, and c.
 
 A set is an axis profile (image_field.py's CSV, from a box whose x period is
 at least twice the set's largest L) and the capsule.csv of the runs that
 differ only in the x period, 10R, 20R, 40R, ... in that order.
 Usage: image_response.py COLUMN TIME[,TIME...] --fit LABEL[,LABEL...]
            --set LABEL AXIS.csv RUN_10R.csv RUN_20R.csv [...] [--set ...]
+           [--uniform BASE.csv PERTURBED.csv DELTA]
 """
 import argparse
 
@@ -22,19 +30,22 @@ import numpy as np
 from capsule_csv import read_columns
 from image_field import odd_sum
 
+COMPONENTS = ("e_xy", "e_xx", "w_z")
+
 
 def sums_at(axis, time, L, period):
-    """S_e(L), S_w(L) of the axis profile's output nearest @p time."""
-    t, d, e, w = axis
-    nearest = t[np.argmin(abs(t - time))]
-    use = t == nearest
-    return (odd_sum(d[use], e[use], L, period),
-            odd_sum(d[use], w[use], L, period), nearest)
+    """S_e, S_xx, S_w at L of the axis profile's output nearest @p time."""
+    t, d, *fields = axis
+    use = t == t[np.argmin(abs(t - time))]
+    return [odd_sum(d[use], f[use], L, period) for f in fields]
 
 
 def value_at(run, time):
-    t, v = run
-    return v[min(range(len(t)), key=lambda k: abs(t[k] - time))]
+    return float(np.interp(time, *run))
+
+
+def slope_at(run, time, half=0.2):
+    return (value_at(run, time + half) - value_at(run, time - half)) / (2 * half)
 
 
 def main():
@@ -43,15 +54,18 @@ def main():
     parser.add_argument("times")
     parser.add_argument("--fit", required=True)
     parser.add_argument("--set", nargs="+", action="append", required=True)
+    parser.add_argument("--uniform", nargs=3)
     args = parser.parse_args()
     sets = []
     for label, axis_path, *runs in args.set:
         axis = [np.asarray(c) for c in
-                read_columns(axis_path, "t", "d", "e_xy", "w_z")]
-        period = 2 * axis[1].max()
+                read_columns(axis_path, "t", "d", *COMPONENTS)]
         series = [read_columns(p, "t", args.column) for p in runs]
-        sets.append((label, axis, period, series))
+        sets.append((label, axis, 2 * axis[1].max(), series))
     fitted = args.fit.split(",")
+    # Which sensitivities: a, b (columns 0, 2) or a, c, b.
+    use = [0, 1, 2] if args.uniform else [0, 2]
+    names = [("a", "c", "b")[k] for k in use]
     for time in (float(s) for s in args.times.split(",")):
         rows = []
         for label, axis, period, series in sets:
@@ -59,21 +73,33 @@ def main():
                 L = 10.0 * 2 ** n
                 if 2 * L > period + 1e-9:
                     break
-                se, sw, t_axis = sums_at(axis, time, L, period)
-                change = value_at(series[n + 1], time) - value_at(series[n], time)
-                rows.append((label, L, se, sw, change, value_at(series[n], time), t_axis))
-        fit_rows = [r for r in rows if r[0] in fitted]
-        A = np.array([[-r[2], -r[3]] for r in fit_rows])
-        a, b = np.linalg.lstsq(A, np.array([r[4] for r in fit_rows]), rcond=None)[0]
-        print(f"t {time:g} (fields at t {rows[0][6]:g}): a {a:+.3f}, b {b:+.3f} "
-              f"(b/a {b / a:+.2f}) fitted on {args.fit}")
-        print("| set | doubling | S_e | S_w | measured | a S_e + b S_w model | strain alone (a S_e) |")
-        print("| --- | --- | --- | --- | --- | --- | --- |")
-        for label, L, se, sw, change, base, _ in rows:
-            model = -(a * se + b * sw)
-            print(f"| {label}{' (fit)' if label in fitted else ''} | {L:g}R -> {2 * L:g}R | "
-                  f"{se:+.3e} | {sw:+.3e} | {100 * change / base:+.4f}% | "
-                  f"{100 * model / base:+.4f}% | {-100 * a * se / base:+.4f}% |")
+                s = sums_at(axis, time, L, period)
+                base = value_at(series[n], time)
+                rows.append((label, L, s, value_at(series[n + 1], time) - base, base))
+        A = [[-r[2][k] for k in use] for r in rows if r[0] in fitted]
+        y = [r[3] for r in rows if r[0] in fitted]
+        if args.uniform:
+            base_run, perturbed_run = (read_columns(p, "t", args.column)
+                                       for p in args.uniform[:2])
+            delta = float(args.uniform[2])
+            uniform = (value_at(perturbed_run, time) - value_at(base_run, time)
+                       + delta * time * slope_at(base_run, time))
+            A.append([0.5 * delta, 0.0, -0.5 * delta])
+            y.append(uniform)
+        k = np.linalg.lstsq(np.array(A), np.array(y), rcond=None)[0]
+        print(f"t {time:g}: " + ", ".join(f"{n} {v:+.3f}" for n, v in zip(names, k)) +
+              f" (b/a {k[-1] / k[0]:+.2f}) fitted on {args.fit}" +
+              (f" and the uniform shear rate ({100 * uniform / value_at(base_run, time):+.4f}%"
+               f" for {100 * delta:g}%)" if args.uniform else ""))
+        print("| set | doubling | " + " | ".join(f"S_{c}" for c in COMPONENTS) +
+              " | measured | model | strain alone (a S_e) |")
+        print("| --- " * 7 + "|")
+        for label, L, s, change, base in rows:
+            model = -sum(v * s[j] for v, j in zip(k, use))
+            print(f"| {label}{' (fit)' if label in fitted else ''} | {L:g}R -> {2 * L:g}R | " +
+                  " | ".join(f"{x:+.3e}" for x in s) +
+                  f" | {100 * change / base:+.4f}% | {100 * model / base:+.4f}% | "
+                  f"{-100 * k[0] * s[0] / base:+.4f}% |")
 
 
 if __name__ == "__main__":

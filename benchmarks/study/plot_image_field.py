@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Figure of the images' field (issue 30): left, one capsule's disturbance
 strain rate along the flow, |e_xy(d)| from image_field.py's axis profile of
-an 80R box, with the channel's first even Papkovich-Fadle mode (only its
-complex amplitude fitted); right, how the x period's second doubling
+an 80R box between walls at +-H, with the channel's first even
+Papkovich-Fadle mode (only its complex amplitude fitted); right, how the x period's second doubling
 compares with the first in time, D_xy's measured ratio against the ratio of
 the images' strain S_e(20R)/S_e(10R) from a 40R box's fields.
-Usage: plot_image_field.py OUT.png --profile LABEL AXIS.csv [--profile ...]
+Usage: plot_image_field.py OUT.png --profile LABEL AXIS.csv H [--profile ...]
            --ratio LABEL AXIS_40R.csv RUN_10R.csv RUN_20R.csv RUN_40R.csv
            [--ratio ...]
 """
@@ -21,12 +21,12 @@ from image_field import FADLE_ROOT, odd_sum  # noqa: E402
 
 
 def last_profile(path):
-    t, d, e, w = (np.asarray(c) for c in read_columns(path, "t", "d", "e_xy", "w_z"))
+    t, d, e = (np.asarray(c) for c in read_columns(path, "t", "d", "e_xy"))
     use = t == t.max()
     return t.max(), d[use], e[use]
 
 
-def mode_fit(d, e, period, half_width=10.0, start=16.0):
+def mode_fit(d, e, period, half_width, start):
     k = FADLE_ROOT / (2 * half_width)
     g = lambda x: np.exp(-k * x) + np.exp(-k * (period - x))
     use = d >= start
@@ -38,16 +38,16 @@ def mode_fit(d, e, period, half_width=10.0, start=16.0):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("out")
-    parser.add_argument("--profile", nargs=2, action="append", default=[])
+    parser.add_argument("--profile", nargs=3, action="append", default=[])
     parser.add_argument("--ratio", nargs=5, action="append", default=[])
     args = parser.parse_args()
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
-    for label, path in args.profile:
+    for label, path, half_width in args.profile:
         t, d, e = last_profile(path)
-        period = 2 * d.max()
+        period, start = 2 * d.max(), 1.6 * float(half_width)
         line, = left.semilogy(d, abs(e), label=f"{label}, γ̇t {t:g}")
-        fit = mode_fit(d, e, period)
-        x = np.linspace(16, period / 2, 200)
+        fit = mode_fit(d, e, period, float(half_width), start)
+        x = np.linspace(start, period / 2, 200)
         left.semilogy(x, abs(fit(x)), "--", color=line.get_color(), lw=1)
     left.plot([], [], "k--", lw=1, label="Papkovich–Fadle mode, k = (4.212 + 2.251i)/2H")
     for L in (10, 20, 40):
@@ -55,10 +55,10 @@ def main():
     left.set_xlabel("distance along the flow d / R")
     left.set_ylabel("|e_xy| of one capsule on its axis / γ̇")
     left.set_ylim(1e-7, 1)
-    left.set_title("the images' strain: walls at ±10R")
+    left.set_title("one capsule's strain along the flow")
     left.legend(fontsize=8)
     for label, axis, *runs in args.ratio:
-        t, d, e, w = (np.asarray(c) for c in read_columns(axis, "t", "d", "e_xy", "w_z"))
+        t, d, e = (np.asarray(c) for c in read_columns(axis, "t", "d", "e_xy"))
         times = sorted(set(t))
         strain = [odd_sum(d[t == s], e[t == s], 20., 40.) /
                   odd_sum(d[t == s], e[t == s], 10., 40.) for s in times]
