@@ -90,15 +90,18 @@ def odd_sum(d, field, L, period):
 
 
 def fit_fadle(d, e, period, half_width, start):
-    """Amplitude of the first even Papkovich-Fadle mode with the image at
-    period - d; the fit's rms residual over its rms."""
+    """The first even Papkovich-Fadle mode with its image at period - d
+    fitted to e over d >= @p start: its k, the mode as a function of d, and
+    the fit's rms residual over the rms of e."""
     k = FADLE_ROOT / (2 * half_width)
+    mode = lambda x: np.exp(-k * x) + np.exp(-k * (period - x))
     use = d >= start
-    g = np.exp(-k * d[use]) + np.exp(-k * (period - d[use]))
+    g = mode(d[use])
     basis = np.column_stack([g.real, -g.imag])
-    coefficients = np.linalg.lstsq(basis, e[use], rcond=None)[0]
-    residual = basis @ coefficients - e[use]
-    return k, math.sqrt(np.mean(residual ** 2) / np.mean(e[use] ** 2))
+    a, b = np.linalg.lstsq(basis, e[use], rcond=None)[0]
+    fit = lambda x: (complex(a, b) * mode(x)).real
+    misfit = math.sqrt(np.mean((fit(d[use]) - e[use]) ** 2) / np.mean(e[use] ** 2))
+    return k, fit, misfit
 
 
 def main(folder, out, fit_from="16"):
@@ -126,8 +129,8 @@ def main(folder, out, fit_from="16"):
         rows += [(time,) + r for r in zip(d, *fields)]
         sums = [(L,) + tuple(odd_sum(d, f, L, period) for f in fields)
                 for L in doubling_lengths(period)]
-        k, misfit = fit_fadle(d, fields[0], period, extent[1] / 2,
-                              float(fit_from))
+        k, _, misfit = fit_fadle(d, fields[0], period, extent[1] / 2,
+                                 float(fit_from))
         print(f"t {time:g}: Papkovich-Fadle (decay {k.real:.4f}/R, "
               f"wavenumber {k.imag:.4f}/R) fits e_xy over [{fit_from}R, "
               f"{period / 2:g}R] to {100 * misfit:.1f}% rms")

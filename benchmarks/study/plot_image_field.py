@@ -2,9 +2,10 @@
 """Figure of the images' field (issue 30): left, one capsule's disturbance
 strain rate along the flow, |e_xy(d)| from image_field.py's axis profile of
 an 80R box between walls at +-H, with the channel's first even
-Papkovich-Fadle mode (only its complex amplitude fitted); right, how the x period's second doubling
-compares with the first in time, D_xy's measured ratio against the ratio of
-the images' strain S_e(20R)/S_e(10R) from a 40R box's fields.
+Papkovich-Fadle mode (only its complex amplitude fitted, from 1.6H on);
+right, the x period's second doubling of D_xy over its first in time,
+against the ratio of the images' strain S_e(20R)/S_e(10R) from a 40R box's
+fields.
 Usage: plot_image_field.py OUT.png --profile LABEL AXIS.csv H [--profile ...]
            --ratio LABEL AXIS_40R.csv RUN_10R.csv RUN_20R.csv RUN_40R.csv
            [--ratio ...]
@@ -17,22 +18,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from capsule_csv import read_columns  # noqa: E402
-from image_field import FADLE_ROOT, odd_sum  # noqa: E402
+from image_field import fit_fadle, odd_sum  # noqa: E402
 
 
 def last_profile(path):
     t, d, e = (np.asarray(c) for c in read_columns(path, "t", "d", "e_xy"))
     use = t == t.max()
     return t.max(), d[use], e[use]
-
-
-def mode_fit(d, e, period, half_width, start):
-    k = FADLE_ROOT / (2 * half_width)
-    g = lambda x: np.exp(-k * x) + np.exp(-k * (period - x))
-    use = d >= start
-    basis = np.column_stack([g(d[use]).real, -g(d[use]).imag])
-    a, b = np.linalg.lstsq(basis, e[use], rcond=None)[0]
-    return lambda x: (complex(a, b) * g(x)).real
 
 
 def main():
@@ -46,7 +38,7 @@ def main():
         t, d, e = last_profile(path)
         period, start = 2 * d.max(), 1.6 * float(half_width)
         line, = left.semilogy(d, abs(e), label=f"{label}, γ̇t {t:g}")
-        fit = mode_fit(d, e, period, float(half_width), start)
+        fit = fit_fadle(d, e, period, float(half_width), start)[1]
         x = np.linspace(start, period / 2, 200)
         left.semilogy(x, abs(fit(x)), "--", color=line.get_color(), lw=1)
     left.plot([], [], "k--", lw=1, label="Papkovich–Fadle mode, k = (4.212 + 2.251i)/2H")
