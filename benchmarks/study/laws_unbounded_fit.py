@@ -39,7 +39,10 @@ SKALAK = (("1", "0.15"), ("1", "0.3"), ("1", "0.6"), ("10", "0.3"),
 # lambda, eps, the run names at 10R/64, 10R/96, the 20R and the 40R period,
 # the walls at +-15R and the z period 20R (each read where it exists), and
 # the window: lambda = 5 swings slowly and is compared late.
-LAMBDAS = (("0.2", "0.6", ("vr_l0.2_e0.6_64", "vr_l0.2_e0.6_96",
+LAMBDAS = (("0.2", "0.3", ("vr_l0.2_e0.3_64", "vr_l0.2_e0.3_96",
+                           "vr_l0.2_e0.3_64_x20", None, None, None),
+            (4.8, 6.)),
+           ("0.2", "0.6", ("vr_l0.2_e0.6_64", "vr_l0.2_e0.6_96",
                            "vr_l0.2_e0.6_64_x20", "vr_l0.2_e0.6_64_x40",
                            "vr_l0.2_e0.6_64_y30", "vr_l0.2_e0.6_64_z20"),
             (4.8, 6.)),
