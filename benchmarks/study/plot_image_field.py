@@ -4,8 +4,8 @@ strain rate along the flow, |e_xy(d)| from image_field.py's axis profile of
 an 80R box between walls at +-H, with the channel's first even
 Papkovich-Fadle mode (only its complex amplitude fitted, from 1.6H on);
 right, the x period's second doubling of D_xy over its first in time,
-against the ratio of the images' strain S_e(20R)/S_e(10R) from a 40R box's
-fields.
+against the ratio of the images' strain S_e(20R)/S_e(10R) from the fields
+of a box of x period 40R or more.
 Usage: plot_image_field.py OUT.png --profile LABEL AXIS.csv H [--profile ...]
            --ratio LABEL AXIS_40R.csv RUN_10R.csv RUN_20R.csv RUN_40R.csv
            [--ratio ...]
@@ -18,7 +18,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from capsule_csv import read_columns  # noqa: E402
-from image_field import fit_fadle, odd_sum  # noqa: E402
+from image_field import fit_fadle  # noqa: E402
+from image_response import COMPONENTS, sums_at  # noqa: E402
 
 
 def last_profile(path):
@@ -50,10 +51,11 @@ def main():
     left.set_title("one capsule's strain along the flow")
     left.legend(fontsize=8)
     for label, axis, *runs in args.ratio:
-        t, d, e = (np.asarray(c) for c in read_columns(axis, "t", "d", "e_xy"))
-        times = sorted(set(t))
-        strain = [odd_sum(d[t == s], e[t == s], 20., 40.) /
-                  odd_sum(d[t == s], e[t == s], 10., 40.) for s in times]
+        profile = [np.asarray(c) for c in read_columns(axis, "t", "d", *COMPONENTS)]
+        period = 2 * profile[1].max()
+        times = sorted(set(profile[0]))
+        strain = [sums_at(profile, s, 20., period)[0] /
+                  sums_at(profile, s, 10., period)[0] for s in times]
         series = [read_columns(p, "t", "D_xy") for p in runs]
         end = min(s[0][-1] for s in series)
         tt = np.asarray([x for x in series[0][0] if x <= end])
