@@ -5,7 +5,9 @@ Runs prm/rbc/tweezers.prm and variants of it (membrane level, Skalak C,
 contact diameter, volume held or not, the in-plane law and its modulus),
 keeps each run's stretch.csv in the store, and draws D_A and D_T against the
 force next to the experiments' mean and scatter
-(benchmarks/data/mills2004_tweezers.csv), converting with R = 3.91 um and
+(benchmarks/data/mills2004_tweezers.csv) and a published model's curves
+(Zavodszky et al. 2017, HemoCell: benchmarks/data/zavodszky2017_tweezers.csv),
+converting with R = 3.91 um and
 each run's G_s (5.3 uN/m, as the case file, unless the run sets another:
 then its forces in units of G_s R and its E_b = kappa/(G_s R^2) are
 recomputed for the same forces in pN and the same kappa). A run whose CSV is
@@ -51,6 +53,8 @@ RUNS = {
     "c100": ("Skalak C = 100", {"Membrane/Skalak C": "100"}),
     "contact1": ("contact diameter 1 R (3.9 um)",
                  {"Stretch/Contact diameter": "1"}),
+    "contact0.25": ("contact diameter 0.25 R (1 um)",
+                    {"Stretch/Contact diameter": "0.25"}),
     "free_volume": ("volume free", {"Stretch/Keep volume": "false"}),
     "bonded": ("bonded contact, 642 nodes",
                {"Membrane/Icosphere level": "3",
@@ -78,7 +82,8 @@ SERIES = ("skalak_gs2.5", "skalak_gs3", "skalak_gs3.5", "skalak_gs4",
           "skalak_gs4.5", "level4")
 # The runs drawn in the left panel; the others are in the store and in
 # doc/rbc.md's table.
-PLOTTED = ("level3", "level4", "level5", "c100", "contact1", "bonded")
+PLOTTED = ("level3", "level4", "level5", "c100", "contact1", "contact0.25",
+           "bonded")
 # The laws compared in the right panel.
 LAWS = ("level4", "yeoh", "skalak_gs2.5")
 
@@ -146,6 +151,7 @@ def main():
             run(name, overrides(name), args.exe, args.store)
 
     experiment = read_rows(os.path.join(HERE, "data", "mills2004_tweezers.csv"))
+    model = read_rows(os.path.join(HERE, "data", "zavodszky2017_tweezers.csv"))
     results = {name: read_rows(os.path.join(args.store, name + ".csv"))
                for name in RUNS
                if os.path.exists(os.path.join(args.store, name + ".csv"))}
@@ -167,6 +173,17 @@ def main():
                              f"{e[key + '_high']}] | {ours:.2f}{inside}")
             print(f"{float(r['F/(G_s R)']) * unit:6.1f} | "
                   + " | ".join(cells))
+
+    # The case file against the published model at the loaded forces: where
+    # each lies against the scatter.
+    print("\nF (pN) | D_A ours, Zavodszky et al. | D_T ours, Zavodszky et al. "
+          "| D_T upper end of the scatter")
+    ours = results.get("level4", [])[1:]
+    for e, m, r in zip(experiment[1:], model, ours):
+        print(f"{float(m['force_pN']):6.1f} | "
+              f"{float(r['D_A/R']) * LENGTH_UNIT_UM:.2f}, {m['DA']} | "
+              f"{float(r['D_T/R']) * LENGTH_UNIT_UM:.2f}, {m['DT']} | "
+              f"{e['DT_high']}")
 
     # The modulus series: how many loaded forces each diameter has inside the
     # scatter, and the misfit to the means in units of the scatter's
@@ -204,8 +221,15 @@ def main():
                         fmt="o", color=colour, capsize=3, mfc="white",
                         label=("axial" if key == "DA" else "transverse")
                         + ", Mills et al. 2004")
+    for ax in axes:
+        for key, colour in (("DA", "tab:red"), ("DT", "tab:blue")):
+            ax.plot([float(m["force_pN"]) for m in model],
+                    [float(m[key]) for m in model], "s", color="k", ms=4,
+                    mfc=colour, label=None if key == "DA" else
+                    "Zavodszky et al. 2017 (HemoCell)")
     styles = {"level3": ":", "level4": "-", "level5": "--", "c100": "-.",
-              "contact1": (0, (5, 1, 1, 1)), "bonded": (0, (3, 1, 1, 1, 1, 1)),
+              "contact1": (0, (5, 1, 1, 1)), "contact0.25": (0, (1, 2)),
+              "bonded": (0, (3, 1, 1, 1, 1, 1)),
               "yeoh": "--", "skalak_gs2.5": "-."}
     for ax, names in zip(axes, (PLOTTED, LAWS)):
         for name in names:
@@ -220,7 +244,8 @@ def main():
                         linestyle=styles[name], color=colour, lw=1.2,
                         label=RUNS[name][0] if column == "D_A/R" else None)
         ax.set_xlabel("stretching force (pN)")
-        ax.legend(fontsize=8, ncol=2)
+        ax.legend(fontsize=8, ncol=2, loc="upper left")
+        ax.set_ylim(3, 23.5)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("diameter (um)")
     axes[0].set_title("Skalak C = 10, G_s = 5.3 uN/m, kappa = 2e-19 J: "
