@@ -62,6 +62,13 @@ RUNS = {
     "no_bending": ("no bending, 642 nodes",
                    {"Membrane/Icosphere level": "3",
                     "Membrane/Bending modulus": "0"}),
+    "reference_bending": ("bending about the reference shape",
+                          {"Membrane/Preferred curvature": "reference shape"}),
+    "reference_bending_stiff": ("bending about the reference shape, "
+                                "kappa x 10",
+                                {"Membrane/Preferred curvature":
+                                 "reference shape",
+                                 "Membrane/Bending modulus": "0.0247"}),
     "stiff_bending": ("kappa x 10, 642 nodes",
                       {"Membrane/Icosphere level": "3",
                        "Membrane/Bending modulus": "0.0247"}),

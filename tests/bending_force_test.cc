@@ -16,6 +16,7 @@
 #include <iostream>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "test_helpers.h"
@@ -473,6 +474,62 @@ namespace
     return {{std::sqrt(sum / norm), largest / largest_exact, mean}};
   }
 } // namespace
+
+TEST(BendingForce, ReferenceShapeIsFreeOfBendingAndStaysAGradient)
+{
+  // Bending about the Evans-Fung cell (c0 at each node its own 2H there):
+  // the cell has no bending energy or force, a deformed cell's force is
+  // still the exact gradient, and a sphere's own curvature differs from the
+  // uniform c0 R = 2 only by the scheme's discretization error, in the
+  // energy of a spheroid 1.1 : 1.1 : 0.9 (cotangent scheme).
+  const std::array<double, 3> c    = {{0.2072, 2.0026, -1.1228}};
+  const ShellMesh             cell = ShellMeshFactory::biconcave(2, 1., c);
+  const Eigen::Matrix3Xd     &x0   = cell.reference_positions();
+  const Eigen::Matrix3Xd      x = CapsuleTest::random_deformation(x0, 0.02);
+  for (const Scheme &s : schemes())
+    {
+      auto             flat = s.make(cell, 0.7, 0.);
+      auto             own  = s.make(cell, 0.7, 0.);
+      Eigen::Matrix3Xd f    = Eigen::Matrix3Xd::Zero(3, x0.cols());
+      own->prefer_curvature_of(x0);
+      Eigen::Matrix3Xd f_flat = f;
+      const double     e_flat = flat->add_force(x0, f_flat);
+      EXPECT_GT(e_flat, 1.) << s.name;
+      EXPECT_LT(std::abs(own->add_force(x0, f)), 1e-14 * e_flat) << s.name;
+      EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-12 * f_flat.cwiseAbs().maxCoeff())
+        << s.name;
+
+      f.setZero();
+      const double e = own->add_force(x, f);
+      EXPECT_GT(e, 1e-3 * e_flat) << s.name;
+      const Eigen::Matrix3Xd fd = CapsuleTest::negative_gradient_by_differences(
+        [&](const Eigen::Matrix3Xd &y) { return own->energy(y); }, x);
+      EXPECT_LT((f - fd).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 1e-6)
+        << s.name;
+    }
+
+  std::vector<double> error, h;
+  for (const unsigned int level : {3u, 4u})
+    {
+      const ShellMesh sphere = ShellMeshFactory::icosphere(level, 1.);
+      const Spheroid  shape{1.1, 0.9};
+      const auto      y = on_spheroid(sphere, shape);
+      auto            own     = schemes()[1].make(sphere, 1., 0.);
+      auto            uniform = schemes()[1].make(sphere, 1., 2.);
+      own->prefer_curvature_of(sphere.reference_positions());
+      const double e = uniform->energy(y);
+      error.push_back(std::abs(own->energy(y) - e) / e);
+      h.push_back(mean_edge(sphere, sphere.reference_positions()));
+    }
+  std::cout << "reference-shape against uniform c0 R = 2 on a spheroid: "
+            << error[0] << ", " << error[1] << std::endl;
+  // Measured 2.7e-5 and 4.0e-6 at levels 3 and 4: order 2.8.
+  EXPECT_LT(error[1], 1e-4);
+  EXPECT_GT(last_order(error, h), 2.);
+
+  auto fitted = std::make_unique<FittedBending>(cell, 1., 0.);
+  EXPECT_THROW(fitted->prefer_curvature_of(x0), std::logic_error);
+}
 
 TEST(BendingForce, FittedForceConvergesPointwise)
 {

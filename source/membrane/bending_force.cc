@@ -23,7 +23,7 @@ namespace Capsule
     , dQ(mesh.n_nodes())
     , dA(mesh.n_nodes())
     , kappa(kappa)
-    , c0(c0)
+    , c0(mesh.n_nodes(), c0)
   {
     // Each edge once, from the triangle that runs it i -> j; the other
     // triangle runs it j -> i. The mesh is closed and oriented (validated).
@@ -50,14 +50,14 @@ namespace Capsule
     for (unsigned int n = 0; n < area.size(); ++n)
       {
         const double twice_h = integrated[n] / (2. * area[n]);
-        const double excess  = twice_h - c0;
+        const double excess  = twice_h - c0[n];
         total += 0.5 * kappa * area[n] * excess * excess;
         if (with_adjoints)
           {
             // E_n = kappa/2 A (Q/(2A) - c0)^2: dE/dQ = kappa (2H - c0)/2,
             // dE/dA = -kappa/2 (2H - c0)(2H + c0).
             dQ[n] = 0.5 * kappa * excess;
-            dA[n] = -0.5 * kappa * excess * (twice_h + c0);
+            dA[n] = -0.5 * kappa * excess * (twice_h + c0[n]);
           }
       }
     return total;
@@ -98,6 +98,18 @@ namespace Capsule
 
 
 
+  void
+  BendingForce::prefer_curvature_of(const Eigen::Matrix3Xd &shape)
+  {
+    std::fill(integrated.begin(), integrated.end(), 0.);
+    std::fill(area.begin(), area.end(), 0.);
+    accumulate(shape);
+    for (unsigned int n = 0; n < area.size(); ++n)
+      c0[n] = integrated[n] / (2. * area[n]);
+  }
+
+
+
   std::unique_ptr<BendingForce>
   BendingForce::create(const MembraneParameters &parameters,
                        const ShellMesh          &mesh)
@@ -108,12 +120,15 @@ namespace Capsule
     const double kappa =
       parameters.bending_modulus * parameters.modulus() * R * R;
     const double c0 = parameters.spontaneous_curvature / R;
+    std::unique_ptr<BendingForce> scheme;
     switch (parameters.bending_model)
       {
         case BendingModel::juelicher:
-          return std::make_unique<JuelicherBending>(mesh, kappa, c0);
+          scheme = std::make_unique<JuelicherBending>(mesh, kappa, c0);
+          break;
         case BendingModel::cotangent:
-          return std::make_unique<CotangentBending>(mesh, kappa, c0);
+          scheme = std::make_unique<CotangentBending>(mesh, kappa, c0);
+          break;
         case BendingModel::fitted:
           try
             {
@@ -128,7 +143,11 @@ namespace Capsule
                                                std::string(e.what())));
             }
       }
-    throw std::logic_error("BendingForce::create: no scheme for <" +
-                           parameters.bending_model.name() + ">.");
+    if (!scheme)
+      throw std::logic_error("BendingForce::create: no scheme for <" +
+                             parameters.bending_model.name() + ">.");
+    if (parameters.preferred_curvature == PreferredCurvature::reference_shape)
+      scheme->prefer_curvature_of(mesh.reference_positions());
+    return scheme;
   }
 } // namespace Capsule

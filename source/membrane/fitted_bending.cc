@@ -276,6 +276,16 @@ namespace Capsule
 
 
   void
+  FittedBending::prefer_curvature_of(const Eigen::Matrix3Xd &)
+  {
+    throw std::logic_error(
+      "FittedBending: the shape equation holds for a uniform c0 only; bend "
+      "about a reference shape with the juelicher or cotangent scheme.");
+  }
+
+
+
+  void
   FittedBending::add_nodal_force(const Eigen::Matrix3Xd &,
                                  Eigen::Matrix3Xd &forces) const
   {
@@ -285,7 +295,7 @@ namespace Capsule
         forces.col(i) +=
           kappa *
           (2. * laplacian_of_mean[i] +
-           (2. * H - c0) * (2. * H * H - 2. * gauss[i] + c0 * H)) *
+           (2. * H - c0[i]) * (2. * H * H - 2. * gauss[i] + c0[i] * H)) *
           area[i] * normal.col(i);
       }
   }

@@ -141,6 +141,17 @@ namespace Capsule
       "converge as the fluid sees the force, the cotangent scheme the more "
       "accurately; only fitted's nodal force converges pointwise, but it is "
       "not a gradient (doc/membrane.md).");
+    prm.add_parameter(
+      "Preferred curvature",
+      preferred_curvature,
+      "Where the bending energy's c_0 comes from: 'uniform' (the default: "
+      "'Spontaneous curvature' everywhere) or 'reference shape' (c_0 at each "
+      "node is the stress-free reference's own 2H in the bending scheme, so "
+      "the reference has no bending energy or force: bending about the "
+      "reference shape, as spring-network red-cell models bend about their "
+      "equilibrium angles; on a sphere it is c_0 R = 2). 'reference shape' "
+      "needs 'Spontaneous curvature' = 0 and the juelicher or cotangent "
+      "scheme (fitted's shape equation assumes a uniform c_0).");
     prm.leave_subsection();
   }
 
@@ -149,6 +160,24 @@ namespace Capsule
   void
   MembraneParameters::check() const
   {
+    if (preferred_curvature == PreferredCurvature::reference_shape &&
+        bending_modulus > 0.)
+      {
+        if (spontaneous_curvature != 0.)
+          throw InputError(ParameterReader::entry_error(
+            "Membrane",
+            "Spontaneous curvature",
+            "is " + std::to_string(spontaneous_curvature) +
+              ", but Preferred curvature = reference shape takes c_0 from "
+              "the reference shape; set it to 0."));
+        if (bending_model == BendingModel::fitted)
+          throw InputError(ParameterReader::entry_error(
+            "Membrane",
+            "Preferred curvature",
+            "is reference shape, but the fitted bending model's shape "
+            "equation holds for a uniform c_0 only; use juelicher or "
+            "cotangent."));
+      }
     if (mesh_source == MeshSource::file)
       {
         if (mesh_file.empty())

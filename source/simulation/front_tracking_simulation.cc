@@ -845,9 +845,15 @@ namespace Capsule
               "Capsule: " + std::to_string(mesh.n_nodes()) + " nodes")
         << laws_text(membranes);
     if (coupling.bending_force())
-      log << ", bending E_b " << parameters.membrane.bending_modulus << " ("
-          << parameters.membrane.bending_model << ", c0 R "
-          << parameters.membrane.spontaneous_curvature << ")";
+      {
+        log << ", bending E_b " << parameters.membrane.bending_modulus << " ("
+            << parameters.membrane.bending_model;
+        if (parameters.membrane.preferred_curvature ==
+            PreferredCurvature::reference_shape)
+          log << ", c0 the reference shape's 2H)";
+        else
+          log << ", c0 R " << parameters.membrane.spontaneous_curvature << ")";
+      }
     if (coupling.contact_force() && mesh.n_components() > 1)
       log << ", contact " << parameters.capsules.contact_strength
           << " G_s within " << parameters.capsules.contact_range << " h";

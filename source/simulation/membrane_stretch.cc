@@ -106,7 +106,12 @@ namespace Capsule
 
     const ShapeDiagnostics reference(mesh, mesh.reference_positions());
     log << "Membrane: " << mesh.n_nodes() << " nodes, law " << law->name()
-        << (bending ? ", with bending" : "") << "; " << loaded
+        << (!bending ? "" :
+            parameters.membrane.preferred_curvature ==
+                PreferredCurvature::reference_shape ?
+                       ", with bending about the reference shape" :
+                       ", with bending")
+        << "; " << loaded
         << " nodes carry the loads (contact diameter "
         << stretch.contact_diameter << " R"
         << (stretch.bonded_contact ? ", bonded: each patch rigid" : "") << ")\n"

@@ -49,6 +49,13 @@ namespace Capsule
     double
     energy(const Eigen::Matrix3Xd &positions);
 
+    /** Makes @p shape free of bending energy and force: c_0 at each node
+     * becomes the scheme's 2H_i on @p shape (bending about a reference
+     * shape instead of a uniform c_0). The variational schemes stay exact
+     * gradients; FittedBending refuses it, its shape equation holding for a
+     * uniform c_0 only. */
+    virtual void
+    prefer_curvature_of(const Eigen::Matrix3Xd &shape);
     /** The nodal mean curvature H_i and area A_i of the scheme. */
     void
     curvature(const Eigen::Matrix3Xd &positions,
@@ -83,7 +90,9 @@ namespace Capsule
     std::vector<Edge>   edges;
     std::vector<double> integrated, area;
     std::vector<double> dQ, dA;
-    const double        kappa, c0;
+    const double        kappa;
+    /** c_0 at each node. */
+    std::vector<double> c0;
 
   private:
     double

@@ -32,6 +32,11 @@ namespace Capsule
      * the 14 coefficients needs them; any icosphere from level 1 has 15). */
     FittedBending(const ShellMesh &mesh, double kappa, double c0);
 
+    /** Throws: a non-uniform c0 adds gradient terms to the shape equation
+     * that this force does not have. */
+    void
+    prefer_curvature_of(const Eigen::Matrix3Xd &shape) override;
+
   private:
     void
     accumulate(const Eigen::Matrix3Xd &positions) override;

@@ -57,6 +57,22 @@ namespace Capsule
     fitted
   };
 
+  /** 'Preferred curvature': where the bending energy's c_0 comes from. */
+  enum class PreferredCurvature
+  {
+    uniform,
+    reference_shape
+  };
+
+  inline const OptionNames<PreferredCurvature> &
+  option_names(PreferredCurvature)
+  {
+    static const OptionNames<PreferredCurvature> names = {
+      {PreferredCurvature::uniform, "uniform"},
+      {PreferredCurvature::reference_shape, "reference shape"}};
+    return names;
+  }
+
   inline const OptionNames<BendingModel> &
   option_names(BendingModel)
   {
@@ -122,6 +138,9 @@ namespace Capsule
      * 2H R = 2). */
     double               spontaneous_curvature = 0.;
     Option<BendingModel> bending_model         = BendingModel::cotangent;
+    /** Uniform c_0, or each node's 2H on the stress-free reference. */
+    Option<PreferredCurvature> preferred_curvature =
+      PreferredCurvature::uniform;
 
     /** The modulus G_s, or the surface tension sigma for the drop law. */
     double
