@@ -60,6 +60,11 @@ RUNS = {
     "eb1e-5_l5_c128": (1e-5, 5, 128),
     "eb1e-4_l5_c128": (1e-4, 5, 128),
     "eb3e-5_l5_c160": (3e-5, 5, 160),
+    "eb3e-5_l6_c128": (3e-5, 6, 128),
+    "eb1e-5_l6_c128": (1e-5, 6, 128),
+    "eb1e-4_l6_c128": (1e-4, 6, 128),
+    "eb1e-5_l6_c160": (1e-5, 6, 160),
+    "eb3e-5_l6_c160": (3e-5, 6, 160),
 }
 
 
@@ -232,7 +237,8 @@ def main():
     ax = axes[3]
     for (level, cells), marker in (((4, 64), "s"), ((5, 64), "^"),
                                    ((5, 96), "o"), ((5, 128), "D"),
-                                   ((5, 160), "v")):
+                                   ((5, 160), "v"), ((6, 128), "P"),
+                                   ((6, 160), "X")):
         points = sorted((RUNS[n][0], band_measures(results[n][0])[1])
                         for n in results if len(RUNS[n]) == 3
                         and RUNS[n][1:] == (level, cells)
@@ -249,20 +255,27 @@ def main():
     ax.set_title("wrinkle degree against the bending modulus", fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    # The mean degree against the grid at 10242 nodes, one line per E_b:
-    # whether the wavelength settles as the fluid's spacing falls.
+    # The mean degree against the grid, one line per E_b and membrane
+    # (10242 nodes solid, 40962 dashed): whether the wavelength settles as
+    # the fluid's spacing and the membrane's edges fall.
     ax = axes[4]
-    for e_b in sorted({RUNS[n][0] for n in results if RUNS[n][0] > 0}):
-        points = sorted((4. / RUNS[n][2], band_measures(results[n][0])[1])
-                        for n in results if len(RUNS[n]) == 3
-                        and RUNS[n][0] == e_b and RUNS[n][1] == 5
-                        and band_measures(results[n][0])[0] > 3e-3)
-        if len(points) > 1:
-            ax.plot(*zip(*points), "o-", ms=5, label=f"E_b {e_b:g}")
+    moduli = sorted({RUNS[n][0] for n in results if RUNS[n][0] > 0})
+    for e_b, colour in zip(moduli, plt.rcParams["axes.prop_cycle"]
+                           .by_key()["color"]):
+        for level, style in ((5, "o-"), (6, "s--")):
+            points = sorted((4. / RUNS[n][2],
+                             band_measures(results[n][0])[1])
+                            for n in results if len(RUNS[n]) == 3
+                            and RUNS[n][0] == e_b and RUNS[n][1] == level
+                            and band_measures(results[n][0])[0] > 3e-3)
+            if points and (len(points) > 1 or level == 6):
+                ax.plot(*zip(*points), style, ms=5, color=colour,
+                        mfc="white" if level == 6 else colour,
+                        label=f"E_b {e_b:g}, {10 * 4 ** level + 2} nodes")
     ax.set_xlim(left=0.)
     ax.set_xlabel("fluid spacing h / R (the 4R box)")
     ax.set_ylabel(f"mean degree, l >= {BAND}")
-    ax.set_title("wrinkle degree against the grid, 10242 nodes",
+    ax.set_title("wrinkle degree against the grid and the membrane",
                  fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
