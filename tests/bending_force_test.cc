@@ -485,7 +485,7 @@ TEST(BendingForce, ReferenceShapeIsFreeOfBendingAndStaysAGradient)
   const std::array<double, 3> c    = {{0.2072, 2.0026, -1.1228}};
   const ShellMesh             cell = ShellMeshFactory::biconcave(2, 1., c);
   const Eigen::Matrix3Xd     &x0   = cell.reference_positions();
-  const Eigen::Matrix3Xd      x = CapsuleTest::random_deformation(x0, 0.02);
+  const Eigen::Matrix3Xd      x    = CapsuleTest::random_deformation(x0, 0.02);
   for (const Scheme &s : schemes())
     {
       auto             flat = s.make(cell, 0.7, 0.);
@@ -513,7 +513,7 @@ TEST(BendingForce, ReferenceShapeIsFreeOfBendingAndStaysAGradient)
     {
       const ShellMesh sphere = ShellMeshFactory::icosphere(level, 1.);
       const Spheroid  shape{1.1, 0.9};
-      const auto      y = on_spheroid(sphere, shape);
+      const auto      y       = on_spheroid(sphere, shape);
       auto            own     = schemes()[1].make(sphere, 1., 0.);
       auto            uniform = schemes()[1].make(sphere, 1., 2.);
       own->prefer_curvature_of(sphere.reference_positions());

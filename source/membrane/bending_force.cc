@@ -119,7 +119,7 @@ namespace Capsule
     const double R = parameters.radius;
     const double kappa =
       parameters.bending_modulus * parameters.modulus() * R * R;
-    const double c0 = parameters.spontaneous_curvature / R;
+    const double                  c0 = parameters.spontaneous_curvature / R;
     std::unique_ptr<BendingForce> scheme;
     switch (parameters.bending_model)
       {

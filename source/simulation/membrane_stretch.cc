@@ -111,8 +111,7 @@ namespace Capsule
                 PreferredCurvature::reference_shape ?
                        ", with bending about the reference shape" :
                        ", with bending")
-        << "; " << loaded
-        << " nodes carry the loads (contact diameter "
+        << "; " << loaded << " nodes carry the loads (contact diameter "
         << stretch.contact_diameter << " R"
         << (stretch.bonded_contact ? ", bonded: each patch rigid" : "") << ")\n"
         << "   F/(G_s R)    D_A/R    D_T/R   thick/R    V/V0    A/A0  "

@@ -16,16 +16,17 @@ namespace Capsule
   /**
    * Helfrich bending, E_b = (kappa/2) sum_i A_i (2H_i - c_0)^2, the discrete
    * form of (kappa/2) oint (2H - c_0)^2 dA, with H > 0 on a sphere and the
-   * outward normal. The schemes differ in how they define the nodal area A_i
-   * and the integrated curvature Q_i = 2 A_i (2H_i) from the positions
-   * (JuelicherBending: edge lengths times dihedral angles; CotangentBending:
-   * the cotangent Laplacian of the positions on the normal; FittedBending:
-   * a local quartic fit), and in their nodal force. The two variational
-   * schemes give -dE_b/dx exactly: this class turns E_b into the adjoints
-   * dE/dQ_i and dE/dA_i, and each scheme's local stencils contract them
-   * with the derivatives of their own Q_i and A_i (forward automatic
-   * differentiation on each stencil). FittedBending instead evaluates the
-   * continuum shape equation at the node, which converges pointwise where
+   * outward normal; c_0 is uniform, or each node's own
+   * (prefer_curvature_of(): bending about a reference shape). The schemes
+   * differ in how they define the nodal area A_i and the integrated curvature
+   * Q_i = 2 A_i (2H_i) from the positions (JuelicherBending: edge lengths times
+   * dihedral angles; CotangentBending: the cotangent Laplacian of the positions
+   * on the normal; FittedBending: a local quartic fit), and in their nodal
+   * force. The two variational schemes give -dE_b/dx exactly: this class turns
+   * E_b into the adjoints dE/dQ_i and dE/dA_i, and each scheme's local stencils
+   * contract them with the derivatives of their own Q_i and A_i (forward
+   * automatic differentiation on each stencil). FittedBending instead evaluates
+   * the continuum shape equation at the node, which converges pointwise where
    * no gradient of these energies does (doc/membrane.md).
    *
    * Bending adds to any in-plane law. Nothing is allocated after
