@@ -101,9 +101,7 @@ namespace Capsule
   void
   BendingForce::prefer_curvature_of(const Eigen::Matrix3Xd &shape)
   {
-    std::fill(integrated.begin(), integrated.end(), 0.);
-    std::fill(area.begin(), area.end(), 0.);
-    accumulate(shape);
+    evaluate(shape, false);
     for (unsigned int n = 0; n < area.size(); ++n)
       c0[n] = integrated[n] / (2. * area[n]);
   }
