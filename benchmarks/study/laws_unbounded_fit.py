@@ -199,7 +199,8 @@ def draw(rows, nh, figure):
                   [nh[k]["bar"] for k in eps], fmt="ko-", capsize=3,
                   label="NH, lambda = 1")
     for label in dict.fromkeys(e["label"] for e in rows):
-        series = sorted((float(e["eps"]), e) for e in rows if e["label"] == label)
+        series = sorted(((float(e["eps"]), e) for e in rows
+                         if e["label"] == label), key=lambda p: p[0])
         x = [p[0] for p in series]
         name = label.split(" (")[0]
         ax_d.errorbar(x, [p[1]["unbounded"] for p in series],
@@ -223,7 +224,8 @@ def main(sk_grid, sk_box, vr, nh_store, x_store, grid_store, figure=None):
     nh = {eps: nh_sweep_fit.estimate(nh_store, eps, (x_store, grid_store))
           for eps in ("0.15", "0.3", "0.6")}
     found = list(cases(sk_grid, sk_box, vr))
-    # Each lambda's own x ratio where its 40R period ran (at one eps).
+    # Each case's own x ratio where its 40R period ran (for a lambda that
+    # ran it at several eps, the last), for its eps where 40R did not run.
     own = {c[0]: own_ratio(c[2][0][0], c[4]) for c in found if c[4].get("x40")}
     rows = [estimate(*c, own.get(c[0]) or nh_ratio(x_store, grid_store, c[1]))
             for c in found]
